@@ -1,0 +1,47 @@
+// bedshear: run scenes, verify the models, print the parameter reference.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <iostream>
+
+#include "app/Commands.hpp"
+#include "common/Error.hpp"
+
+int main(int argc, char** argv) {
+  using namespace bedshear;
+  CLI::App cli{"bedshear: CFD-DEM of granular beds sheared by a viscous liquid"};
+  cli.require_subcommand(1);
+
+  app::VerifyArgs va;
+  auto* verify = cli.add_subcommand("verify", "run the verification suite and write its report");
+  verify->add_option("--case", va.cases, "run only these cases (see --list)");
+  verify->add_flag("--quick", va.quick, "fewer resolutions: what the test suite runs");
+  verify->add_flag("--list", va.list, "list the cases and exit");
+  verify->add_option("--report", va.report_dir, "folder for report.md and results.json")
+      ->capture_default_str();
+
+  app::InfoArgs ia;
+  auto* info = cli.add_subcommand("info", "list every effect and scene key with unit, default, bounds");
+  info->add_option("--format", ia.format, "text or markdown")
+      ->check(CLI::IsMember({"text", "markdown"}))
+      ->capture_default_str();
+  info->add_option("effect", ia.effect, "show only this effect or section");
+
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = cli.exit(e);
+    return rc == 0 ? 0 : 2;
+  }
+  try {
+    if (*verify) return app::verify(va);
+    if (*info) return app::info(ia);
+  } catch (const InputError& e) {
+    std::cerr << "bedshear: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "bedshear: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

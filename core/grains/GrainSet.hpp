@@ -1,0 +1,40 @@
+#pragma once
+// All grains, stored as one array per property so that loops over grains stream through memory.
+#include <cstdint>
+#include <numbers>
+#include <vector>
+
+#include "common/Vec3.hpp"
+
+namespace bedshear {
+
+struct GrainSet {
+  std::vector<std::int64_t> id;   // stable identity: contact history and tracking follow it
+  std::vector<Vec3> position;     // m
+  std::vector<Vec3> velocity;     // m/s
+  std::vector<Vec3> omega;        // rad/s
+  std::vector<Vec3> force;        // N, total force of the current step
+  std::vector<Vec3> torque;       // N m
+  std::vector<double> radius;     // m
+  std::vector<double> mass;       // kg
+  std::vector<double> inertia;    // kg m^2, 2/5 m r^2
+  std::vector<double> added_mass; // kg, set by effects that treat inertia implicitly (virtual mass)
+  std::vector<int> species;       // index into System::species
+  std::vector<std::uint8_t> fixed;  // 1: held in place (frozen beds, probes)
+
+  std::size_t size() const { return position.size(); }
+  bool empty() const { return position.empty(); }
+
+  // Appends a sphere of diameter d and density rho at rest.
+  void add(std::int64_t grain_id, const Vec3& x, double diameter, double density, int species_index,
+           const Vec3& v = {}, const Vec3& w = {});
+  void reserve(std::size_t n);
+  void clear_forces();
+  double volume(std::size_t i) const {
+    return 4.0 / 3.0 * std::numbers::pi * radius[i] * radius[i] * radius[i];
+  }
+  double kinetic_energy() const;  // translational + rotational, J
+  Vec3 momentum() const;          // kg m/s
+};
+
+}  // namespace bedshear

@@ -1,0 +1,1 @@
+#include "grains/Material.hpp"

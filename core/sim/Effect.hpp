@@ -1,0 +1,58 @@
+#pragma once
+// The contract between the time loop and the physics. A scene names its effects; only those are
+// built, and the loop calls each phase on every effect in scene order, knowing none by name.
+//
+// One fluid step (every coupling interval) runs:
+//   before_fluid   -> e.g. void fraction and drag exchange coefficients from the grains
+//   advance_fluid  -> the liquid solver
+//   after_fluid    -> e.g. sample the new fluid fields at the grains
+// then `coupling_interval` DEM steps, each:
+//   integrator first half (kick + drift), wrap periodic positions
+//   add_grain_forces on every effect (forces were zeroed)
+//   integrator second half (kick)
+// Scenes without grains or without a fluid skip the phases that have nothing to act on.
+#include <limits>
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "sim/Archive.hpp"
+#include "sim/System.hpp"
+
+namespace bedshear {
+
+struct StepLimit {
+  double warn = std::numeric_limits<double>::infinity();    // s
+  double refuse = std::numeric_limits<double>::infinity();  // s
+  std::string reason;  // e.g. "20 % of the Rayleigh time of the smallest grain (d = 1.8 mm)"
+};
+
+class Effect {
+ public:
+  virtual ~Effect() = default;
+  virtual std::string_view name() const = 0;
+
+  // After every effect is built and before the first step (also after a restart).
+  virtual void setup(System&) {}
+
+  virtual void before_fluid(System&) {}
+  virtual void advance_fluid(System&, double /*dt*/) {}
+  virtual void after_fluid(System&) {}
+  virtual void add_grain_forces(System&) {}
+
+  // The DEM step this effect tolerates: above `warn` the run is accurate no more (e.g. 20 % of
+  // the Rayleigh time), above `refuse` it is unstable and the scene is refused.
+  virtual StepLimit step_limit(const System&) const { return {}; }
+
+  // Scalars for the time series (e.g. "contacts/count", "fluid/max_mass_residual").
+  virtual void probe(const System&, std::map<std::string, double>&) const {}
+  // Arrays for snapshots (e.g. contact list, fluid fields).
+  virtual void publish(const System&, std::vector<Dataset>&) const {}
+
+  // Exact private state for checkpoints.
+  virtual void save(StateWriter&) const {}
+  virtual void load(const StateReader&) {}
+};
+
+}  // namespace bedshear

@@ -1,0 +1,36 @@
+#pragma once
+// The state a run advances: plain data shared by the effects. Effects own their private state
+// (contact history, solver workspace); what other effects must see lives here.
+#include <memory>
+#include <vector>
+
+#include "grains/GrainSet.hpp"
+#include "grains/Material.hpp"
+#include "mesh/FluidField.hpp"
+#include "sim/Domain.hpp"
+
+namespace bedshear {
+
+struct Clock {
+  double time = 0;        // s
+  long long step = 0;     // DEM steps taken
+  double dt = 1e-6;       // DEM step, s
+  int coupling_interval = 1;  // DEM steps per fluid step
+  double fluid_dt() const { return dt * coupling_interval; }
+};
+
+struct System {
+  Domain domain;
+  std::vector<Material> materials;
+  std::vector<Species> species;
+  GrainSet grains;
+  Vec3 gravity{};                      // set by the gravity effect; zero without it
+  std::unique_ptr<FluidField> fluid;   // created by the fluid effect; null without it
+  Clock clock;
+
+  const Material& material_of(std::size_t grain) const {
+    return materials[species[grains.species[grain]].material];
+  }
+};
+
+}  // namespace bedshear

@@ -1,0 +1,49 @@
+#pragma once
+// The time loop: fluid steps, each followed by `coupling_interval` DEM steps. It iterates over
+// the scene's effects and observers and knows no model by name.
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "sim/Effect.hpp"
+
+namespace bedshear {
+
+// Sees the state at the end of fluid steps; output, checkpoints and probes are observers.
+class Observer {
+ public:
+  virtual ~Observer() = default;
+  virtual void start(const System&, const std::vector<std::unique_ptr<Effect>>&) {}
+  virtual void observe(const System&, const std::vector<std::unique_ptr<Effect>>&) = 0;
+  virtual void finish(const System&, const std::vector<std::unique_ptr<Effect>>&) {}
+};
+
+class Simulation {
+ public:
+  Simulation(System system, std::vector<std::unique_ptr<Effect>> effects);
+
+  // Calls setup on every effect and evaluates the forces of the initial state.
+  void initialise();
+  // One fluid step and its DEM sub-steps.
+  void step();
+  // Steps until `end_time` (inclusive within half a DEM step) or `max_steps` fluid steps,
+  // calling observers after every fluid step.
+  void run(double end_time, long long max_steps, const std::vector<Observer*>& observers);
+
+  System& system() { return sys_; }
+  const System& system() const { return sys_; }
+  const std::vector<std::unique_ptr<Effect>>& effects() const { return effects_; }
+  std::vector<std::unique_ptr<Effect>>& effects() { return effects_; }
+  Effect* find(std::string_view name) const;
+
+  // The tightest step limits over all effects.
+  StepLimit step_limit() const;
+
+ private:
+  void compute_grain_forces();
+  System sys_;
+  std::vector<std::unique_ptr<Effect>> effects_;
+  bool initialised_ = false;
+};
+
+}  // namespace bedshear

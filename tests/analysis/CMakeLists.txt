@@ -1,0 +1,1 @@
+bedshear_test(analysis tests_gci.cpp)

@@ -1,0 +1,14 @@
+# Verification cases: each compares with an independent reference and reports its cost.
+add_library(bedshear_verification Report.cpp Catalogue.cpp)
+add_library(bedshear::verification ALIAS bedshear_verification)
+target_include_directories(bedshear_verification PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(bedshear_verification PUBLIC bedshear::scene bedshear::analysis
+                      PRIVATE bedshear_warnings)
+
+# Registers a case as a ctest running the quick variant through the command line.
+function(bedshear_verification_case name)
+  add_test(NAME verify.${name} COMMAND bedshear verify --quick --case ${name})
+  set_tests_properties(verify.${name} PROPERTIES LABELS verification)
+endfunction()
+
+add_subdirectory(analysis)  # GCI

@@ -1,0 +1,2 @@
+target_sources(bedshear_verification PRIVATE GciCelik.cpp)
+bedshear_verification_case(gci_celik)
