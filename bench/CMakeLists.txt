@@ -1,0 +1,2 @@
+# Benchmarks (Google Benchmark), one folder per module.
+add_subdirectory(render)
