@@ -27,6 +27,8 @@ struct System {
   Vec3 gravity{};                      // set by the gravity effect; zero without it
   std::unique_ptr<FluidField> fluid;   // created by the fluid effect; null without it
   Clock clock;
+  // State the coupling effects share (kernel weights), see coupling/CouplingState.hpp.
+  std::shared_ptr<void> coupling;
 
   const Material& material_of(std::size_t grain) const {
     return materials[species[grains.species[grain]].material];

@@ -1,0 +1,30 @@
+#pragma once
+// Keeps the void fraction at or above alpha_min without losing solid volume. CFDEM clamps alpha
+// and drops the excess volume (its `tooMuch`); here the excess of an over-full cell moves to its
+// face neighbours instead: first into their free room (shared fairly between donors), and what
+// does not fit is passed on equally and moves further on the next sweep. The move is applied to
+// each grain's weights (a grain's share in an over-full cell moves in the same proportion), so the
+// drag exchange and the sampling keep using exactly the weights that define alpha, and every
+// grain's weights still sum to 1.
+#include <vector>
+
+#include "coupling/GrainWeights.hpp"
+#include "grains/GrainSet.hpp"
+#include "mesh/Grid.hpp"
+
+namespace bedshear {
+
+struct BoundReport {
+  int sweeps = 0;    // sweeps that moved volume
+  double moved = 0;  // solid volume moved, m^3 (summed over sweeps)
+};
+
+// Throws NumericalError when the grains hold more than (1 - alpha_min) of the whole grid.
+BoundReport bound_void_fraction(const Grid& grid, const GrainSet& g,
+                                const std::vector<double>& cell_volume, double alpha_min,
+                                GrainWeights& w);
+
+// Solid volume per cell, sum_i w_ic V_i, m^3.
+std::vector<double> solid_volume(const GrainSet& g, const GrainWeights& w, std::size_t cells);
+
+}  // namespace bedshear

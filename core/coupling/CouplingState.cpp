@@ -1,0 +1,61 @@
+#include "coupling/CouplingState.hpp"
+
+#include <algorithm>
+
+#include "common/Error.hpp"
+#include "coupling/BoundVoidFraction.hpp"
+#include "coupling/VoidFractionCentre.hpp"
+
+namespace bedshear {
+
+CouplingState& coupling_state(System& sys) {
+  if (!sys.coupling) sys.coupling = std::make_shared<CouplingState>();
+  return *static_cast<CouplingState*>(sys.coupling.get());
+}
+
+const std::vector<double>& cell_volumes(System& sys) {
+  CouplingState& s = coupling_state(sys);
+  if (!sys.fluid) throw Error("coupling: no fluid in the system");
+  const Grid& grid = sys.fluid->grid;
+  if (s.cell_volume.size() != grid.cells()) {
+    s.cell_volume.resize(grid.cells());
+    for (int k = 0; k < grid.nz; ++k)
+      for (int j = 0; j < grid.ny; ++j)
+        for (int i = 0; i < grid.nx; ++i) s.cell_volume[grid.index(i, j, k)] = grid.volume(k);
+  }
+  return s.cell_volume;
+}
+
+const GrainWeights& grain_weights(System& sys) {
+  CouplingState& s = coupling_state(sys);
+  if (!sys.fluid) throw Error("coupling: no fluid in the system");
+  if (s.weights_step == sys.clock.step && s.weights_grains == sys.grains.size() &&
+      s.weights.grains() == sys.grains.size())
+    return s.weights;
+  const Grid& grid = sys.fluid->grid;
+  if (s.kernel)
+    s.kernel->weights(grid, sys.grains, s.weights);
+  else
+    VoidFractionCentre().weights(grid, sys.grains, s.weights);
+  if (s.bound && s.alpha_min > 0)
+    bound_void_fraction(grid, sys.grains, cell_volumes(sys), s.alpha_min, s.weights);
+  s.weights_step = sys.clock.step;
+  s.weights_grains = sys.grains.size();
+  return s.weights;
+}
+
+void begin_exchange(System& sys, const void* writer) {
+  CouplingState& s = coupling_state(sys);
+  FluidField& f = *sys.fluid;
+  const bool new_pass =
+      s.writers.empty() || std::find(s.writers.begin(), s.writers.end(), writer) != s.writers.end();
+  if (new_pass) {
+    s.writers.clear();
+    std::fill(f.beta.begin(), f.beta.end(), 0.0);
+    std::fill(f.beta_up.begin(), f.beta_up.end(), Vec3{});
+    std::fill(f.explicit_force.begin(), f.explicit_force.end(), Vec3{});
+  }
+  s.writers.push_back(writer);
+}
+
+}  // namespace bedshear

@@ -1,0 +1,39 @@
+#pragma once
+// State shared by the coupling effects of one System: the kernel (installed by the void-fraction
+// effect; without it, all of a grain sits in the cell of its centre), the grain-to-cell weights
+// for the current grain positions, and who has written the exchange terms of this fluid step.
+// It lives in System::coupling, so effects need no knowledge of each other or of scene order.
+#include <memory>
+#include <vector>
+
+#include "coupling/GrainWeights.hpp"
+#include "coupling/VoidFractionKernel.hpp"
+#include "sim/System.hpp"
+
+namespace bedshear {
+
+struct CouplingState {
+  std::unique_ptr<VoidFractionKernel> kernel;  // null: centre cell
+  double alpha_min = 0.0;                      // bound on the void fraction (0: no bound)
+  bool bound = false;                          // the kernel comes with a bound (void_fraction)
+  GrainWeights weights;
+  long long weights_step = -1;  // DEM step the weights belong to
+  std::size_t weights_grains = 0;
+  std::vector<double> cell_volume;   // of the fluid grid, cached
+  std::vector<const void*> writers;  // effects that wrote the exchange terms in this pass
+};
+
+// The coupling state of `sys`, created on first use.
+CouplingState& coupling_state(System& sys);
+
+// The weights for the grains' current positions (recomputed once per DEM step). Requires a fluid.
+const GrainWeights& grain_weights(System& sys);
+
+// Called by each effect that adds to fluid->beta, beta_up or explicit_force, before it adds:
+// zeroes them at the start of each before_fluid pass (the first writer, whatever the scene order).
+void begin_exchange(System& sys, const void* writer);
+
+// Cell volumes of the fluid grid.
+const std::vector<double>& cell_volumes(System& sys);
+
+}  // namespace bedshear

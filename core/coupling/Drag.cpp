@@ -1,0 +1,147 @@
+#include "coupling/Drag.hpp"
+
+#include <algorithm>
+
+#include "coupling/CouplingState.hpp"
+#include "coupling/Flatten.hpp"
+
+namespace bedshear {
+
+SectionSchema Drag::schema() {
+  return {"drag",
+          "Drag on the grains, F = K (u_f - v_p), and its reaction on the liquid (implicit).",
+          {choice("law", drag_law_names(),
+                  "difelice: Di Felice 1994 as CFDEM; kochhill: Koch & Hill 2001; gidaspow: "
+                  "Ergun/Wen-Yu (Gidaspow 1994); beetstra: Beetstra et al. 2007; stokes: 3 pi mu d")
+               .def(std::string("difelice")),
+           boolean("two_way", "false: the liquid does not feel the drag (one-way, for checks)")
+               .def(true)},
+          {"fluid"}};
+}
+
+Drag::Drag(const Params& p, System&)
+    : law_(make_drag_law(p.text("law"), "drag.law")), two_way_(p.boolean("two_way")) {}
+
+void Drag::resize(std::size_t n) {
+  if (k_.size() == n) return;
+  k_.assign(n, 0.0);
+  uf_.assign(n, {});
+  vref_.assign(n, {});
+  ledger_.assign(n, {});
+  pending_.assign(n, {});
+  promised_dt_ = 0;
+}
+
+void Drag::before_fluid(System& sys) {
+  FluidField& f = *sys.fluid;
+  begin_exchange(sys, this);
+  const GrainSet& g = sys.grains;
+  resize(g.size());
+  if (g.empty()) return;
+  const GrainWeights& w = grain_weights(sys);
+  const std::vector<double>& vol = cell_volumes(sys);
+  const double dt_next = sys.clock.fluid_dt();
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    // What the grain got during the last interval minus what the liquid gave for it.
+    if (!g.fixed[i]) pending_[i] += ledger_[i] - (promised_dt_ * k_[i]) * (uf_[i] - vref_[i]);
+    ledger_[i] = {};
+    const double a = std::clamp(w.sample(i, f.alpha), 1e-6, 1.0);
+    const Vec3 u = w.sample(i, f.u);
+    const Vec3 v = g.fixed[i] ? Vec3{} : g.velocity[i];
+    k_[i] = law_->coefficient({2 * g.radius[i], a, norm(u - v), f.density, f.viscosity});
+    vref_[i] = v;
+    uf_[i] = u;
+    if (two_way_) {
+      w.spread(i, k_[i], vol, f.beta);
+      w.spread(i, k_[i] * v, vol, f.beta_up);
+      w.spread(i, (-1.0 / dt_next) * pending_[i], vol, f.explicit_force);
+    }
+  }
+  promised_dt_ = 0;
+}
+
+void Drag::advance_fluid(System&, double dt) {
+  // The liquid has now taken beta u - beta_up over dt, and the pending corrections with it.
+  if (two_way_) {
+    promised_dt_ += dt;
+    std::fill(pending_.begin(), pending_.end(), Vec3{});
+  }
+}
+
+void Drag::after_fluid(System& sys) {
+  const GrainSet& g = sys.grains;
+  resize(g.size());
+  if (g.empty()) return;
+  const GrainWeights& w = grain_weights(sys);
+  for (std::size_t i = 0; i < g.size(); ++i) uf_[i] = w.sample(i, sys.fluid->u);
+}
+
+void Drag::add_grain_forces(System& sys) {
+  GrainSet& g = sys.grains;
+  if (!sys.fluid || k_.size() != g.size()) return;
+  const double h = eval_weight_ * sys.clock.dt;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    const Vec3 v = g.fixed[i] ? Vec3{} : g.velocity[i];
+    const Vec3 F = k_[i] * (uf_[i] - v);
+    g.force[i] += F;
+    if (!g.fixed[i]) ledger_[i] += h * F;  // fixed grains pass their drag to their support
+  }
+  eval_weight_ = 1.0;
+}
+
+Vec3 Drag::pending_impulse(const System& sys) const {
+  Vec3 s;
+  for (std::size_t i = 0; i < k_.size() && i < sys.grains.size(); ++i)
+    if (!sys.grains.fixed[i])
+      s += pending_[i] + ledger_[i] - (promised_dt_ * k_[i]) * (uf_[i] - vref_[i]);
+  return s;
+}
+
+void Drag::probe(const System& sys, std::map<std::string, double>& out) const {
+  Vec3 F;
+  double kmax = 0;
+  for (std::size_t i = 0; i < k_.size() && i < sys.grains.size(); ++i) {
+    const Vec3 v = sys.grains.fixed[i] ? Vec3{} : sys.grains.velocity[i];
+    F += k_[i] * (uf_[i] - v);
+    kmax = std::max(kmax, k_[i]);
+  }
+  out["drag/force_x"] = F.x;
+  out["drag/force_y"] = F.y;
+  out["drag/force_z"] = F.z;
+  out["drag/max_coefficient"] = kmax;
+}
+
+void Drag::publish(const System& sys, std::vector<Dataset>& out) const {
+  Dataset d{"grains/drag_force", "N", {}, {k_.size(), 3}, "drag on each grain, K (u_f - v_p)"};
+  d.data.reserve(3 * k_.size());
+  for (std::size_t i = 0; i < k_.size() && i < sys.grains.size(); ++i) {
+    const Vec3 v = sys.grains.fixed[i] ? Vec3{} : sys.grains.velocity[i];
+    const Vec3 F = k_[i] * (uf_[i] - v);
+    d.data.insert(d.data.end(), {F.x, F.y, F.z});
+  }
+  out.push_back(std::move(d));
+}
+
+void Drag::save(StateWriter& w) const {
+  w.put("drag/k", k_);
+  w.put("drag/uf", flatten(uf_));
+  w.put("drag/vref", flatten(vref_));
+  w.put("drag/ledger", flatten(ledger_));
+  w.put("drag/pending", flatten(pending_));
+  w.put("drag/promised_dt", std::vector<double>{promised_dt_});
+}
+
+void Drag::load(const StateReader& r) {
+  if (!r.has("drag/k")) return;
+  k_ = r.get_real("drag/k");
+  uf_ = unflatten(r.get_real("drag/uf"));
+  vref_ = unflatten(r.get_real("drag/vref"));
+  ledger_ = unflatten(r.get_real("drag/ledger"));
+  pending_ = unflatten(r.get_real("drag/pending"));
+  promised_dt_ = r.get_real("drag/promised_dt").at(0);
+  // The saved last evaluation was counted whole; its second half-kick comes from the
+  // re-evaluation at restart, which must therefore not be counted again.
+  eval_weight_ = 0.0;
+}
+
+}  // namespace bedshear

@@ -1,0 +1,54 @@
+#pragma once
+// Effect `drag`: F_d = K (u_f - v_p) on every grain, with K from the chosen drag law, and its
+// reaction on the liquid.
+//
+// Before the fluid step each grain's K is computed from alpha and the slip at the grain, and
+// spread as beta = sum K w / dV, beta_up = sum K v_p w / dV, so the solver takes the drag
+// implicitly (f_exch = beta u - beta_up). After it, u_f at each grain is the kernel average of
+// the new u (the same weights). Each DEM step then applies K (u_f - v_p) with the grain's CURRENT
+// velocity, which keeps grains in a dense bed stable at 100 DEM steps per fluid step.
+//
+// Because v_p changes during the DEM steps, what the grains received differs slightly from what
+// the liquid gave; that difference is kept per grain and handed to the liquid (explicit_force)
+// in the next fluid step, so the exchange is exactly equal and opposite over the run.
+#include <memory>
+
+#include "common/Params.hpp"
+#include "coupling/DragLaw.hpp"
+#include "sim/Effect.hpp"
+
+namespace bedshear {
+
+class Drag final : public Effect {
+ public:
+  static SectionSchema schema();
+  Drag(const Params& p, System& sys);
+  std::string_view name() const override { return "drag"; }
+  void before_fluid(System& sys) override;
+  void advance_fluid(System& sys, double dt) override;
+  void after_fluid(System& sys) override;
+  void add_grain_forces(System& sys) override;
+  void probe(const System& sys, std::map<std::string, double>& out) const override;
+  void publish(const System& sys, std::vector<Dataset>& out) const override;
+  void save(StateWriter& w) const override;
+  void load(const StateReader& r) override;
+
+  const DragLaw& law() const { return *law_; }
+  // Impulse counted to the grains (the last force evaluation whole) that the liquid has not yet
+  // given back, N s: grains + liquid + this = initial + external, for checks.
+  Vec3 pending_impulse(const System& sys) const;
+
+ private:
+  void resize(std::size_t n);
+  std::unique_ptr<DragLaw> law_;
+  bool two_way_ = true;
+  std::vector<double> k_;      // K of each grain for this fluid step, N s/m
+  std::vector<Vec3> uf_;       // fluid velocity at each grain, m/s
+  std::vector<Vec3> vref_;     // grain velocity the liquid's drag used, m/s
+  std::vector<Vec3> ledger_;   // impulse given to each grain since the last fluid step, N s
+  std::vector<Vec3> pending_;  // correction owed to the liquid, N s
+  double promised_dt_ = 0;     // the liquid took K (u_f - vref) over this time
+  double eval_weight_ = 0.5;   // the first force evaluation of a run is half-applied by Verlet
+};
+
+}  // namespace bedshear

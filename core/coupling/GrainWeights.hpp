@@ -1,0 +1,43 @@
+#pragma once
+// How each grain is spread over the cells: grain i owns the entries [start[i], start[i+1]) of
+// (cell, weight), with the weights of a grain summing to 1. The void fraction, the drag exchange
+// and the sampling of fluid fields at the grains all use these same weights, so that what a
+// grain takes from the liquid is exactly what the liquid gives (see docs/coupling.md).
+#include <cstddef>
+#include <vector>
+
+#include "common/Vec3.hpp"
+
+namespace bedshear {
+
+struct GrainWeights {
+  std::vector<std::size_t> start{0};  // size grains + 1
+  std::vector<std::size_t> cell;
+  std::vector<double> weight;
+
+  std::size_t grains() const { return start.size() - 1; }
+  void clear() {
+    start.assign(1, 0);
+    cell.clear();
+    weight.clear();
+  }
+  // Appends one grain's entries (cells may repeat; they are merged).
+  void append(const std::vector<std::size_t>& cells, const std::vector<double>& weights);
+
+  // Kernel average of a cell field at grain i: sum_c w_ic f_c.
+  template <class T>
+  T sample(std::size_t i, const std::vector<T>& f) const {
+    T s{};
+    for (std::size_t e = start[i]; e < start[i + 1]; ++e) s += weight[e] * f[cell[e]];
+    return s;
+  }
+  // Adds q * w_ic / volume_c to cell c of `f` for every entry of grain i.
+  template <class T>
+  void spread(std::size_t i, const T& q, const std::vector<double>& cell_volume,
+              std::vector<T>& f) const {
+    for (std::size_t e = start[i]; e < start[i + 1]; ++e)
+      f[cell[e]] += (weight[e] / cell_volume[cell[e]]) * q;
+  }
+};
+
+}  // namespace bedshear

@@ -1,0 +1,25 @@
+#pragma once
+// Effect `pressure_gradient`: F_p = -V_p grad p at each grain (Zhou et al. 2010, J. Fluid Mech.
+// 661, 482, set I / model A), grad p the kernel average at the grain after each fluid step. The
+// pressure includes the hydrostatic part, so this force carries the buoyancy rho_f V_p g. In
+// model A the liquid already feels -alpha grad p, so this force has no separate reaction: with
+// the shared weights, liquid and grains together feel -grad p over each cell.
+#include "common/Params.hpp"
+#include "sim/Effect.hpp"
+
+namespace bedshear {
+
+class PressureGradientForce final : public Effect {
+ public:
+  static SectionSchema schema();
+  PressureGradientForce(const Params&, System&) {}
+  std::string_view name() const override { return "pressure_gradient"; }
+  void after_fluid(System& sys) override;
+  void add_grain_forces(System& sys) override;
+  void publish(const System& sys, std::vector<Dataset>& out) const override;
+
+ private:
+  std::vector<Vec3> grad_p_;  // at each grain, Pa/m
+};
+
+}  // namespace bedshear

@@ -1,0 +1,103 @@
+#include "coupling/VirtualMass.hpp"
+
+#include <algorithm>
+
+#include "coupling/CouplingState.hpp"
+#include "coupling/Flatten.hpp"
+#include "coupling/FluidSample.hpp"
+
+namespace bedshear {
+
+SectionSchema VirtualMass::schema() {
+  return {
+      "virtual_mass",
+      "Virtual-mass force C rho_f V_p (Du_f/Dt - dv_p/dt), the dv_p/dt part implicit.",
+      {real("coefficient", "", "virtual-mass coefficient C (0.5 for a sphere)")
+           .def(0.5)
+           .range(0, 2),
+       boolean("two_way", "false: the liquid does not feel the reaction (for checks)").def(true)},
+      {"fluid"}};
+}
+
+VirtualMass::VirtualMass(const Params& p, System&)
+    : c_(p.real("coefficient")), two_way_(p.boolean("two_way")) {}
+
+void VirtualMass::set_added_mass(System& sys) {
+  if (!sys.fluid) return;
+  GrainSet& g = sys.grains;
+  for (std::size_t i = 0; i < g.size(); ++i)
+    g.added_mass[i] = c_ * sys.fluid->density * g.volume(i);
+}
+
+void VirtualMass::setup(System& sys) {
+  set_added_mass(sys);
+}
+
+void VirtualMass::before_fluid(System& sys) {
+  begin_exchange(sys, this);
+  set_added_mass(sys);  // also for grains inserted since the last step
+  GrainSet& g = sys.grains;
+  const std::size_t n = g.size();
+  if (vref_.size() != n) {
+    dudt_.assign(n, {});
+    ledger_.assign(n, {});
+    pending_.assign(n, {});
+    vref_ = g.velocity;
+  }
+  if (g.empty()) return;
+  const GrainWeights& w = grain_weights(sys);
+  const std::vector<double>& vol = cell_volumes(sys);
+  const double dt_next = sys.clock.fluid_dt();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (g.fixed[i]) continue;
+    // F_vm impulse of the last interval: m_a (sum dt Du/Dt - change of v).
+    pending_[i] += g.added_mass[i] * (ledger_[i] - (g.velocity[i] - vref_[i]));
+    ledger_[i] = {};
+    vref_[i] = g.velocity[i];
+    if (two_way_) w.spread(i, (-1.0 / dt_next) * pending_[i], vol, sys.fluid->explicit_force);
+  }
+}
+
+void VirtualMass::advance_fluid(System&, double) {
+  if (two_way_) std::fill(pending_.begin(), pending_.end(), Vec3{});
+}
+
+void VirtualMass::after_fluid(System& sys) {
+  sample_at_grains(sys, sys.fluid->dudt, dudt_);
+}
+
+void VirtualMass::add_grain_forces(System& sys) {
+  GrainSet& g = sys.grains;
+  if (dudt_.size() != g.size()) return;
+  const double h = eval_weight_ * sys.clock.dt;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    g.force[i] += g.added_mass[i] * dudt_[i];
+    if (!g.fixed[i]) ledger_[i] += h * dudt_[i];
+  }
+  eval_weight_ = 1.0;
+}
+
+Vec3 VirtualMass::pending_impulse(const System& sys, const std::vector<Vec3>& v) const {
+  Vec3 s;
+  const GrainSet& g = sys.grains;
+  for (std::size_t i = 0; i < vref_.size() && i < g.size(); ++i)
+    if (!g.fixed[i]) s += pending_[i] + g.added_mass[i] * (ledger_[i] - (v[i] - vref_[i]));
+  return s;
+}
+
+void VirtualMass::save(StateWriter& w) const {
+  w.put("virtual_mass/vref", flatten(vref_));
+  w.put("virtual_mass/ledger", flatten(ledger_));
+  w.put("virtual_mass/pending", flatten(pending_));
+}
+
+void VirtualMass::load(const StateReader& r) {
+  if (!r.has("virtual_mass/vref")) return;
+  vref_ = unflatten(r.get_real("virtual_mass/vref"));
+  ledger_ = unflatten(r.get_real("virtual_mass/ledger"));
+  pending_ = unflatten(r.get_real("virtual_mass/pending"));
+  dudt_.assign(vref_.size(), {});
+  eval_weight_ = 0.0;
+}
+
+}  // namespace bedshear

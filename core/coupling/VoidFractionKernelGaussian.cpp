@@ -1,0 +1,102 @@
+#include "coupling/VoidFractionKernelGaussian.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace bedshear {
+
+namespace {
+
+// Index of the cell of `faces` holding t, clamped to [0, n - 1].
+int cell_of(const std::vector<double>& faces, double t) {
+  const int n = static_cast<int>(faces.size()) - 1;
+  const auto it = std::upper_bound(faces.begin(), faces.end(), t);
+  return std::clamp(static_cast<int>(it - faces.begin()) - 1, 0, n - 1);
+}
+
+// Adds the integral of the Gaussian centred at xc, cut to [xc - cut, xc + cut] and to the domain,
+// over each cell.
+void add_image(const std::vector<double>& faces, double xc, double s, double cut,
+               std::vector<double>& acc) {
+  const double lo = std::max(faces.front(), xc - cut);
+  const double hi = std::min(faces.back(), xc + cut);
+  if (hi <= lo) return;
+  const double q = 1.0 / (std::numbers::sqrt2 * s);
+  const int k0 = cell_of(faces, lo), k1 = cell_of(faces, hi);
+  for (int k = k0; k <= k1; ++k) {
+    const double a = std::max(lo, faces[k]), b = std::min(hi, faces[k + 1]);
+    if (b > a) acc[k] += 0.5 * (std::erf((b - xc) * q) - std::erf((a - xc) * q));
+  }
+}
+
+std::vector<double> uniform_faces(double lo, double hi, int n) {
+  std::vector<double> f(static_cast<std::size_t>(n) + 1);
+  for (int k = 0; k <= n; ++k) f[k] = lo + (hi - lo) * k / n;
+  f[n] = hi;
+  return f;
+}
+
+}  // namespace
+
+void VoidFractionKernelGaussian::weights_1d(const std::vector<double>& faces, bool periodic,
+                                            double x0, double s, double cut,
+                                            std::vector<int>& cells, std::vector<double>& w) {
+  const int n = static_cast<int>(faces.size()) - 1;
+  std::vector<double> acc(static_cast<std::size_t>(n), 0.0);
+  const double lo = faces.front(), hi = faces.back(), L = hi - lo;
+  if (periodic) {
+    const long long m0 = static_cast<long long>(std::floor((lo - x0 - cut) / L));
+    const long long m1 = static_cast<long long>(std::ceil((hi - x0 + cut) / L));
+    for (long long m = m0; m <= m1; ++m)
+      add_image(faces, x0 + static_cast<double>(m) * L, s, cut, acc);
+  } else {
+    add_image(faces, x0, s, cut, acc);
+    add_image(faces, 2 * lo - x0, s, cut, acc);  // mirror in the wall at lo
+    add_image(faces, 2 * hi - x0, s, cut, acc);  // and at hi
+  }
+  double total = 0;
+  for (double a : acc) total += a;
+  cells.clear();
+  w.clear();
+  if (!(total > 0)) {  // only for a grain far outside the box: keep it in the nearest cell
+    cells.push_back(cell_of(faces, x0));
+    w.push_back(1.0);
+    return;
+  }
+  for (int k = 0; k < n; ++k)
+    if (acc[k] > 0) {
+      cells.push_back(k);
+      w.push_back(acc[k] / total);
+    }
+}
+
+void VoidFractionKernelGaussian::weights(const Grid& grid, const GrainSet& g,
+                                         GrainWeights& out) const {
+  const std::vector<double> fx = uniform_faces(grid.lo.x, grid.hi.x, grid.nx);
+  const std::vector<double> fy = uniform_faces(grid.lo.y, grid.hi.y, grid.ny);
+  out.clear();
+  std::vector<int> cx, cy, cz;
+  std::vector<double> wx, wy, wz;
+  std::vector<std::size_t> cells;
+  std::vector<double> w;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    const double s = width_ * 2 * g.radius[i];
+    const double cut = cutoff_ * s;
+    const Vec3& p = g.position[i];
+    weights_1d(fx, grid.periodic_x, p.x, s, cut, cx, wx);
+    weights_1d(fy, grid.periodic_y, p.y, s, cut, cy, wy);
+    weights_1d(grid.zf, false, p.z, s, cut, cz, wz);
+    cells.clear();
+    w.clear();
+    for (std::size_t c = 0; c < cz.size(); ++c)
+      for (std::size_t b = 0; b < cy.size(); ++b)
+        for (std::size_t a = 0; a < cx.size(); ++a) {
+          cells.push_back(grid.index(cx[a], cy[b], cz[c]));
+          w.push_back(wx[a] * wy[b] * wz[c]);
+        }
+    out.append(cells, w);
+  }
+}
+
+}  // namespace bedshear
