@@ -1,3 +1,4 @@
-add_executable(bedshear main.cpp Verify.cpp Info.cpp)
-target_link_libraries(bedshear PRIVATE bedshear::verification bedshear::effects CLI11::CLI11
-                      fmt::fmt bedshear_warnings)
+add_executable(bedshear main.cpp Run.cpp Verify.cpp Info.cpp)
+target_include_directories(bedshear PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(bedshear PRIVATE bedshear::verification bedshear::scene bedshear::io
+                      CLI11::CLI11 fmt::fmt bedshear_warnings)

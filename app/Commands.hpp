@@ -5,6 +5,15 @@
 
 namespace bedshear::app {
 
+struct RunArgs {
+  std::string scene;
+  std::string restart;  // checkpoint to continue from
+  std::string output;   // overrides [output] folder
+  double end_time = 0;  // overrides [run] end_time when > 0
+  bool quiet = false;
+};
+int run(const RunArgs& args);
+
 struct VerifyArgs {
   std::vector<std::string> cases;  // empty: all
   bool quick = false;

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <iostream>
+#include <limits>
 
 #include "app/Commands.hpp"
 #include "common/Error.hpp"
@@ -11,6 +12,14 @@ int main(int argc, char** argv) {
   using namespace bedshear;
   CLI::App cli{"bedshear: CFD-DEM of granular beds sheared by a viscous liquid"};
   cli.require_subcommand(1);
+
+  app::RunArgs ra;
+  auto* run = cli.add_subcommand("run", "run a scene: HDF5 snapshots, time series, checkpoints");
+  run->add_option("scene", ra.scene, "scene file (TOML)")->required();
+  run->add_option("--restart", ra.restart, "continue from this checkpoint (of the same scene)");
+  run->add_option("--output", ra.output, "output folder (instead of [output] folder)");
+  run->add_option("--end-time", ra.end_time, "simulated end time in s (instead of [run] end_time)");
+  run->add_flag("--quiet", ra.quiet, "no progress reports");
 
   app::VerifyArgs va;
   auto* verify = cli.add_subcommand("verify", "run the verification suite and write its report");
@@ -34,6 +43,7 @@ int main(int argc, char** argv) {
     return rc == 0 ? 0 : 2;
   }
   try {
+    if (*run) return app::run(ra);
     if (*verify) return app::verify(va);
     if (*info) return app::info(ia);
   } catch (const InputError& e) {

@@ -1,13 +1,14 @@
 #pragma once
 // One snapshot of a run as stored in its HDF5 file, as plain data: what render/ and analysis
-// read back. The layout on disk is documented in docs/output.md:
-//   /snapshots/<6-digit index>/            attributes: time [s], step
-//     grains/id (N, int64), position (N x 3, m), velocity (N x 3, m/s), omega (N x 3, rad/s),
-//            radius (N, m), species (N, int32), force_fluid (N x 3, N), force_contact (N x 3, N)
-//     contacts/i, j (M, int64 grain ids), point (M x 3, m), force_normal (M x 3, N),
-//            force_tangential (M x 3, N)                       (present when contacts are on)
-//     fluid/alpha (cells), u (cells x 3) ...                   (present when the fluid is on)
-//   /species/names (strings)   /timeseries/<name> (rows)   /scene (the scene file's text)
+// read back. Each snapshot is one file <folder>/snapshots/NNNNNN.h5 (layout in docs/output.md):
+//   /  attributes: time [s], step
+//   grains/id (N, int64), position (N x 3, m), velocity (N x 3, m/s), omega (N x 3, rad/s),
+//          radius (N, m), species (N, int32), force (N x 3, N: total of the step),
+//          force_fluid, force_contact (N x 3, N; when the effects that make them are on)
+//   contacts/i, j (M, grain ids; j < 0 for a wall), point (M x 3, m), force_normal (M x 3, N),
+//          force_tangential (M x 3, N)                          (when contacts are on)
+//   fluid/...  cell fields                                      (when the fluid is on)
+//   species (names), box/lo, box/hi (m)
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -37,9 +38,9 @@ struct Snapshot {
   ContactsSnapshot contacts;  // empty when the run had no contacts
 };
 
-// Indices of the snapshots in `file`, in time order. Throws IoError naming the file.
-std::vector<int> list_snapshots(const std::string& file);
-// Reads snapshot `index` of `file`. Throws IoError naming the file and the missing dataset.
-Snapshot read_snapshot(const std::string& file, int index);
+// Paths of the snapshot files of a run's output folder, in order ("" list when none).
+std::vector<std::string> list_snapshots(const std::string& folder);
+// Reads one snapshot file. Throws IoError naming the file and the missing dataset.
+Snapshot read_snapshot(const std::string& file);
 
 }  // namespace bedshear

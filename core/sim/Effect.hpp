@@ -50,7 +50,9 @@ class Effect {
   // Arrays for snapshots (e.g. contact list, fluid fields).
   virtual void publish(const System&, std::vector<Dataset>&) const {}
 
-  // Exact private state for checkpoints.
+  // Exact private state for checkpoints. load() must restore everything that influences later
+  // steps (histories, caches sampled at the last fluid step): after a restart the loop calls
+  // setup() again but evaluates neither the fluid phases nor the grain forces before stepping.
   virtual void save(StateWriter&) const {}
   virtual void load(const StateReader&) {}
 };

@@ -44,6 +44,11 @@ void Simulation::initialise() {
   initialised_ = true;
 }
 
+void Simulation::resume() {
+  for (auto& e : effects_) e->setup(sys_);
+  initialised_ = true;
+}
+
 void Simulation::step() {
   if (!initialised_) initialise();
   Clock& c = sys_.clock;

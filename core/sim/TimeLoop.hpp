@@ -24,6 +24,9 @@ class Simulation {
 
   // Calls setup on every effect and evaluates the forces of the initial state.
   void initialise();
+  // After the state was restored from a checkpoint: setup only, forces come from the checkpoint.
+  void resume();
+  bool initialised() const { return initialised_; }
   // One fluid step and its DEM sub-steps.
   void step();
   // Steps until `end_time` (inclusive within half a DEM step) or `max_steps` fluid steps,

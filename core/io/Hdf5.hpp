@@ -1,0 +1,69 @@
+#pragma once
+// A thin RAII layer over the HDF5 C API: only what bedshear's files need. Every failure throws
+// IoError naming the file and the object.
+#include <hdf5.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/Vec3.hpp"
+
+namespace bedshear::h5 {
+
+class File {
+ public:
+  static File create(const std::string& path);  // truncates
+  static File open(const std::string& path);    // read-only
+  File(File&& o) noexcept : id_(o.id_), path_(std::move(o.path_)) { o.id_ = -1; }
+  File& operator=(File&&) = delete;
+  File(const File&) = delete;
+  ~File();
+
+  // Datasets; `name` may contain groups ("grains/position"), created as needed.
+  void write(const std::string& name, const std::vector<double>& data, std::size_t columns = 1,
+             const std::string& unit = "");
+  void write(const std::string& name, const std::vector<Vec3>& data, const std::string& unit = "");
+  void write(const std::string& name, const std::vector<std::int64_t>& data);
+  void write(const std::string& name, const std::vector<int>& data);
+  void write_strings(const std::string& name, const std::vector<std::string>& data);
+  void attribute(const std::string& object, const std::string& key, double value);
+  void attribute(const std::string& object, const std::string& key, long long value);
+  void attribute(const std::string& object, const std::string& key, const std::string& value);
+
+  bool exists(const std::string& name) const;
+  std::vector<double> read_real(const std::string& name) const;
+  std::vector<Vec3> read_vec3(const std::string& name) const;
+  std::vector<std::int64_t> read_int(const std::string& name) const;
+  std::vector<std::string> read_strings(const std::string& name) const;
+  double attribute_real(const std::string& object, const std::string& key) const;
+  long long attribute_int(const std::string& object, const std::string& key) const;
+  std::string attribute_text(const std::string& object, const std::string& key) const;
+  std::vector<std::string> children(const std::string& group) const;
+
+  const std::string& path() const { return path_; }
+
+ private:
+  File(hid_t id, std::string path) : id_(id), path_(std::move(path)) {}
+  void ensure_parent(const std::string& name);
+  hid_t id_;
+  std::string path_;
+};
+
+// Writes through a temporary file renamed into place when `commit()` is called, so that a run
+// killed at any moment leaves either the old file or the complete new one, never half of one.
+class AtomicFile {
+ public:
+  explicit AtomicFile(const std::string& path);
+  ~AtomicFile();  // removes the temporary if commit() was not reached
+  File& file() { return *file_; }
+  void commit();
+
+ private:
+  std::string path_, tmp_;
+  std::unique_ptr<File> file_;
+  bool committed_ = false;
+};
+
+}  // namespace bedshear::h5

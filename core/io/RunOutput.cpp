@@ -1,0 +1,178 @@
+#include "io/RunOutput.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+#include <filesystem>
+#include <fstream>
+
+#include "common/Error.hpp"
+#include "io/Checkpoint.hpp"
+#include "io/Hdf5.hpp"
+#include "io/Snapshot.hpp"
+
+namespace bedshear {
+
+namespace fs = std::filesystem;
+
+void prepare_output_folder(const std::string& folder, const std::string& where) {
+  std::error_code ec;
+  fs::create_directories(fs::path(folder) / "snapshots", ec);
+  const fs::path probe = fs::path(folder) / ".write-test";
+  std::ofstream test(probe);
+  if (ec || !test)
+    throw InputError(where, "cannot write to output folder '" + folder + "'" +
+                                (ec ? " (" + ec.message() + ")" : ""),
+                     "choose a writable folder with [output] folder = \"...\" or fix its permissions");
+  test.close();
+  fs::remove(probe, ec);
+}
+
+RunOutput::RunOutput(OutputSettings settings, std::string scene_text, const Simulation& sim)
+    : settings_(std::move(settings)), scene_text_(std::move(scene_text)), sim_(sim) {}
+
+void RunOutput::start(const System& sys, const std::vector<std::unique_ptr<Effect>>& effects) {
+  prepare_output_folder(settings_.folder, "[output] key 'folder'");
+  // A restarted run continues the numbering and the XDMF index after the snapshots already
+  // there that precede the restart time.
+  for (const auto& file : list_snapshots(settings_.folder)) {
+    const h5::File f = h5::File::open(file);
+    const double t = f.attribute_real("/", "time");
+    if (t > sys.clock.time) continue;
+    const int index = std::stoi(fs::path(file).stem().string());
+    snapshot_times_.push_back(t);
+    snapshot_grains_.push_back(f.read_real("grains/radius").size());
+    snapshot_index_.push_back(index);
+    next_index_ = std::max(next_index_, index + 1);
+  }
+  if (!snapshot_times_.empty()) last_snapshot_step_ = sys.clock.step;
+  const double t = sys.clock.time;
+  next_snapshot_ = t;
+  next_sample_ = t;
+  next_checkpoint_ = settings_.checkpoint_interval > 0 ? t + settings_.checkpoint_interval
+                                                       : std::numeric_limits<double>::infinity();
+  observe(sys, effects);
+}
+
+void RunOutput::observe(const System& sys, const std::vector<std::unique_ptr<Effect>>& effects) {
+  const double t = sys.clock.time;
+  const double eps = 0.5 * sys.clock.dt;
+  if (t + eps >= next_sample_) {
+    sample(sys, effects);
+    next_sample_ = settings_.timeseries_interval > 0 ? next_sample_ + settings_.timeseries_interval
+                                                     : t;
+  }
+  if (t + eps >= next_snapshot_) {
+    write_snapshot(sys, effects);
+    next_snapshot_ = settings_.snapshot_interval > 0
+                         ? next_snapshot_ + settings_.snapshot_interval
+                         : std::numeric_limits<double>::infinity();
+    write_timeseries();
+  }
+  if (t + eps >= next_checkpoint_) {
+    write_checkpoint((fs::path(settings_.folder) / "checkpoint.h5").string(), sim_, scene_text_);
+    next_checkpoint_ += settings_.checkpoint_interval;
+  }
+}
+
+void RunOutput::finish(const System& sys, const std::vector<std::unique_ptr<Effect>>& effects) {
+  if (sys.clock.step != last_snapshot_step_) write_snapshot(sys, effects);
+  if (series_.empty() || series_.at("time").back() != sys.clock.time) sample(sys, effects);
+  write_timeseries();
+  write_checkpoint((fs::path(settings_.folder) / "checkpoint.h5").string(), sim_, scene_text_);
+}
+
+void RunOutput::sample(const System& sys, const std::vector<std::unique_ptr<Effect>>& effects) {
+  std::map<std::string, double> row;
+  row["time"] = sys.clock.time;
+  row["step"] = static_cast<double>(sys.clock.step);
+  row["grains/kinetic_energy"] = sys.grains.kinetic_energy();
+  for (const auto& e : effects) e->probe(sys, row);
+  const std::size_t n = series_.empty() ? 0 : series_.at("time").size();
+  for (const auto& [k, v] : row) {
+    auto& col = series_[k];
+    col.resize(n, std::nan(""));  // a probe that appears late is NaN before
+    col.push_back(v);
+  }
+  for (auto& [k, col] : series_) col.resize(n + 1, std::nan(""));
+}
+
+void RunOutput::write_snapshot(const System& sys,
+                               const std::vector<std::unique_ptr<Effect>>& effects) {
+  const int index = next_index_++;
+  const fs::path path = fs::path(settings_.folder) / "snapshots" / fmt::format("{:06d}.h5", index);
+  h5::AtomicFile af(path.string());
+  h5::File& f = af.file();
+  const GrainSet& g = sys.grains;
+  f.write("grains/id", g.id);
+  f.write("grains/position", g.position, "m");
+  f.write("grains/velocity", g.velocity, "m/s");
+  f.write("grains/omega", g.omega, "rad/s");
+  f.write("grains/radius", g.radius, 1, "m");
+  f.write("grains/species", g.species);
+  f.write("grains/force", g.force, "N");
+  std::vector<Dataset> extra;
+  for (const auto& e : effects) e->publish(sys, extra);
+  for (const auto& d : extra) {
+    f.write(d.name, d.data, d.shape.size() > 1 ? d.shape[1] : 1, d.unit);
+    if (!d.doc.empty()) f.attribute(d.name, "doc", d.doc);
+  }
+  std::vector<std::string> species;
+  for (const auto& s : sys.species) species.push_back(s.name);
+  f.write_strings("species", species);
+  f.write("box/lo", std::vector<double>{sys.domain.lo.x, sys.domain.lo.y, sys.domain.lo.z}, 1, "m");
+  f.write("box/hi", std::vector<double>{sys.domain.hi.x, sys.domain.hi.y, sys.domain.hi.z}, 1, "m");
+  f.attribute("/", "time", sys.clock.time);
+  f.attribute("/", "step", sys.clock.step);
+  af.commit();
+  last_snapshot_time_ = sys.clock.time;
+  last_snapshot_step_ = sys.clock.step;
+  snapshot_times_.push_back(sys.clock.time);
+  snapshot_grains_.push_back(g.size());
+  snapshot_index_.push_back(index);
+  write_xdmf();
+}
+
+void RunOutput::write_timeseries() const {
+  if (series_.empty()) return;
+  h5::AtomicFile af((fs::path(settings_.folder) / "timeseries.h5").string());
+  for (const auto& [k, col] : series_) af.file().write("timeseries/" + k, col);
+  af.commit();
+}
+
+void RunOutput::write_xdmf() const {
+  std::string x =
+      "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n"
+      "<Grid Name=\"grains\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (std::size_t s = 0; s < snapshot_times_.size(); ++s) {
+    const std::string file = fmt::format("snapshots/{:06d}.h5", snapshot_index_[s]);
+    const std::size_t n = snapshot_grains_[s];
+    auto item = [&](const std::string& set, int cols, const char* type) {
+      return fmt::format(
+          "  <DataItem Dimensions=\"{}{}\" NumberType=\"{}\" Precision=\"8\" Format=\"HDF\">"
+          "{}:/grains/{}</DataItem>\n",
+          n, cols > 1 ? fmt::format(" {}", cols) : "", type, file, set);
+    };
+    x += fmt::format(" <Grid Name=\"t{}\" GridType=\"Uniform\">\n  <Time Value=\"{:.17g}\"/>\n", s,
+                     snapshot_times_[s]);
+    x += fmt::format("  <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"{}\"/>\n", n);
+    x += "  <Geometry GeometryType=\"XYZ\">\n" + item("position", 3, "Float") + "  </Geometry>\n";
+    x += "  <Attribute Name=\"radius\" Center=\"Node\">\n" + item("radius", 1, "Float") +
+         "  </Attribute>\n";
+    x += "  <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">\n" +
+         item("velocity", 3, "Float") + "  </Attribute>\n";
+    x += "  <Attribute Name=\"species\" Center=\"Node\">\n" +
+         fmt::format("  <DataItem Dimensions=\"{}\" NumberType=\"Int\" Precision=\"4\" "
+                     "Format=\"HDF\">{}:/grains/species</DataItem>\n",
+                     n, file) +
+         "  </Attribute>\n </Grid>\n";
+  }
+  x += "</Grid>\n</Domain>\n</Xdmf>\n";
+  const fs::path path = fs::path(settings_.folder) / "run.xmf";
+  const fs::path tmp = path.string() + ".partial";
+  std::ofstream(tmp) << x;
+  fs::rename(tmp, path);
+}
+
+}  // namespace bedshear

@@ -1,0 +1,20 @@
+#pragma once
+// Validation of one TOML table against a SectionSchema: the only place that knows both.
+#include <toml.hpp>
+
+#include <string>
+
+#include "common/Params.hpp"
+#include "common/Schema.hpp"
+
+namespace bedshear {
+
+// "file:line" of a value, or the file alone when toml11 has no location for it.
+std::string where(const toml::value& v, const std::string& file);
+
+// Converts and checks every key of `table` (unknown keys, types, bounds) and fills defaults.
+// `label` names the table in messages, e.g. "[effects.contacts]" or "[[grains]] #2".
+Params validate_table(const toml::value& table, const SectionSchema& schema,
+                      const std::string& label, const std::string& file);
+
+}  // namespace bedshear
