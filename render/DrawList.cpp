@@ -111,9 +111,16 @@ ForceScale force_scale(const Snapshot& s, const RenderOptions& o) {
   fs.count = f.size();
   if (!f.empty()) {
     fs.mean = std::accumulate(f.begin(), f.end(), 0.0) / static_cast<double>(f.size());
-    const std::size_t k = static_cast<std::size_t>(0.98 * static_cast<double>(f.size() - 1));
+    // 98th percentile, interpolated between order statistics (Hyndman & Fan type 7).
+    const double q = 0.98 * static_cast<double>(f.size() - 1);
+    const std::size_t k = static_cast<std::size_t>(q);
     std::nth_element(f.begin(), f.begin() + static_cast<std::ptrdiff_t>(k), f.end());
-    fs.top = f[k];
+    const double lo = f[k];
+    const double hi =
+        k + 1 < f.size()
+            ? *std::min_element(f.begin() + static_cast<std::ptrdiff_t>(k + 1), f.end())
+            : lo;
+    fs.top = lo + (q - static_cast<double>(k)) * (hi - lo);
   }
   if (o.force_max > 0) fs.top = o.force_max;
   if (!(fs.top > fs.mean)) fs.top = fs.mean > 0 ? 2 * fs.mean : 1;

@@ -61,13 +61,17 @@ double nice_below(double x) {
 }
 
 std::vector<double> nice_ticks(double top, int n) {
-  const double raw = top / n;
-  const double p = std::pow(10, std::floor(std::log10(raw)));
-  double step = 10 * p;
-  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0})
-    if (m * p >= raw) {
-      step = m * p;
-      break;
+  // The 1, 2, 2.5, 5 x 10^k step whose count of whole intervals in [0, top] is nearest n.
+  const double p = std::pow(10, std::floor(std::log10(top / n)));
+  double step = p, best = 1e300;
+  for (double decade : {0.1, 1.0, 10.0})
+    for (double m : {1.0, 2.0, 2.5, 5.0}) {
+      const double st = m * decade * p;
+      const double miss = std::abs(std::floor(top / st * (1 + 1e-9)) - n);
+      if (miss < best - 1e-12) {
+        best = miss;
+        step = st;
+      }
     }
   std::vector<double> t;
   for (int k = 0; k * step <= top * (1 + 1e-9); ++k) t.push_back(k * step);

@@ -8,3 +8,4 @@ function(bedshear_test name)
 endfunction()
 
 add_subdirectory(analysis)
+add_subdirectory(render)
