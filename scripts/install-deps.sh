@@ -4,6 +4,7 @@ set -euo pipefail
 pkgs=(cmake g++ make pkg-config
       libeigen3-dev libsundials-dev libgsl-dev libhdf5-dev libosmesa6-dev libgtest-dev
       libbenchmark-dev libtoml11-dev libcli11-dev libfmt-dev libpng-dev
+      libfreetype-dev libfontconfig-dev fonts-dejavu-core
       python3 python3-matplotlib python3-h5py python3-numpy)
 missing=()
 for p in "${pkgs[@]}"; do
