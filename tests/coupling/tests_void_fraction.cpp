@@ -1,0 +1,161 @@
+// Void-fraction kernels: exact solid-volume conservation (also across periodic sides and at
+// walls), bounded alpha when cells are smaller than grains, and the Gaussian kernel's
+// mesh independence against its continuum value.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "common/Error.hpp"
+#include "coupling/BoundVoidFraction.hpp"
+#include "coupling/VoidFractionCentre.hpp"
+#include "coupling/VoidFractionDivided.hpp"
+#include "coupling/VoidFractionKernelGaussian.hpp"
+#include "tests/coupling/TestGrains.hpp"
+
+namespace bedshear {
+namespace {
+
+std::vector<double> volumes(const Grid& grid) {
+  std::vector<double> v(grid.cells());
+  for (int k = 0; k < grid.nz; ++k)
+    for (int j = 0; j < grid.ny; ++j)
+      for (int i = 0; i < grid.nx; ++i) v[grid.index(i, j, k)] = grid.volume(k);
+  return v;
+}
+
+void expect_conserving(const Grid& grid, const GrainSet& g, const GrainWeights& w) {
+  ASSERT_EQ(w.grains(), g.size());
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    double s = 0;
+    for (std::size_t e = w.start[i]; e < w.start[i + 1]; ++e) {
+      EXPECT_GE(w.weight[e], 0.0);
+      EXPECT_LT(w.cell[e], grid.cells());
+      s += w.weight[e];
+    }
+    EXPECT_NEAR(s, 1.0, 1e-14) << "grain " << i;
+  }
+  const auto solid = solid_volume(g, w, grid.cells());
+  double sum = 0;
+  for (double s : solid) sum += s;
+  EXPECT_NEAR(sum / test::total_volume(g), 1.0, 1e-13);
+}
+
+TEST(VoidFractionDivided, TwentyNineSatellitesOfEqualShare) {
+  const auto& o = VoidFractionDivided::unit_offsets();
+  ASSERT_EQ(o.size(), 29u);
+  Vec3 sum;
+  for (const Vec3& x : o) {
+    EXPECT_LT(norm(x), 1.0);
+    sum += x;
+  }
+  EXPECT_NEAR(norm(sum), 0.0, 1e-14);  // symmetric: the centroid stays at the centre
+}
+
+class KernelConservation : public ::testing::TestWithParam<std::string> {};
+
+std::unique_ptr<VoidFractionKernel> kernel(const std::string& name) {
+  if (name == "divided") return std::make_unique<VoidFractionDivided>();
+  if (name == "gaussian") return std::make_unique<VoidFractionKernelGaussian>(0.5);
+  return std::make_unique<VoidFractionCentre>();
+}
+
+TEST_P(KernelConservation, PeriodicSidesAndWalls) {
+  // 3 mm grains in a 12 x 9 x 15 mm box with cells of about 1.5 mm, grains everywhere
+  // (across the periodic x side and through the walls in y and z), stretched z.
+  const Grid grid = Grid::box({0, 0, 0}, {0.012, 0.009, 0.015}, 8, 6, 10, 2.0);
+  const GrainSet g = test::random_grains(grid, 60, 0.003);
+  GrainWeights w;
+  kernel(GetParam())->weights(grid, g, w);
+  expect_conserving(grid, g, w);
+}
+
+TEST_P(KernelConservation, PeriodicInBothSidesWithOneCellAcross) {
+  Grid grid = Grid::box({0, 0, 0}, {0.004, 0.004, 0.02}, 1, 2, 12, 1.0, true);
+  const GrainSet g = test::random_grains(grid, 20, 0.003, 11);
+  GrainWeights w;
+  kernel(GetParam())->weights(grid, g, w);
+  expect_conserving(grid, g, w);
+}
+
+TEST_P(KernelConservation, DenseBedInCellsHalfAGrainWideStaysBounded) {
+  // Packing 0.64 of 3 mm grains, cells 1.5 mm: unbounded kernels put more than a cell's volume
+  // of solid into some cells.
+  const Grid grid = Grid::box({0, 0, 0}, {0.015, 0.015, 0.015}, 10, 10, 10);
+  const GrainSet g = test::lattice_grains(grid, 0.003, 0.64, 0.0, 0.0105);
+  GrainWeights w;
+  kernel(GetParam())->weights(grid, g, w);
+  const auto vol = volumes(grid);
+  const double alpha_min = 0.3;
+  const BoundReport r = bound_void_fraction(grid, g, vol, alpha_min, w);
+  expect_conserving(grid, g, w);
+  const auto solid = solid_volume(g, w, grid.cells());
+  for (std::size_t c = 0; c < solid.size(); ++c) {
+    const double alpha = 1 - solid[c] / vol[c];
+    EXPECT_GE(alpha, alpha_min - 1e-12) << "cell " << c;
+    EXPECT_LE(alpha, 1.0 + 1e-15);
+  }
+  if (GetParam() != "gaussian") {
+    EXPECT_GT(r.moved, 0.0);  // the bound had work to do
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Kernels, KernelConservation,
+                         ::testing::Values("divided", "gaussian", "centre"));
+
+TEST(VoidFractionBound, RefusesMoreSolidThanTheGridCanHold) {
+  const Grid grid = Grid::box({0, 0, 0}, {0.003, 0.003, 0.003}, 2, 2, 2);
+  GrainSet g;
+  for (int i = 0; i < 8; ++i) g.add(i, {0.0015, 0.0015, 0.0015}, 0.003, 2500, 0);
+  GrainWeights w;
+  VoidFractionCentre().weights(grid, g, w);
+  EXPECT_THROW(bound_void_fraction(grid, g, volumes(grid), 0.3, w), NumericalError);
+}
+
+TEST(VoidFractionKernelGaussian, CellValueConvergesToTheContinuumKernel) {
+  // One grain at the centre of a cube of cells of size h: the solid fraction of the centre cell
+  // tends, as h -> 0 and independently of the mesh, to V_p g(0), g the kernel cut at 3 s and
+  // renormalised: g(0) = (2 pi s^2)^(-3/2) / erf(3/sqrt2)^3. The cell average of a Gaussian
+  // differs from its peak by 3 h^2 / (24 s^2) to leading order: second order in h.
+  const double d = 0.003, s = 0.5 * d;
+  const double vp = std::numbers::pi / 6 * d * d * d;
+  const double exact = vp / std::pow(2 * std::numbers::pi * s * s, 1.5) /
+                       std::pow(std::erf(3 / std::numbers::sqrt2), 3);
+  std::vector<double> h, err;
+  for (int n : {11, 23, 47}) {
+    const double L = 0.024;
+    const Grid grid = Grid::box({0, 0, 0}, {L, L, L}, n, n, n);
+    GrainSet g;
+    g.add(0, {L / 2, L / 2, L / 2}, d, 2500, 0);
+    GrainWeights w;
+    VoidFractionKernelGaussian(0.5).weights(grid, g, w);
+    const auto solid = solid_volume(g, w, grid.cells());
+    h.push_back(L / n);
+    const double phi = solid[grid.index(n / 2, n / 2, n / 2)] / std::pow(h.back(), 3);
+    err.push_back(1 - phi / exact);
+  }
+  const double order = std::log(err[1] / err[2]) / std::log(h[1] / h[2]);
+  EXPECT_NEAR(order, 2.0, 0.05);
+  EXPECT_NEAR(err[2], 3 * h[2] * h[2] / (24 * s * s), 0.05 * err[2]);
+}
+
+TEST(VoidFractionKernelGaussian, MirrorsAtAWall) {
+  // A grain touching the floor: the 1-D weights in z hold the mirrored part inside.
+  std::vector<double> faces{0, 0.001, 0.002, 0.003, 0.004, 0.005, 0.006};
+  std::vector<int> cells;
+  std::vector<double> w;
+  VoidFractionKernelGaussian::weights_1d(faces, false, 0.0015, 0.0015, 0.0045, cells, w);
+  double sum = 0;
+  for (double x : w) sum += x;
+  EXPECT_NEAR(sum, 1.0, 1e-15);
+  // Mirror image at -1.5 mm: the first cell gets the original's [0,1] mm plus the image's.
+  const double q = 1 / (std::numbers::sqrt2 * 0.0015);
+  const double own = 0.5 * (std::erf(-0.0005 * q) - std::erf(-0.0015 * q));
+  const double image = 0.5 * (std::erf(0.0025 * q) - std::erf(0.0015 * q));
+  const double direct_total = 0.5 * (std::erf(0.0045 * q) - std::erf(-0.0015 * q));
+  const double image_total = 0.5 * (std::erf(0.0045 * q) - std::erf(0.0015 * q));
+  EXPECT_NEAR(w[0], (own + image) / (direct_total + image_total), 1e-14);
+}
+
+}  // namespace
+}  // namespace bedshear
