@@ -1,0 +1,163 @@
+#include "fluid/FluidEffect.hpp"
+
+#include <cmath>
+
+#include "common/Error.hpp"
+
+namespace bedshear {
+
+SectionSchema FluidEffect::schema() {
+  return {
+      "fluid",
+      "The liquid: volume-averaged Navier-Stokes (the paper's model A, alpha div(tau)) on a "
+      "staggered box grid, periodic in x, walls elsewhere, the lid moving as the domain's lid "
+      "schedule says; integrated implicitly with SUNDIALS ARKODE at every coupling step.",
+      {
+          real("density", "kg/m^3", "liquid density").def(931.0).above(0),
+          real("viscosity", "Pa s", "dynamic viscosity").def(0.651).above(0),
+          real_list("cells", "", "cells [nx, ny, nz] along x, y, z")
+              .def(std::vector<double>{42, 16, 15}),
+          real("z_stretch", "", "height of the top cell over the bottom one (1: uniform)")
+              .def(1.0)
+              .above(0),
+          choice("integrator", {"fixed", "adaptive"},
+                 "fixed: one ARKODE step per coupling step; adaptive: ARKODE chooses its steps "
+                 "inside each coupling step to meet rtol/atol")
+              .def(std::string("fixed")),
+          real("rtol", "", "relative tolerance (step control when adaptive; Krylov solves always)")
+              .def(1e-6)
+              .above(0)
+              .below(1),
+          real("atol", "m/s", "absolute velocity tolerance").def(1e-9).above(0),
+          boolean("convection", "keep the convective term (false: Stokes flow)").def(true),
+          choice("viscous_form", {"alpha_div_tau"},
+                 "viscous term of the momentum equation: the paper's model A, alpha div(tau)")
+              .def(std::string("alpha_div_tau")),
+      },
+      {}};
+}
+
+FluidEffect::FluidEffect(const Params& p, System& sys) {
+  const auto& cells = p.real_list("cells");
+  if (cells.size() != 3)
+    throw InputError("fluid.cells",
+                     "needs three numbers [nx, ny, nz], got " + std::to_string(cells.size()),
+                     "write e.g. cells = [42, 16, 15]");
+  int n[3];
+  for (int a = 0; a < 3; ++a) {
+    if (cells[a] < 1 || cells[a] != std::floor(cells[a]) || cells[a] > 4096)
+      throw InputError("fluid.cells", "cell counts must be whole numbers in [1, 4096]",
+                       "write e.g. cells = [42, 16, 15]");
+    n[a] = static_cast<int>(cells[a]);
+  }
+  const Domain& d = sys.domain;
+  if (!d.periodic[0] || d.periodic[2])
+    throw InputError("fluid", "the liquid needs a domain periodic in x and walled in z",
+                     "set domain periodic = [true, false|true, false]");
+  if (n[2] < 2 || (!d.periodic[1] && n[1] < 2))
+    throw InputError("fluid.cells", "needs at least 2 cells across each walled direction",
+                     "raise ny and nz");
+
+  auto field = std::make_unique<FluidField>();
+  field->grid = Grid::box(d.lo, d.hi, n[0], n[1], n[2], p.real("z_stretch"), d.periodic[1]);
+  field->density = p.real("density");
+  field->viscosity = p.real("viscosity");
+  field->gravity = sys.gravity;
+  field->allocate();
+
+  VansSettings s;
+  s.integrator.adaptive = p.text("integrator") == "adaptive";
+  s.integrator.rtol = p.real("rtol");
+  s.integrator.atol = p.real("atol");
+  s.convection = p.boolean("convection");
+  solver_ = std::make_unique<VansSolver>(
+      field->grid, VansProperties{field->density, field->viscosity}, [](double) { return 0.0; }, s);
+  sys.fluid = std::move(field);
+}
+
+namespace {
+VansSolver::LidVelocity lid_of(const Domain& d) {
+  if (!d.lid) return [](double) { return 0.0; };
+  return [schedule = d.lid_schedule](double t) { return schedule.velocity(t); };
+}
+}  // namespace
+
+void FluidEffect::setup(System& sys) {
+  sys.fluid->gravity = sys.gravity;
+  solver_->set_lid(lid_of(sys.domain));
+  solver_->write_views(*sys.fluid, sys.fluid->gravity);
+}
+
+void FluidEffect::advance_fluid(System& sys, double dt) {
+  solver_->set_lid(lid_of(sys.domain));
+  solver_->advance(sys.clock.time, dt, sys.fluid.get());
+  solver_->write_views(*sys.fluid, sys.fluid->gravity);
+  max_residual_run_ = std::max(max_residual_run_, solver_->max_mass_residual());
+}
+
+void FluidEffect::probe(const System&, std::map<std::string, double>& out) const {
+  const auto& st = solver_->stats();
+  out["fluid/max_mass_residual"] = solver_->max_mass_residual();
+  out["fluid/max_mass_residual_run"] = max_residual_run_;
+  out["fluid/max_velocity"] = solver_->velocity().cwiseAbs().maxCoeff();
+  out["fluid/projection_iterations"] = solver_->projection_iterations();
+  out["fluid/sundials_steps"] = static_cast<double>(st.steps);
+  out["fluid/sundials_rhs_implicit"] = static_cast<double>(st.rhs_implicit);
+  out["fluid/sundials_rhs_explicit"] = static_cast<double>(st.rhs_explicit);
+  out["fluid/sundials_linear_iterations"] = static_cast<double>(st.linear_iterations);
+  out["fluid/sundials_preconditioner_setups"] = static_cast<double>(st.preconditioner_setups);
+  out["fluid/sundials_error_test_failures"] = static_cast<double>(st.error_test_failures);
+}
+
+void FluidEffect::publish(const System& sys, std::vector<Dataset>& out) const {
+  const FluidField& f = *sys.fluid;
+  const std::size_t n = f.grid.cells();
+  Dataset u{"fluid/velocity", "m/s", {}, {n, 3}, "interstitial liquid velocity at cell centres"};
+  Dataset a{"fluid/alpha", "", {}, {n, 1}, "void fraction"};
+  Dataset p{"fluid/pressure",
+            "Pa",
+            {},
+            {n, 1},
+            "pressure at cell centres, hydrostatic part rho g.x included"};
+  const Eigen::VectorXd& pp = solver_->pressure();
+  for (int k = 0; k < f.grid.nz; ++k)
+    for (int j = 0; j < f.grid.ny; ++j)
+      for (int i = 0; i < f.grid.nx; ++i) {
+        const std::size_t c = f.grid.index(i, j, k);
+        for (int d = 0; d < 3; ++d) u.data.push_back(f.u[c][d]);
+        a.data.push_back(f.alpha[c]);
+        const Vec3 x = f.grid.centre(i, j, k);
+        p.data.push_back(pp[static_cast<Eigen::Index>(c)] + f.density * dot(f.gravity, x));
+      }
+  out.push_back(std::move(u));
+  out.push_back(std::move(a));
+  out.push_back(std::move(p));
+}
+
+// The solver restarts its integrator at every step from its State (see VansSolver), so that
+// state is exact; the preconditioner and projection caches are rebuilt from the same inputs.
+void FluidEffect::save(StateWriter& w) const {
+  const VansSolver::State s = solver_->state();
+  w.put("fluid/velocity", s.u);
+  w.put("fluid/velocity_start", s.u_start);
+  w.put("fluid/pressure", s.p);
+  w.put("fluid/scalars", std::vector<double>{s.t_end, s.dt_last, s.h_last, max_residual_run_});
+}
+
+void FluidEffect::load(const StateReader& r) {
+  VansSolver::State s;
+  s.u = r.get_real("fluid/velocity");
+  s.u_start = r.get_real("fluid/velocity_start");
+  s.p = r.get_real("fluid/pressure");
+  const auto sc = r.get_real("fluid/scalars");
+  if (sc.size() != 4)
+    throw InputError("checkpoint", "fluid/scalars has the wrong length",
+                     "restart from a checkpoint written by this version");
+  s.t_end = sc[0];
+  s.dt_last = sc[1];
+  s.h_last = sc[2];
+  max_residual_run_ = sc[3];
+  solver_->set_state(s);
+}
+
+}  // namespace bedshear

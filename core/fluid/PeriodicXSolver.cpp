@@ -1,0 +1,76 @@
+#include "fluid/PeriodicXSolver.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "common/Error.hpp"
+
+namespace bedshear {
+
+void PeriodicXSolver::factor(const SpMat& M, int nx, std::size_t lines, double pin) {
+  nx_ = nx;
+  lines_ = lines;
+  const auto L = static_cast<Eigen::Index>(lines);
+  // First slab and the x coupling of each line.
+  std::vector<Eigen::Triplet<double>> t;
+  Eigen::VectorXd ax = Eigen::VectorXd::Zero(L);
+  for (Eigen::Index col = 0; col < M.outerSize(); ++col) {
+    if (col % nx != 0) continue;
+    for (SpMat::InnerIterator it(M, col); it; ++it) {
+      const Eigen::Index row = it.row();
+      if (row % nx == 0) t.emplace_back(row / nx, col / nx, it.value());
+      if (nx >= 2 && row == col + 1) ax[col / nx] = -it.value() / (nx == 2 ? 2.0 : 1.0);
+    }
+  }
+  SpMat K2(L, L);
+  K2.setFromTriplets(t.begin(), t.end());
+  if (nx >= 2)
+    for (Eigen::Index q = 0; q < L; ++q) K2.coeffRef(q, q) -= 2 * ax[q];
+
+  // Real orthonormal Fourier basis.
+  Q_.resize(nx, nx);
+  wave_.assign(static_cast<std::size_t>(nx), 0);
+  const double pi = std::numbers::pi;
+  for (int i = 0; i < nx; ++i) Q_(i, 0) = 1 / std::sqrt(double(nx));
+  int col = 1;
+  for (int m = 1; 2 * m < nx; ++m) {
+    for (int i = 0; i < nx; ++i) {
+      Q_(i, col) = std::sqrt(2.0 / nx) * std::cos(2 * pi * m * i / nx);
+      Q_(i, col + 1) = std::sqrt(2.0 / nx) * std::sin(2 * pi * m * i / nx);
+    }
+    wave_[col] = wave_[col + 1] = m;
+    col += 2;
+  }
+  if (nx % 2 == 0 && nx >= 2) {
+    for (int i = 0; i < nx; ++i) Q_(i, col) = (i % 2 ? -1.0 : 1.0) / std::sqrt(double(nx));
+    wave_[col] = nx / 2;
+  }
+
+  fac_.clear();
+  for (int m = 0; m <= nx / 2; ++m) {
+    SpMat A = K2;
+    const double mu = 2 - 2 * std::cos(2 * pi * m / nx);
+    for (Eigen::Index q = 0; q < L; ++q) A.coeffRef(q, q) += mu * ax[q];
+    if (m == 0 && pin > 0) A.coeffRef(0, 0) += pin;
+    auto f = std::make_unique<Eigen::SimplicialLDLT<SpMat>>(A);
+    if (f->info() != Eigen::Success)
+      throw NumericalError("fluid: factorisation of a periodic-x mode operator failed");
+    fac_.push_back(std::move(f));
+  }
+}
+
+void PeriodicXSolver::solve(const double* b, double* x) const {
+  const auto L = static_cast<Eigen::Index>(lines_);
+  Eigen::Map<const Eigen::MatrixXd> B(b, nx_, L);
+  Eigen::Map<Eigen::MatrixXd> X(x, nx_, L);
+  hat_.noalias() = B.transpose() * Q_;  // lines x modes: each mode a contiguous column
+  for (int m = 0; m < nx_; ++m) hat_.col(m) = fac_[wave_[m]]->solve(hat_.col(m));
+  X.noalias() = Q_ * hat_.transpose();
+}
+
+void PeriodicXSolver::add_pin(std::vector<Eigen::Triplet<double>>& t, int nx, double pin) {
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < nx; ++j) t.emplace_back(i, j, pin / nx);
+}
+
+}  // namespace bedshear

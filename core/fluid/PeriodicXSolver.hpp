@@ -1,0 +1,37 @@
+#pragma once
+// Direct solver for an x-invariant symmetric operator on a periodic-x block (x fastest):
+// M = I_x (x) K2 + T_x (x) diag(ax), with T_x the periodic second difference. A real Fourier basis
+// Q in x diagonalises T_x (eigenvalues 2 - 2 cos(2 pi m / nx)), so M^{-1} b = Q (K2 + mu_m ax)^{-1}
+// Q^T b: one small sparse Cholesky per wavenumber (Eigen SimplicialLDLT) and two dense products.
+// It is exact for uniform coefficients and a preconditioner (x-averaged coefficients) otherwise.
+#include <memory>
+#include <vector>
+
+#include <Eigen/Dense>
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+
+namespace bedshear {
+
+using SpMat = Eigen::SparseMatrix<double>;
+
+class PeriodicXSolver {
+ public:
+  // M must be x-invariant (only its first x-slab and x couplings are read). `pin` > 0 adds
+  // pin * v v^T, v the unit x-mean on line 0, to make a pure-Neumann operator definite; the
+  // operator it stands for must carry the same term (add_pin).
+  void factor(const SpMat& M, int nx, std::size_t lines, double pin = 0);
+  void solve(const double* b, double* x) const;
+  bool ready() const { return !fac_.empty(); }
+  static void add_pin(std::vector<Eigen::Triplet<double>>& t, int nx, double pin);
+
+ private:
+  int nx_ = 0;
+  std::size_t lines_ = 0;
+  Eigen::MatrixXd Q_;
+  std::vector<int> wave_;  // wavenumber of each column of Q_
+  std::vector<std::unique_ptr<Eigen::SimplicialLDLT<SpMat>>> fac_;
+  mutable Eigen::MatrixXd hat_;
+};
+
+}  // namespace bedshear

@@ -1,0 +1,33 @@
+#pragma once
+// Pressure projection of the volume-averaged continuity equation d(alpha)/dt + div(alpha u) = 0:
+// given a predicted u*, find phi with
+//   u = u* - s c G phi,   D(alpha_f u) + V d(alpha)/dt = 0   =>   D diag(alpha_f c) G phi = r,
+// where c is a per-face weight (1, or 1/(1 + dt beta/(rho alpha)) with implicit drag). The
+// operator S = D diag(alpha_f c / V_f) D^T is symmetric; its constant null space (Neumann walls,
+// periodic sides) is removed by pinning the x-mean of one line (see PeriodicXSolver::add_pin).
+// Uniform coefficients along x: the periodic-x direct solver is exact. Otherwise: conjugate
+// gradients (Eigen) preconditioned by that solver built on the x-averaged coefficients.
+#include "fluid/MacOperators.hpp"
+
+namespace bedshear {
+
+class Projection {
+ public:
+  explicit Projection(const MacOperators& ops) : ops_(ops) {}
+  // Face coefficient alpha_f c (velocity-sized). Refactors only when it changes.
+  void set_coefficients(const Eigen::VectorXd& coef);
+  // Solves D diag(coef) G phi = r (r cell-sized and made compatible: its volume-weighted mean
+  // is removed and returned in `incompatibility`). Returns CG iterations (0 for the direct path).
+  int solve(Eigen::VectorXd r, Eigen::VectorXd& phi, double& incompatibility);
+  double tolerance = 1e-13;
+
+ private:
+  const MacOperators& ops_;
+  Eigen::VectorXd coef_, coef_mean_;
+  bool uniform_ = false;
+  SpMat S_;  // with the pin
+  PeriodicXSolver pre_;
+  double pin_ = 0;
+};
+
+}  // namespace bedshear

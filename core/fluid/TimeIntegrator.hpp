@@ -1,0 +1,58 @@
+#pragma once
+// The small contract between the liquid and its time integrator, so that SUNDIALS appears in one
+// adapter (ArkodeIntegrator.cpp). The semi-discrete system is split
+//   dy/dt = f_E(t, y) + f_I(t, y),   f_I affine in y with Jacobian J (constant over a step),
+// with f_E non-stiff (convection) and f_I stiff (viscosity, drag, the lid, constant sources).
+#include <cstddef>
+#include <memory>
+
+namespace bedshear {
+
+class SplitOde {
+ public:
+  virtual ~SplitOde() = default;
+  virtual std::size_t size() const = 0;
+  virtual bool has_explicit() const = 0;
+  virtual void explicit_rhs(double t, const double* y, double* f) = 0;
+  virtual void implicit_rhs(double t, const double* y, double* f) = 0;
+  virtual void jacobian_times(const double* v, double* jv) = 0;
+  // Prepare an approximation of (I - gamma J)^{-1}; preconditioner_solve applies it.
+  virtual void setup_preconditioner(double gamma) = 0;
+  virtual void preconditioner_solve(const double* r, double* z, double gamma) = 0;
+};
+
+struct IntegratorSettings {
+  bool adaptive = false;    // false: fixed steps of `fixed_step` (0: one step per advance)
+  double fixed_step = 0;    // s
+  double rtol = 1e-6;       // relative tolerance (adaptive error control; Krylov tolerance always)
+  double atol = 1e-9;       // absolute tolerance, in the unknowns' units (m/s)
+  long max_steps = 100000;  // per advance
+};
+
+struct IntegratorStats {
+  long steps = 0;
+  long rhs_explicit = 0;
+  long rhs_implicit = 0;
+  long linear_iterations = 0;
+  long preconditioner_setups = 0;
+  long error_test_failures = 0;
+};
+
+class TimeIntegrator {
+ public:
+  virtual ~TimeIntegrator() = default;
+  // Advances y from t to t + dt. The method restarts at t (a one-step method keeps no history),
+  // so the result depends only on (t, dt, y, initial step): restarts are exact.
+  virtual void advance(double t, double dt, double* y) = 0;
+  virtual const IntegratorStats& stats() const = 0;
+  // Last internal step (adaptive mode): the first trial step of the next advance.
+  virtual double last_step() const = 0;
+  virtual void set_initial_step(double h) = 0;
+  virtual const char* method() const = 0;
+};
+
+// ARKODE ARKStep, additive Runge-Kutta ARK3(2)4L[2]SA (Kennedy & Carpenter 2003): explicit
+// convection, ESDIRK for the rest, Krylov (GMRES) linear solves with our preconditioner.
+std::unique_ptr<TimeIntegrator> make_arkode_integrator(SplitOde& ode, const IntegratorSettings& s);
+
+}  // namespace bedshear
