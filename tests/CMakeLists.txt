@@ -8,4 +8,8 @@ function(bedshear_test name)
 endfunction()
 
 add_subdirectory(analysis)
+add_subdirectory(scene)
+add_subdirectory(io)
+add_subdirectory(app)
+add_subdirectory(coupling)
 add_subdirectory(render)

@@ -133,7 +133,9 @@ Scene parse_scene(const std::string& text, const std::string& name, const Effect
     std::istringstream in(text);
     root = toml::parse(in, name);
   } catch (const toml::syntax_error& e) {
-    throw InputError(name, std::string("malformed TOML:\n") + e.what(),
+    std::string at = name;
+    if (e.location().line() > 0) at += fmt::format(":{}", e.location().line());
+    throw InputError(at, std::string("malformed TOML:\n") + e.what(),
                      "fix the syntax at the line shown");
   }
   Scene s;

@@ -1,0 +1,3 @@
+bedshear_test(app tests_cli.cpp)
+target_compile_definitions(test_app PRIVATE BEDSHEAR_BINARY="$<TARGET_FILE:bedshear>")
+add_dependencies(test_app bedshear)

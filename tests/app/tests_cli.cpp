@@ -1,0 +1,135 @@
+// The command line as a user meets it: exit status 2 and no output for bad input; a run killed
+// at any moment leaves every snapshot written before it readable; progress lines off-terminal.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "io/Snapshot.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kBin = BEDSHEAR_BINARY;
+
+struct Result {
+  int status;
+  std::string out;
+};
+
+Result run(const std::string& args) {
+  const fs::path log = fs::temp_directory_path() / "bedshear_cli_log.txt";
+  const int rc = std::system((kBin + " " + args + " > " + log.string() + " 2>&1").c_str());
+  std::ifstream in(log);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, ss.str()};
+}
+
+fs::path write_scene(const std::string& name, const std::string& text) {
+  const fs::path dir = fs::temp_directory_path() / "bedshear_cli";
+  fs::create_directories(dir);
+  const fs::path p = dir / name;
+  std::ofstream(p) << text;
+  return p;
+}
+
+std::string scene(const std::string& out, const std::string& material_extra = "",
+                  double dt = 1e-6, double end = 2e-4) {
+  return "[domain]\nsize = [0.01, 0.01, 0.02]\n[[materials]]\nname = \"glass\"\n" +
+         material_extra +
+         "\n[[grains]]\nspecies = \"s\"\nmaterial = \"glass\"\n"
+         "positions = [[0.005, 0.005, 0.0016], [0.005, 0.005, 0.0047]]\ndiameters = [3e-3]\n"
+         "[effects.gravity]\n[effects.contacts]\n[effects.walls]\n[run]\ndt = " +
+         std::to_string(dt) + "\ncoupling_interval = 10\nend_time = " + std::to_string(end) +
+         "\n[output]\nfolder = \"" + out + "\"\nsnapshot_interval = 1e-4\n";
+}
+
+void expect_input_error(const std::string& text, const std::string& needle) {
+  const fs::path out = fs::temp_directory_path() / "bedshear_cli_out_bad";
+  fs::remove_all(out);
+  const fs::path p = write_scene("bad.toml", text);
+  const Result r = run("run " + p.string() + " --output " + out.string());
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find(needle), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("remedy"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(out)) << "bad input must write nothing";
+}
+
+}  // namespace
+
+TEST(Cli, BadInputExitsWithStatusTwoAndWritesNothing) {
+  const std::string o = "unused";
+  expect_input_error(scene(o, "restitution = 1.2"), "out of bounds");
+  expect_input_error(scene(o, "restitusion = 0.5"), "did you mean 'restitution'");
+  expect_input_error(scene(o, "friction = \"x\""), "expected a number");
+  expect_input_error(scene(o) + "[effects.gravty]\n", "did you mean 'gravity'");
+  expect_input_error(scene(o, "density = [1"), "malformed TOML");
+  // A step far above the Hertz stability bound of 3 mm glass grains.
+  expect_input_error(scene(o, "", 1e-3), "stability bound");
+}
+
+TEST(Cli, MissingSceneFileExitsTwo) {
+  const Result r = run("run no_such_scene.toml");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("no_such_scene.toml"), std::string::npos) << r.out;
+}
+
+TEST(Cli, UnwritableOutputFolderExitsTwo) {
+  // A folder below a regular file can never be created, whoever runs the test.
+  const fs::path blocker = write_scene("blocker", "not a folder");
+  const fs::path p = write_scene("ok.toml", scene((blocker / "out").string()));
+  const Result r = run("run " + p.string());
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("cannot write to output folder"), std::string::npos) << r.out;
+}
+
+TEST(Cli, ProgressIsPlainLinesWhenNotATerminal) {
+  const fs::path out = fs::temp_directory_path() / "bedshear_cli_progress";
+  fs::remove_all(out);
+  const fs::path p = write_scene("progress.toml", scene(out.string()));
+  const Result r = run("run " + p.string());
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("steps/s"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find('\r'), std::string::npos) << "no carriage returns in a log";
+  fs::remove_all(out);
+}
+
+TEST(Cli, KilledRunLeavesEverySnapshotReadable) {
+  const fs::path out = fs::temp_directory_path() / "bedshear_cli_killed";
+  fs::remove_all(out);
+  const fs::path p = write_scene("long.toml", scene(out.string(), "", 1e-6, 10.0));
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const std::string scene_path = p.string();
+    execl(kBin.c_str(), kBin.c_str(), "run", scene_path.c_str(), "--quiet", nullptr);
+    _exit(127);
+  }
+  // Kill it at several moments while it writes snapshots every 100 steps.
+  for (int i = 0; i < 40 && bedshear::list_snapshots(out.string()).size() < 8; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  const auto files = bedshear::list_snapshots(out.string());
+  ASSERT_GE(files.size(), 2u);
+  for (const auto& f : files) EXPECT_NO_THROW(bedshear::read_snapshot(f)) << f;
+  fs::remove_all(out);
+}
+
+TEST(Cli, InfoListsEveryEffectWithUnitsAndDefaults) {
+  const Result r = run("info");
+  EXPECT_EQ(r.status, 0);
+  for (const char* s : {"[effects.gravity]", "[effects.contacts]", "[effects.walls]", "[run]",
+                        "[domain]", "m/s^2", "default"})
+    EXPECT_NE(r.out.find(s), std::string::npos) << s;
+}

@@ -1,0 +1,1 @@
+bedshear_test(io tests_checkpoint.cpp tests_output.cpp)

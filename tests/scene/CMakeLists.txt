@@ -1,0 +1,1 @@
+bedshear_test(scene tests_scene_errors.cpp tests_only_named_effects.cpp)
