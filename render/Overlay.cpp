@@ -107,7 +107,7 @@ Layout make_layout(const RenderOptions& o, const DrawList& dl) {
     const double bar_w = std::round(0.9 * f);
     right = bar_w + 6.0 * f;
     const double bar_h = std::max(4 * f, 0.62 * (H - 2 * m - top - bottom));
-    lay.colour_bar = {W - m - right + 1.2 * f,
+    lay.colour_bar = {W - m - right + 1.6 * f,
                       m + top + 0.5 * (H - 2 * m - top - bottom - bar_h) + f, bar_w, bar_h - f};
   }
   lay.content = {m, m + top, std::max(W - 2 * m - right, 8.0),
@@ -154,7 +154,7 @@ void draw_overlays(Image& img, const Layout& lay, const DrawList& dl, const Came
       font.draw(img, "⟨Fₙ⟩", b.x + b.w + 0.55 * f, y_mean + 0.5 * font.ascent(), text);
     }
     const std::string title = "|Fₙ| (" + unit + ")";
-    font.draw(img, title, b.x + 0.5 * b.w - 0.5 * font.width(title), b.y - 0.9 * f, text);
+    font.draw(img, title, b.x, b.y - 0.9 * f, text);  // left-aligned: stays in its strip
   }
 
   double x_after_scale = lay.content.x;

@@ -1,9 +1,10 @@
 #pragma once
 // A packed-ish bidisperse bed made in memory for render tests, the benchmark and the gallery:
 // grains rain down one by one and rest at the lowest of a few random drop points (sequential
-// deposition), contacts are pairs closer than 1.02 (r_i + r_j), and |F_n| is a hydrostatic load
-// times an exponential factor (the exponential tail of granular force networks), so strong
-// chains and weak contacts both appear. Deterministic for a given seed.
+// deposition; looser than a settled bed, about 35 mm high for 10 000 grains), contacts are pairs
+// closer than 1.17 (r_i + r_j) (about 25 000, a coordination near 5 as in a settled bed), and |F_n|
+// is a hydrostatic load times an exponential factor (the exponential tail of granular force
+// networks), so strong chains and weak contacts both appear. Deterministic for a given seed.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -16,10 +17,11 @@ namespace bedshear::render::testing {
 
 struct BedSpec {
   int grains = 10000;
-  Vec3 box{0.100, 0.040, 0.030};  // m, like the paper's channel
+  Vec3 box{0.100, 0.040, 0.040};  // m: the paper's footprint, taller (this packing is looser)
   double d_large = 3e-3, d_small = 2e-3;
   double large_fraction = 0.17;  // by number, as in the paper (~1 700 of 10 000)
-  int tries = 8;
+  int tries = 24;
+  double contact_reach = 1.17;  // pairs closer than this times r_i + r_j are "in contact"
   std::uint64_t seed = 7;
 };
 
@@ -97,7 +99,7 @@ inline Snapshot synthetic_bed(const BedSpec& spec) {
           if (b <= a) continue;
           Vec3 d = g.position[b] - g.position[a];
           d.x = dx_periodic(d.x);
-          const double reach = 1.02 * (g.radius[a] + g.radius[b]);
+          const double reach = spec.contact_reach * (g.radius[a] + g.radius[b]);
           if (norm2(d) > reach * reach) continue;
           const double load =
               unit * (1 + 8 * (z_top - 0.5 * (g.position[a].z + g.position[b].z)) / spec.d_large);
