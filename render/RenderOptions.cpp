@@ -34,7 +34,7 @@ SectionSchema options_schema() {
       {
           choice("view", k_views,
                  "bed: whole bed by species (perspective); slab: grains in a slab seen along y; "
-                 "network: the slab's contacts, width and colour by |F_n|; highlight: chosen "
+                 "network: the slab's contacts, width and colour by the normal force; highlight: chosen "
                  "grains with their contacts")
               .def(std::string("bed")),
           integer("width", "image width in pixels").def(1920LL).range(16, 3840),
@@ -50,7 +50,7 @@ SectionSchema options_schema() {
               .above(0),
           real_list("highlight", "-", "grain ids to highlight with their contacts (view highlight)")
               .def(std::vector<double>{}),
-          choice("colour_map", maps, "colour map of |F_n|; '_r' reverses it")
+          choice("colour_map", maps, "colour map of the normal force; '_r' reverses it")
               .def(std::string("inferno_r")),
           vector3("background", "-", "background colour, sRGB in [0, 1]").def(Vec3{1, 1, 1}),
           real_list("species_colours", "-",
@@ -73,13 +73,13 @@ SectionSchema options_schema() {
               .above(0)
               .at_most(2),
           real("force_max", "N",
-               "top of the force colour bar; 0: the 98th percentile of |F_n| shown")
+               "top of the force colour bar; 0: the 98th percentile of the snapshot's normal forces")
               .def(0.0)
               .at_least(0),
           real("fade", "", "how far context grains are blended into the background")
               .def(0.72)
               .range(0, 1),
-          boolean("colour_bar", "draw the |F_n| colour bar when contacts are shown").def(true),
+          boolean("colour_bar", "draw the normal-force colour bar when contacts are shown").def(true),
           boolean("scale_bar", "draw a scale bar (orthographic views)").def(true),
           boolean("legend", "draw the species legend").def(true),
           boolean("time_label", "print the snapshot time in a corner").def(true),
