@@ -250,7 +250,7 @@ DrawList build_draw_list(const Snapshot& s, const RenderOptions& o) {
     if (!any)
       throw InputError("render.highlight", "none of the highlighted grain ids is in the snapshot",
                        "pick ids from the snapshot's grains/id dataset");
-    DrawLayer context, chosen, contacts;
+    DrawLayer context, partners, chosen, contacts;
     for (std::size_t c = 0; c < m; ++c) {
       if (!valid(c)) continue;
       const bool hi =
@@ -268,7 +268,7 @@ DrawList build_draw_list(const Snapshot& s, const RenderOptions& o) {
     for (std::size_t k = 0; k < n; ++k) {
       if (role[k] == 0) continue;
       const Rgb c = role[k] == 2 ? colour_of(k) : mix(colour_of(k), o.background, 0.3);
-      chosen.spheres.push_back({g.position[k], g.radius[k], c});
+      (role[k] == 2 ? chosen : partners).spheres.push_back({g.position[k], g.radius[k], c});
       shown.push_back(k);
       rmax = std::max(rmax, g.radius[k]);
       for (int a = 0; a < 3; ++a) {
@@ -291,7 +291,8 @@ DrawList build_draw_list(const Snapshot& s, const RenderOptions& o) {
     }
     dl.shows_contacts = true;
     dl.layers.push_back(std::move(context));
-    dl.layers.push_back(std::move(chosen));
+    dl.layers.push_back(std::move(partners));
+    dl.layers.push_back(std::move(chosen));  // over its partners, so it is never hidden
     dl.layers.push_back(std::move(contacts));
   }
 

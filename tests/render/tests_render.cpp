@@ -228,9 +228,10 @@ TEST(Render, HighlightShowsChosenGrainsAndTheirPartners) {
   RenderOptions o = flat_options(View::Highlight);
   o.highlight = {0};
   const DrawList dl = build_draw_list(s, o);
-  ASSERT_EQ(dl.layers.size(), 3u);
-  EXPECT_EQ(dl.layers[1].spheres.size(), 2u);   // grain 0 and its partner
-  EXPECT_EQ(dl.layers[2].capsules.size(), 1u);  // their contact
+  ASSERT_EQ(dl.layers.size(), 4u);              // context, partners, chosen, contacts
+  EXPECT_EQ(dl.layers[1].spheres.size(), 1u);   // grain 1, the partner
+  EXPECT_EQ(dl.layers[2].spheres.size(), 1u);   // grain 0, drawn over its partners
+  EXPECT_EQ(dl.layers[3].capsules.size(), 1u);  // their contact
   const Image img = render_snapshot(s, o);
   const Camera cam = view_camera(s, o);
   EXPECT_TRUE(near(pixel_at(img, cam, {0.0495, 0.02, 0.0095}), to8(o.species_colours[0])));
