@@ -145,7 +145,16 @@ CapsuleInstance contact_style(double f, const ForceScale& fs, double mean_r,
 }
 
 SlabRange slab_range(const Snapshot& s, const RenderOptions& o) {
-  double yc = s.box_lo.y + o.slab_y * (s.box_hi.y - s.box_lo.y);
+  double ylo = s.box_lo.y, yhi = s.box_hi.y;
+  if (!(yhi > ylo) && !s.grains.position.empty()) {  // no box given: the grains' extent
+    ylo = 1e300;
+    yhi = -1e300;
+    for (const Vec3& p : s.grains.position) {
+      ylo = std::min(ylo, p.y);
+      yhi = std::max(yhi, p.y);
+    }
+  }
+  double yc = ylo + o.slab_y * (yhi - ylo);
   if (o.view == View::Highlight) {
     const IdIndex idx(s.grains);
     double sum = 0;
@@ -302,8 +311,21 @@ DrawList build_draw_list(const Snapshot& s, const RenderOptions& o) {
     dl.bounds.hi = {s.box_hi.x, o.view == View::Bed ? s.box_hi.y : slab.hi,
                     std::max(top, s.box_lo.z + 1e-9)};
   }
+  // A snapshot without a usable box: frame the grains themselves.
+  for (int a = 0; a < 3; ++a)
+    if (!(dl.bounds.hi[a] > dl.bounds.lo[a]) && n > 0) {
+      double lo = 1e300, hi = -1e300;
+      for (std::size_t k = 0; k < n; ++k) {
+        lo = std::min(lo, g.position[k][a] - g.radius[k]);
+        hi = std::max(hi, g.position[k][a] + g.radius[k]);
+      }
+      dl.bounds.lo[a] = lo;
+      dl.bounds.hi[a] = hi;
+    }
+  for (int a = 0; a < 3; ++a)
+    if (!(dl.bounds.hi[a] > dl.bounds.lo[a])) dl.bounds.hi[a] = dl.bounds.lo[a] + 1e-3;
 
-  // Legend: the species that appear, largest first (the palette's order).
+  // Legend: the species that appear, in species order.
   std::vector<char> seen(pal.size(), 0);
   for (std::size_t k : shown)
     if (g.species[k] >= 0 && static_cast<std::size_t>(g.species[k]) < pal.size())

@@ -46,7 +46,7 @@ struct DrawList {
   ForceScale force;
   bool shows_contacts = false;
   double mean_radius = 0;
-  std::vector<LegendEntry> legend;  // species that appear, largest grains first
+  std::vector<LegendEntry> legend;  // species that appear, in species order
 };
 
 // Colour of each species: options.species_colours if given, else the built-in palette handed out

@@ -208,6 +208,18 @@ TEST(Render, FourKRendersInTilesWithoutSeams) {
   EXPECT_TRUE(near(img.at(static_cast<int>(c.x), 1024), to8(o.species_colours[0])));
 }
 
+TEST(Render, EmptyOrBoxlessSnapshotsStillRender) {
+  Snapshot s = empty_box();
+  const RenderOptions o = flat_options(View::Network);
+  const Image blank = render_snapshot(s, o);
+  for (std::size_t k = 0; k < blank.rgb.size(); ++k) ASSERT_EQ(blank.rgb[k], 255) << k;
+  s.box_hi = s.box_lo;  // no box given: the grains are framed instead
+  add_grain(s, {0.01, 0.02, 0.01}, 0.001, 1);
+  const Image img = render_snapshot(s, flat_options(View::Slab));
+  const Camera cam = view_camera(s, flat_options(View::Slab));
+  EXPECT_TRUE(near(pixel_at(img, cam, s.grains.position[0]), to8(o.species_colours[1])));
+}
+
 TEST(Render, PeriodicContactIsDrawnAsTwoShortPieces) {
   Snapshot s = empty_box();
   add_grain(s, {0.0010, 0.02, 0.01}, 0.0015, 0);
