@@ -15,6 +15,8 @@ struct SphereInstance {
   Vec3 centre;
   double radius = 0;
   Rgb colour{};
+  Vec3 occlusion_dir{};  // ambient occlusion terms A and S (AmbientOcclusion.hpp); 0: open
+  double occlusion = 0;
 };
 
 struct CapsuleInstance {

@@ -108,15 +108,16 @@ void ImpostorPass::upload(const std::vector<DrawLayer>& layers, const Vec3& o) {
     b.capsule_vao = vao[1];
     b.sphere_vbo = vbo[0];
     b.capsule_vbo = vbo[1];
-    instanced_layout(b.sphere_vao, b.sphere_vbo, {4, 3});
+    instanced_layout(b.sphere_vao, b.sphere_vbo, {4, 3, 4});
     instanced_layout(b.capsule_vao, b.capsule_vbo, {4, 3, 3});
 
     std::vector<float> s;
-    s.reserve(layer.spheres.size() * 7);
+    s.reserve(layer.spheres.size() * 11);
     for (const auto& q : layer.spheres) {
       const Vec3 c = q.centre - o;
       s.insert(s.end(),
-               {f(c.x), f(c.y), f(c.z), f(q.radius), q.colour[0], q.colour[1], q.colour[2]});
+               {f(c.x), f(c.y), f(c.z), f(q.radius), q.colour[0], q.colour[1], q.colour[2],
+                f(q.occlusion_dir.x), f(q.occlusion_dir.y), f(q.occlusion_dir.z), f(q.occlusion)});
     }
     std::vector<float> c;
     c.reserve(layer.capsules.size() * 10);

@@ -6,12 +6,14 @@ namespace bedshear::render::shaders {
 const char* const sphere_vertex = R"GLSL(#version 330 core
 layout(location = 0) in vec4 a_sphere;  // centre, radius
 layout(location = 1) in vec3 a_colour;
+layout(location = 2) in vec4 a_occlusion;  // A (world), S
 uniform mat4 u_view;
 uniform mat4 u_proj;
 uniform int u_ortho;
 out vec3 v_pos;
 flat out vec4 v_sphere;
 flat out vec3 v_colour;
+flat out vec4 v_occlusion;  // A in view space, S
 const vec2 k_quad[6] = vec2[6](vec2(-1, -1), vec2(1, -1), vec2(1, 1), vec2(-1, -1), vec2(1, 1),
                                vec2(-1, 1));
 // A square in the sphere's front tangent plane, just covering its silhouette: every ray that
@@ -38,6 +40,7 @@ void main() {
   v_pos = p;
   v_sphere = vec4(c, r);
   v_colour = a_colour;
+  v_occlusion = vec4(mat3(u_view) * a_occlusion.xyz, a_occlusion.w);
   gl_Position = u_proj * vec4(p, 1.0);
 }
 )GLSL";
@@ -84,6 +87,7 @@ layout(depth_greater) out float gl_FragDepth;
 in vec3 v_pos;
 flat in vec4 v_sphere;
 flat in vec3 v_colour;
+flat in vec4 v_occlusion;
 out vec4 o_colour;
 uniform mat4 u_proj;
 uniform int u_ortho;
@@ -111,7 +115,7 @@ void view_ray(vec3 pos, out vec3 ro, out vec3 rd) {
 
 // Key light from the upper left front, a dimmer fill from the right, hemispheric ambient, a
 // soft highlight and a darkened rim that outlines each shape like an ink line.
-vec3 shade(vec3 base, vec3 n, vec3 v) {
+vec3 shade(vec3 base, vec3 n, vec3 v, float ao) {
   if (u_flat == 1) return base;
   vec3 albedo = to_linear(base);
   vec3 key = normalize(vec3(-0.45, 0.70, 0.55));
@@ -119,7 +123,7 @@ vec3 shade(vec3 base, vec3 n, vec3 v) {
   float diffuse = 0.72 * max(dot(n, key), 0.0) + 0.20 * max(dot(n, fill), 0.0);
   float ambient = 0.16 + 0.10 * (0.5 + 0.5 * n.y);
   float spec = 0.18 * pow(max(dot(n, normalize(key + v)), 0.0), 48.0);
-  vec3 c = albedo * (ambient + diffuse) + vec3(spec);
+  vec3 c = albedo * (ambient * ao + diffuse * mix(1.0, ao, 0.6)) + vec3(spec * ao);
   float facing = max(dot(n, v), 0.0);
   c *= mix(0.30, 1.0, smoothstep(0.05, 0.32, facing));
   return to_srgb(c);
@@ -141,7 +145,10 @@ void main() {
   vec3 p = ro - sqrt(h) * rd;
   vec3 n = (p - c) / r;
   write_depth(p);
-  o_colour = vec4(shade(v_colour, n, -rd), 1.0);
+  // First-order occlusion by the neighbours, S/4 + (n . A)/2 (AmbientOcclusion.hpp).
+  float occ = max(0.25 * v_occlusion.w + 0.5 * dot(n, v_occlusion.xyz), 0.0);
+  float ao = clamp(1.0 - occ, 0.3, 1.0);
+  o_colour = vec4(shade(v_colour, n, -rd, ao), 1.0);
 }
 )GLSL";
 
@@ -178,7 +185,7 @@ void view_ray(vec3 pos, out vec3 ro, out vec3 rd) {
 
 // Key light from the upper left front, a dimmer fill from the right, hemispheric ambient, a
 // soft highlight and a darkened rim that outlines each shape like an ink line.
-vec3 shade(vec3 base, vec3 n, vec3 v) {
+vec3 shade(vec3 base, vec3 n, vec3 v, float ao) {
   if (u_flat == 1) return base;
   vec3 albedo = to_linear(base);
   vec3 key = normalize(vec3(-0.45, 0.70, 0.55));
@@ -186,7 +193,7 @@ vec3 shade(vec3 base, vec3 n, vec3 v) {
   float diffuse = 0.72 * max(dot(n, key), 0.0) + 0.20 * max(dot(n, fill), 0.0);
   float ambient = 0.16 + 0.10 * (0.5 + 0.5 * n.y);
   float spec = 0.18 * pow(max(dot(n, normalize(key + v)), 0.0), 48.0);
-  vec3 c = albedo * (ambient + diffuse) + vec3(spec);
+  vec3 c = albedo * (ambient * ao + diffuse * mix(1.0, ao, 0.6)) + vec3(spec * ao);
   float facing = max(dot(n, v), 0.0);
   c *= mix(0.30, 1.0, smoothstep(0.05, 0.32, facing));
   return to_srgb(c);
@@ -230,7 +237,7 @@ void main() {
   float s = baba > 0.0 ? clamp(dot(p - a, ba) / baba, 0.0, 1.0) : 0.0;
   vec3 n = normalize(p - (a + s * ba));
   write_depth(p);
-  o_colour = vec4(shade(v_colour, n, -rd), 1.0);
+  o_colour = vec4(shade(v_colour, n, -rd, 1.0), 1.0);
 }
 )GLSL";
 // clang-format on

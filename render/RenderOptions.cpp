@@ -34,7 +34,8 @@ SectionSchema options_schema() {
       {
           choice("view", k_views,
                  "bed: whole bed by species (perspective); slab: grains in a slab seen along y; "
-                 "network: the slab's contacts, width and colour by the normal force; highlight: chosen "
+                 "network: the slab's contacts, width and colour by the normal force; highlight: "
+                 "chosen "
                  "grains with their contacts")
               .def(std::string("bed")),
           integer("width", "image width in pixels").def(1920LL).range(16, 3840),
@@ -59,6 +60,9 @@ SectionSchema options_schema() {
           choice("shading", {"lit", "flat"},
                  "lit: key and fill lights with outlines; flat: the exact colours, unlit")
               .def(std::string("lit")),
+          boolean("ambient_occlusion",
+                  "lit shading: darken each grain where its drawn neighbours hide the sky")
+              .def(true),
           choice("projection", {"auto", "perspective", "orthographic"},
                  "auto: perspective for the bed view, orthographic along y otherwise")
               .def(std::string("auto")),
@@ -72,14 +76,16 @@ SectionSchema options_schema() {
               .def(0.5)
               .above(0)
               .at_most(2),
-          real("force_max", "N",
-               "top of the force colour bar; 0: the 98th percentile of the snapshot's normal forces")
+          real(
+              "force_max", "N",
+              "top of the force colour bar; 0: the 98th percentile of the snapshot's normal forces")
               .def(0.0)
               .at_least(0),
           real("fade", "", "how far context grains are blended into the background")
               .def(0.72)
               .range(0, 1),
-          boolean("colour_bar", "draw the normal-force colour bar when contacts are shown").def(true),
+          boolean("colour_bar", "draw the normal-force colour bar when contacts are shown")
+              .def(true),
           boolean("scale_bar", "draw a scale bar (orthographic views)").def(true),
           boolean("legend", "draw the species legend").def(true),
           boolean("time_label", "print the snapshot time in a corner").def(true),
@@ -122,6 +128,7 @@ RenderOptions options_from(const Params& p) {
   for (std::size_t k = 0; k < sc.size(); k += 3)
     o.species_colours.push_back(rgb_from({sc[k], sc[k + 1], sc[k + 2]}, "species_colours"));
   o.shading = p.text("shading") == "flat" ? Shading::Flat : Shading::Lit;
+  o.ambient_occlusion = p.boolean("ambient_occlusion");
   const std::string& pr = p.text("projection");
   o.projection = pr == "perspective"    ? Projection::Perspective
                  : pr == "orthographic" ? Projection::Orthographic

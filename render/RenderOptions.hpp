@@ -38,6 +38,7 @@ struct RenderOptions {
   Rgb background{1.0f, 1.0f, 1.0f};
   std::vector<Rgb> species_colours;  // empty: the built-in palette
   Shading shading = Shading::Lit;
+  bool ambient_occlusion = true;  // lit shading: darken grains by their neighbours
   Projection projection = Projection::Auto;
   double camera_azimuth = -60;   // deg, about z, from +x
   double camera_elevation = 25;  // deg above the x-y plane

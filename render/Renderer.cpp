@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 
+#include "render/AmbientOcclusion.hpp"
 #include "render/DrawList.hpp"
 #include "render/Gl.hpp"
 #include "render/ImpostorPass.hpp"
@@ -68,6 +69,8 @@ Image Renderer::render(const Snapshot& s, const RenderOptions& o) {
   const Layout lay = make_layout(o, dl);
   const Camera cam = frame(dl, lay, o);
   sort_front_to_back(dl.layers, cam.view);
+  if (o.shading == Shading::Lit && o.ambient_occlusion)
+    for (DrawLayer& l : dl.layers) neighbour_occlusion(l.spheres);
   const Vec3 origin = dl.bounds.centre();
   const Mat4 view = cam.view * Mat4::translation(origin);
 
