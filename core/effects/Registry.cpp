@@ -1,6 +1,11 @@
 // The one place that lists every effect. Order here is the order of `bedshear info` and docs.
 #include "effects/Registry.hpp"
 
+#include "coupling/Drag.hpp"
+#include "coupling/PressureGradientForce.hpp"
+#include "coupling/VirtualMass.hpp"
+#include "coupling/ViscousForce.hpp"
+#include "coupling/VoidFraction.hpp"
 #include "dem/Gravity.hpp"
 
 namespace bedshear {
@@ -8,6 +13,11 @@ namespace bedshear {
 EffectRegistry builtin_effects() {
   EffectRegistry r;
   r.add<Gravity>();
+  r.add<VoidFraction>();
+  r.add<Drag>();
+  r.add<PressureGradientForce>();
+  r.add<ViscousForce>();
+  r.add<VirtualMass>();
   return r;
 }
 
