@@ -1,5 +1,7 @@
-target_sources(bedshear_verification PRIVATE SettlingSphere.cpp Buoyancy.cpp FrozenBed.cpp)
+target_sources(bedshear_verification PRIVATE SettlingSphere.cpp Buoyancy.cpp FrozenBed.cpp
+                                             ExchangeMomentum.cpp)
 target_link_libraries(bedshear_verification PRIVATE bedshear::coupling bedshear::fluid bedshear::dem)
 bedshear_verification_case(settling_sphere)
 bedshear_verification_case(buoyancy)
 bedshear_verification_case(frozen_bed)
+bedshear_verification_case(exchange_momentum)
