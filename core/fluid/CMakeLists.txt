@@ -1,6 +1,6 @@
 # Volume-averaged Navier-Stokes on a staggered grid; SUNDIALS appears only in ArkodeIntegrator.cpp.
 add_library(bedshear_fluid MacLayout.cpp PeriodicXSolver.cpp MacOperators.cpp Projection.cpp
-            ArkodeIntegrator.cpp  FluidEffect.cpp)
+            ArkodeIntegrator.cpp VansSolver.cpp FluidEffect.cpp)
 add_library(bedshear::fluid ALIAS bedshear_fluid)
 target_link_libraries(bedshear_fluid PUBLIC bedshear::sim Eigen3::Eigen
                       PRIVATE SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
