@@ -52,13 +52,18 @@ void VoidFraction::before_fluid(System& sys) {
   const GrainWeights& w = grain_weights(sys);
   const std::vector<double>& vol = cell_volumes(sys);
   const std::vector<double> solid = solid_volume(sys.grains, w, f.grid.cells());
+  // alpha_prev: the alpha of the previous fluid step (after a restart: the saved one); none at
+  // the first step of a run. Called twice at the first step (initialise, then step): no shift.
   const bool new_step = written_step_ != sys.clock.step;
+  bool first = false;
   if (new_step) {
     if (!restored_.empty() && restored_.size() == f.alpha.size()) {
       f.alpha_prev = restored_;
       restored_.clear();
     } else if (written_step_ >= 0) {
       f.alpha_prev = f.alpha;
+    } else {
+      first = true;
     }
   }
   double total = 0, grid_solid = 0;
@@ -70,7 +75,7 @@ void VoidFraction::before_fluid(System& sys) {
   }
   for (std::size_t i = 0; i < sys.grains.size(); ++i) total += sys.grains.volume(i);
   solid_error_ = total > 0 ? std::abs(grid_solid - total) / total : 0;
-  if (written_step_ < 0 && new_step) f.alpha_prev = f.alpha;  // no history at the first step
+  if (first) f.alpha_prev = f.alpha;
   written_step_ = sys.clock.step;
   last_alpha_ = f.alpha;
 }
