@@ -1,6 +1,7 @@
 #pragma once
 // Subcommands of the `bedshear` executable. Each returns the process exit status.
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace bedshear::app {
@@ -13,6 +14,15 @@ struct RunArgs {
   bool quiet = false;
 };
 int run(const RunArgs& args);
+
+struct RenderArgs {
+  std::string input;     // a run's output folder, or one snapshot file
+  long long snapshot = -1;  // index into the folder's snapshots; negative counts from the end
+  bool frames = false;   // one image per snapshot (movie frames) instead of one picture
+  std::string out;       // image file (or frames folder); default under <folder>/images
+  std::vector<std::pair<std::string, std::string>> options;  // render keys as given
+};
+int render(const RenderArgs& args);
 
 struct VerifyArgs {
   std::vector<std::string> cases;  // empty: all

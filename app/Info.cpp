@@ -6,6 +6,7 @@
 #include "common/Error.hpp"
 #include "common/Suggest.hpp"
 #include "effects/Registry.hpp"
+#include "render/RenderOptions.hpp"
 #include "scene/SceneSchema.hpp"
 
 namespace bedshear::app {
@@ -51,6 +52,10 @@ int info(const InfoArgs& args) {
     return s.name == "materials" || s.name == "grains" ? "[" + s.name + "]" : s.name;
   };
   if (!args.effect.empty()) {
+    if (args.effect == "render") {
+      print_section(render::options_schema(), args.format, "render");
+      return 0;
+    }
     for (const auto& s : sections)
       if (s.name == args.effect) {
         print_section(s, args.format, heading(s));
@@ -74,6 +79,9 @@ int info(const InfoArgs& args) {
   for (const auto& s : sections) print_section(s, args.format, heading(s));
   if (args.format == "markdown") std::cout << "## Effects\n\n";
   for (const auto& e : reg.entries()) print_section(e.schema, args.format, "effects." + e.schema.name);
+  if (args.format == "markdown")
+    std::cout << "## Render options\n\nGiven to `bedshear render` as `--KEY VALUE`.\n\n";
+  print_section(render::options_schema(), args.format, "render");
   return 0;
 }
 

@@ -7,6 +7,7 @@
 
 #include "app/Commands.hpp"
 #include "common/Error.hpp"
+#include "render/RenderOptions.hpp"
 
 int main(int argc, char** argv) {
   using namespace bedshear;
@@ -20,6 +21,22 @@ int main(int argc, char** argv) {
   run->add_option("--output", ra.output, "output folder (instead of [output] folder)");
   run->add_option("--end-time", ra.end_time, "simulated end time in s (instead of [run] end_time)");
   run->add_flag("--quiet", ra.quiet, "no progress reports");
+
+  app::RenderArgs rna;
+  auto* render = cli.add_subcommand("render", "off-screen PNG images of a run's snapshots");
+  render->add_option("input", rna.input, "a run's output folder, or one snapshot file")->required();
+  render->add_option("--snapshot", rna.snapshot, "which snapshot (0 = first, -1 = last)")
+      ->capture_default_str();
+  render->add_flag("--frames", rna.frames, "one image per snapshot in [t_begin, t_end] (movies)");
+  render->add_option("--out", rna.out, "image file, or folder for --frames");
+  // Every render key of the schema is an option; values are validated by the same schema.
+  const SectionSchema render_keys = render::options_schema();
+  std::vector<std::string> render_values(render_keys.params.size());
+  for (std::size_t i = 0; i < render_keys.params.size(); ++i) {
+    const ParamSpec& p = render_keys.params[i];
+    render->add_option("--" + p.key, render_values[i],
+                       p.doc + (p.unit.empty() || p.unit == "-" ? "" : " [" + p.unit + "]"));
+  }
 
   app::VerifyArgs va;
   auto* verify = cli.add_subcommand("verify", "run the verification suite and write its report");
@@ -44,6 +61,12 @@ int main(int argc, char** argv) {
   }
   try {
     if (*run) return app::run(ra);
+    if (*render) {
+      for (std::size_t i = 0; i < render_keys.params.size(); ++i)
+        if (render->count("--" + render_keys.params[i].key) > 0)
+          rna.options.emplace_back(render_keys.params[i].key, render_values[i]);
+      return app::render(rna);
+    }
     if (*verify) return app::verify(va);
     if (*info) return app::info(ia);
   } catch (const InputError& e) {

@@ -17,12 +17,15 @@ class InputError : public Error {
   InputError(std::string where, const std::string& what, std::string remedy)
       : Error(where + ": " + what + (remedy.empty() ? "" : "\n  remedy: " + remedy)),
         where_(std::move(where)),
+        problem_(what),
         remedy_(std::move(remedy)) {}
   const std::string& where() const { return where_; }
+  const std::string& problem() const { return problem_; }
   const std::string& remedy() const { return remedy_; }
 
  private:
   std::string where_;
+  std::string problem_;
   std::string remedy_;
 };
 

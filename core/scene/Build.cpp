@@ -43,7 +43,13 @@ std::unique_ptr<Simulation> build_simulation(const Scene& scene, const EffectReg
   for (const auto& cfg : scene.effects) {
     const EffectEntry* entry = registry.find(cfg.name);
     if (!entry) throw Error("effect '" + cfg.name + "' vanished from the registry");
-    effects.push_back(entry->make(cfg.params, sys));
+    try {
+      effects.push_back(entry->make(cfg.params, sys));
+    } catch (const InputError& e) {
+      // Effects name their key; the scene adds the file and the table.
+      throw InputError(scene.file + ": [effects." + cfg.name + "] " + e.where(), e.problem(),
+                       e.remedy());
+    }
   }
   auto sim = std::make_unique<Simulation>(std::move(sys), std::move(effects));
 

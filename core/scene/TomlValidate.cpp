@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "common/Error.hpp"
 #include "common/Suggest.hpp"
@@ -170,6 +171,19 @@ Params validate_table(const toml::value& table, const SectionSchema& schema,
     p.set(spec.key, *spec.default_value);
   }
   return p;
+}
+
+Params parse_params_text(const std::string& text, const SectionSchema& schema,
+                         const std::string& label, const std::string& name) {
+  toml::value root;
+  try {
+    std::istringstream in(text);
+    root = toml::parse(in, name);
+  } catch (const toml::syntax_error& e) {
+    throw InputError(name, std::string("malformed value:\n") + e.what(),
+                     "check the quoting and brackets of the values given");
+  }
+  return validate_table(root, schema, label, name);
 }
 
 }  // namespace bedshear

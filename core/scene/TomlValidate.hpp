@@ -17,4 +17,8 @@ std::string where(const toml::value& v, const std::string& file);
 Params validate_table(const toml::value& table, const SectionSchema& schema,
                       const std::string& label, const std::string& file);
 
+// Validates `text` (TOML key = value lines, no table header) against `schema`.
+Params parse_params_text(const std::string& text, const SectionSchema& schema,
+                         const std::string& label, const std::string& name);
+
 }  // namespace bedshear

@@ -1,0 +1,8 @@
+execute_process(COMMAND ${BIN} info --format markdown OUTPUT_VARIABLE generated RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "bedshear info failed")
+endif()
+file(READ ${DOC} committed)
+if(NOT generated STREQUAL committed)
+  message(FATAL_ERROR "docs/parameters.md is out of date: run 'cmake --build build --target docs'")
+endif()
