@@ -151,7 +151,8 @@ void draw_overlays(Image& img, const Layout& lay, const DrawList& dl, const Came
     if (mark_mean) {  // the strong/weak threshold, across the bar
       fill_rect(img, b.x - 0.2 * f, y_mean - 0.5 * lw, b.x + b.w + 0.35 * f, y_mean + 0.5 * lw,
                 text);
-      font.draw(img, "⟨Fₙ⟩", b.x + b.w + 0.55 * f, y_mean + 0.5 * font.ascent(), text);
+      if (y_mean > b.y + 0.6 * f)  // else it would run into the title: the line alone
+        font.draw(img, "⟨Fₙ⟩", b.x + b.w + 0.55 * f, y_mean + 0.5 * font.ascent(), text);
     }
     const std::string title = "|Fₙ| (" + unit + ")";
     font.draw(img, title, b.x, b.y - 0.9 * f, text);  // left-aligned: stays in its strip
