@@ -1,5 +1,6 @@
 #include <fmt/format.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -11,6 +12,67 @@
 #include "verification/Timer.hpp"
 
 namespace bedshear::app {
+
+namespace {
+
+std::string quoted(const std::string& s) {
+  std::string o = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') o += '\\';
+    if (c == '\n') {
+      o += "\\n";
+      continue;
+    }
+    o += c;
+  }
+  return o + "\"";
+}
+
+std::string cell_json(const verify::Cell& c) {
+  if (const double* d = std::get_if<double>(&c))
+    return std::isfinite(*d) ? fmt::format("{:.17g}", *d) : "null";
+  if (const long long* i = std::get_if<long long>(&c)) return std::to_string(*i);
+  return quoted(std::get<std::string>(c));
+}
+
+// Every table and check, for plots (scripts/plot_report.py) and for comparing runs.
+std::string to_json(const std::vector<verify::CaseResult>& results) {
+  std::string j = "[\n";
+  for (std::size_t r = 0; r < results.size(); ++r) {
+    const auto& c = results[r];
+    j += fmt::format("{{\"name\": {}, \"passed\": {}, \"wall_seconds\": {:.6g}, \"summary\": {}, "
+                     "\"tables\": [",
+                     quoted(c.name), c.passed() ? "true" : "false", c.wall_seconds,
+                     quoted(c.summary));
+    for (std::size_t t = 0; t < c.tables.size(); ++t) {
+      const auto& tab = c.tables[t];
+      j += fmt::format("{}{{\"title\": {}, \"columns\": [", t ? ", " : "", quoted(tab.title()));
+      for (std::size_t k = 0; k < tab.columns().size(); ++k)
+        j += (k ? ", " : "") + quoted(tab.columns()[k]);
+      j += "], \"rows\": [";
+      for (std::size_t k = 0; k < tab.rows().size(); ++k) {
+        j += k ? ", [" : "[";
+        for (std::size_t m = 0; m < tab.rows()[k].size(); ++m)
+          j += (m ? ", " : "") + cell_json(tab.rows()[k][m]);
+        j += "]";
+      }
+      j += "]}";
+    }
+    j += "], \"checks\": [";
+    for (std::size_t k = 0; k < c.checks.size(); ++k) {
+      const auto& ch = c.checks[k];
+      j += fmt::format("{}{{\"what\": {}, \"value\": {}, \"reference\": {}, \"tolerance\": {}, "
+                       "\"relative\": {}, \"source\": {}, \"passed\": {}}}",
+                       k ? ", " : "", quoted(ch.what), cell_json(ch.value), cell_json(ch.reference),
+                       cell_json(ch.tolerance), ch.relative ? "true" : "false",
+                       quoted(ch.reference_source), ch.passed() ? "true" : "false");
+    }
+    j += fmt::format("]}}{}\n", r + 1 < results.size() ? "," : "");
+  }
+  return j + "]\n";
+}
+
+}  // namespace
 
 int verify(const VerifyArgs& args) {
   const auto all = verify::catalogue();
@@ -41,7 +103,15 @@ int verify(const VerifyArgs& args) {
   std::vector<verify::CaseResult> results;
   for (const auto* c : chosen) {
     verify::Timer t;
-    verify::CaseResult r = c->run(opt);
+    verify::CaseResult r;
+    try {
+      r = c->run(opt);
+    } catch (const std::exception& e) {
+      // One broken case must not hide the others: it is reported as failed, with the reason.
+      r = {};
+      r.name = c->name;
+      r.summary = std::string("the case stopped with an error: ") + e.what();
+    }
     if (r.wall_seconds == 0) r.wall_seconds = t.seconds();
     std::cout << r.text() << std::endl;
     results.push_back(std::move(r));
@@ -65,6 +135,7 @@ int verify(const VerifyArgs& args) {
   }
   const auto path = std::filesystem::path(args.report_dir) / "report.md";
   std::ofstream(path) << md;
+  std::ofstream(std::filesystem::path(args.report_dir) / "results.json") << to_json(results);
   std::cout << fmt::format("verification: {} cases, {} passed, {} failed; report: {}\n",
                            results.size(), results.size() - failed, failed, path.string());
   return failed == 0 ? 0 : 1;

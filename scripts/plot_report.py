@@ -1,0 +1,64 @@
+#!/usr/bin/env python3
+"""Plots of the verification report: for every table with an error column and a wall-time
+column, error against wall time (the accuracy-cost curve), log-log; one PNG per table.
+
+usage: plot_report.py out/verification/results.json out/verification/plots
+"""
+import json
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def column(cols, *words):
+    for i, c in enumerate(cols):
+        low = c.lower()
+        if all(w in low for w in words):
+            return i
+    return None
+
+
+def main(results_path, out_dir):
+    with open(results_path) as f:
+        results = json.load(f)
+    os.makedirs(out_dir, exist_ok=True)
+    written = 0
+    for case in results:
+        for n, table in enumerate(case["tables"]):
+            cols = table["columns"]
+            wall = column(cols, "wall")
+            errs = [i for i, c in enumerate(cols) if "error" in c.lower() and i != wall]
+            if wall is None or not errs:
+                continue
+            fig, ax = plt.subplots(figsize=(5.5, 4))
+            for e in errs:
+                pts = [(r[wall], abs(r[e])) for r in table["rows"]
+                       if isinstance(r[wall], (int, float)) and isinstance(r[e], (int, float))
+                       and r[wall] > 0 and r[e] and math.isfinite(r[e])]
+                if len(pts) < 2:
+                    continue
+                pts.sort()
+                ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o-", label=cols[e])
+            if not ax.lines:
+                plt.close(fig)
+                continue
+            ax.set_xlabel(cols[wall])
+            ax.set_ylabel("error")
+            ax.set_title(f"{case['name']}: {table['title']}", fontsize=9)
+            ax.grid(True, which="both", alpha=0.3)
+            ax.legend(fontsize=7)
+            fig.tight_layout()
+            path = os.path.join(out_dir, f"{case['name']}_{n}.png")
+            fig.savefig(path, dpi=130)
+            plt.close(fig)
+            written += 1
+    print(f"plot_report: {written} accuracy-cost plots in {out_dir}")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1], sys.argv[2])
