@@ -12,3 +12,4 @@ function(bedshear_verification_case name)
 endfunction()
 
 add_subdirectory(analysis)  # GCI
+add_subdirectory(coupling)  # settling sphere, buoyancy, frozen bed, momentum budget
