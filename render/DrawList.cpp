@@ -334,7 +334,7 @@ DrawList build_draw_list(const Snapshot& s, const RenderOptions& o) {
     if (seen[sp])
       dl.legend.push_back(
           {sp < s.species_names.size() ? s.species_names[sp] : "species " + std::to_string(sp),
-           pal[sp]});
+           o.view == View::Network ? mix(pal[sp], o.background, o.fade) : pal[sp]});  // as drawn
   return dl;
 }
 
