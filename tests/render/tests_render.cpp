@@ -111,6 +111,35 @@ TEST(Render, KeyLightFromUpperLeftMakesThatSideBrighter) {
   EXPECT_GT(c[0], c[1] + 60);  // still reads as the species' red
 }
 
+TEST(Render, AmbientOcclusionDarkensAGrainAmongNeighbours) {
+  Snapshot s = empty_box();
+  const double r = 0.002;
+  add_grain(s, {0.02, 0.02, 0.01}, r, 1);  // alone
+  add_grain(s, {0.07, 0.02, 0.01}, r, 1);  // ringed by six in the x-z plane
+  for (int k = 0; k < 6; ++k) {
+    const double a = k * 3.14159265358979 / 3;
+    add_grain(s, {0.07 + 2 * r * std::cos(a), 0.02, 0.01 + 2 * r * std::sin(a)}, r, 1);
+  }
+  RenderOptions o = flat_options(View::Slab);
+  o.shading = Shading::Lit;
+  auto lum = [](Pixel p) { return 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2]; };
+  const Camera cam = view_camera(s, o);
+  Renderer ren;
+  const Image with = ren.render(s, o);
+  o.ambient_occlusion = false;
+  const Image without = ren.render(s, o);
+  const double alone = lum(pixel_at(with, cam, s.grains.position[0]));
+  const double ringed = lum(pixel_at(with, cam, s.grains.position[1]));
+  // Each neighbour at 2r weighs (1/2)^2 = 1/4, so S = 6/4, A = 0 and ao = 1 - S/4 = 0.625 at
+  // the centre. There the open light is ambient 0.21 + diffuse 0.54 and the occluded one
+  // 0.21 ao + 0.54 (1 - 0.6 (1 - ao)) = 0.73 of it in linear light, about 0.87 after the sRGB
+  // curve (0.73^(1/2.4)); channel mixing near the curve's linear toe moves that by a few %.
+  EXPECT_GT(ringed, 0.80 * alone);
+  EXPECT_LT(ringed, 0.90 * alone);
+  EXPECT_NEAR(lum(pixel_at(without, cam, s.grains.position[1])),
+              lum(pixel_at(without, cam, s.grains.position[0])), 1.0);
+}
+
 TEST(Render, StrongContactIsDrawnWiderThanWeak) {
   Snapshot s = empty_box();
   const double r = 0.002;
