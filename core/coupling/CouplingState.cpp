@@ -10,7 +10,7 @@ namespace bedshear {
 
 CouplingState& coupling_state(System& sys) {
   if (!sys.coupling) sys.coupling = std::make_shared<CouplingState>();
-  return *static_cast<CouplingState*>(sys.coupling.get());
+  return *sys.coupling;
 }
 
 const std::vector<double>& cell_volumes(System& sys) {

@@ -11,6 +11,8 @@
 
 namespace bedshear {
 
+struct CouplingState;
+
 struct Clock {
   double time = 0;        // s
   long long step = 0;     // DEM steps taken
@@ -27,8 +29,9 @@ struct System {
   Vec3 gravity{};                      // set by the gravity effect; zero without it
   std::unique_ptr<FluidField> fluid;   // created by the fluid effect; null without it
   Clock clock;
-  // State the coupling effects share (kernel weights), see coupling/CouplingState.hpp.
-  std::shared_ptr<void> coupling;
+  // State the coupling effects share (kernel weights), see coupling/CouplingState.hpp; null
+  // without coupling effects. Declared, not defined, here: sim knows nothing of the coupling.
+  std::shared_ptr<CouplingState> coupling;
 
   const Material& material_of(std::size_t grain) const {
     return materials[species[grains.species[grain]].material];
