@@ -14,6 +14,10 @@ struct GrainBatch {
   std::string species;
   double density = 2500;  // of the species' material, kg/m^3
 
+  // Grains of this species taken from a snapshot file of an earlier run (e.g. a bed settled in
+  // a taller box), positions, velocities and diameters as stored; used when not empty.
+  std::string from_snapshot;
+
   // Explicit grains (used when `positions` is not empty).
   std::vector<Vec3> positions;
   std::vector<double> diameters;

@@ -2,25 +2,66 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/Error.hpp"
+#include "io/Snapshot.hpp"
 
 namespace bedshear {
 
 namespace {
+
+std::int64_t next_id(const GrainSet& g) {
+  std::int64_t next = 0;
+  for (auto id : g.id) next = std::max(next, id + 1);
+  return next;
+}
+
+void add_from_snapshot(const GrainBatch& batch, int species, System& sys, const std::string& at) {
+  Snapshot snap;
+  try {
+    snap = read_snapshot(batch.from_snapshot);
+  } catch (const IoError& e) {
+    throw InputError(at + " key 'from_snapshot'", e.what(),
+                     "give the path of a snapshot file (<run output>/snapshots/NNNNNN.h5)");
+  }
+  int source = -1;
+  for (std::size_t k = 0; k < snap.species_names.size(); ++k)
+    if (snap.species_names[k] == batch.species) source = static_cast<int>(k);
+  if (source < 0)
+    throw InputError(at + " key 'from_snapshot'",
+                     "the snapshot has no grains of species '" + batch.species + "'",
+                     "name one of the snapshot's species in 'species'");
+  std::int64_t id = next_id(sys.grains);
+  std::size_t added = 0;
+  for (std::size_t i = 0; i < snap.grains.radius.size(); ++i) {
+    if (snap.grains.species[i] != source) continue;
+    const Vec3 x = sys.domain.wrap(snap.grains.position[i]);
+    if (x.z + snap.grains.radius[i] > sys.domain.hi.z) continue;  // above the lid
+    sys.grains.add(id++, x, 2 * snap.grains.radius[i], batch.density, species,
+                   snap.grains.velocity[i], snap.grains.omega[i]);
+    ++added;
+  }
+  if (added == 0)
+    throw InputError(at + " key 'from_snapshot'", "no grain of the snapshot fits in the box",
+                     "check the snapshot and the box size");
+}
 
 void place_grains(const Scene& scene, System& sys) {
   for (std::size_t b = 0; b < scene.batches.size(); ++b) {
     const GrainBatch& batch = scene.batches[b];
     const int sp = scene.batch_species[b];
     const std::string at = fmt::format("{}: [[grains]] #{}", scene.file, b + 1);
+    if (!batch.from_snapshot.empty()) {
+      add_from_snapshot(batch, sp, sys, at);
+      continue;
+    }
     if (batch.positions.empty()) {
       generate_batch(batch, sp, sys.domain.lo, sys.domain.hi, sys.domain.periodic, at, sys.grains);
       continue;
     }
-    std::int64_t next = 0;
-    for (auto id : sys.grains.id) next = std::max(next, id + 1);
+    std::int64_t next = next_id(sys.grains);
     for (std::size_t i = 0; i < batch.positions.size(); ++i)
       sys.grains.add(next++, batch.positions[i], batch.diameters[i], batch.density, sp,
                      batch.velocities.empty() ? Vec3{} : batch.velocities[i]);

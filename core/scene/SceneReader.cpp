@@ -78,6 +78,15 @@ GrainBatch make_batch(const Params& p, const Domain& d, const std::string& at) {
   b.region_lo = p.vector3("region_lo");
   b.region_hi = p.vector3("region_hi");
   b.seed = static_cast<std::uint64_t>(p.integer("seed"));
+  b.from_snapshot = p.text("from_snapshot");
+
+  if (!b.from_snapshot.empty()) {
+    if (!b.positions.empty() || b.count > 0 || b.solid_volume > 0)
+      throw InputError(at + " key 'from_snapshot'",
+                       "from_snapshot is set together with positions, count or solid_volume",
+                       "take the grains from the snapshot, or give them here, not both");
+    return b;
+  }
 
   if (!b.positions.empty()) {
     const std::size_t n = b.positions.size();

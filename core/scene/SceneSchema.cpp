@@ -46,6 +46,10 @@ SectionSchema grains_schema() {
           {
               text("species", "species name (grains of one species share colour and analysis)"),
               text("material", "name of a [[materials]] entry"),
+              text("from_snapshot",
+                   "snapshot file of an earlier run: its grains of this species (e.g. a bed "
+                   "settled in a taller box); grains above the box are left out")
+                  .def(std::string("")),
               table("positions", "m", "explicit centres, rows [x, y, z]").def(Table{}),
               real_list("diameters", "m", "diameters of the explicit grains (one, or one per row)")
                   .def(std::vector<double>{})
