@@ -1,2 +1,3 @@
 # Benchmarks (Google Benchmark), one folder per module.
+add_subdirectory(dem)
 add_subdirectory(render)

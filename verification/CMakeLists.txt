@@ -12,4 +12,6 @@ function(bedshear_verification_case name)
 endfunction()
 
 add_subdirectory(analysis)  # GCI
+add_subdirectory(dem)       # Hertz impacts, restitution, step convergence, oblique impacts, settled bed
+add_subdirectory(fluid)     # Couette, duct series, GCI
 add_subdirectory(coupling)  # settling sphere, buoyancy, frozen bed, momentum budget

@@ -9,7 +9,9 @@ SectionSchema Gravity::schema() {
           {}};
 }
 
-Gravity::Gravity(const Params& p, System& sys) : g_(p.vector3("g")) { sys.gravity = g_; }
+Gravity::Gravity(const Params& p, System& sys) : g_(p.vector3("g")) {
+  sys.gravity = g_;
+}
 
 void Gravity::setup(System& sys) {
   sys.gravity = g_;

@@ -1,0 +1,324 @@
+#include "dem/Contacts.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "common/Error.hpp"
+#include "dem/RayleighTime.hpp"
+#include "dem/RestitutionDamping.hpp"
+#include "dem/StateArrays.hpp"
+
+namespace bedshear {
+
+SectionSchema Contacts::schema() {
+  return {"contacts",
+          "Grain-grain Hertz-Mindlin contacts with tangential history, Coulomb friction, "
+          "rolling resistance (materials' rolling_friction) and damping from the restitution.",
+          {choice("tensile", {"kept", "clipped"},
+                  "end-of-contact attraction of the damped normal force: 'kept' (LIGGGHTS "
+                  "limitForce off; e exact) or 'clipped' at zero (damping calibrated so that e "
+                  "is still the requested one)")
+               .def(std::string("kept")),
+           real("skin", "m", "Verlet skin of the neighbour list").def(2e-4).above(0),
+           real("max_impact_speed", "m/s",
+                "largest relative impact speed expected; sets the refused time-step bound")
+               .def(1.0)
+               .above(0)},
+          {}};
+}
+
+Contacts::Contacts(const Params& p, System&)
+    : clip_(p.text("tensile") == "clipped"),
+      skin_(p.real("skin")),
+      max_impact_speed_(p.real("max_impact_speed")) {}
+
+void Contacts::build_laws(const System& sys) {
+  n_materials_ = static_cast<int>(sys.materials.size());
+  laws_.assign(static_cast<std::size_t>(n_materials_ * n_materials_), {});
+  std::map<double, double> beta_of;  // one calibration per restitution value
+  for (int a = 0; a < n_materials_; ++a)
+    for (int b = 0; b < n_materials_; ++b) {
+      const Material &ma = sys.materials[a], &mb = sys.materials[b];
+      PairLaw& l = laws_[a * n_materials_ + b];
+      l.E_star = effective_youngs(ma.youngs_modulus, ma.poisson_ratio, mb.youngs_modulus,
+                                  mb.poisson_ratio);
+      l.G_star =
+          effective_shear(ma.youngs_modulus, ma.poisson_ratio, mb.youngs_modulus, mb.poisson_ratio);
+      const double e = 0.5 * (ma.restitution + mb.restitution);
+      if (!beta_of.count(e)) beta_of[e] = calibrated_beta(e, clip_);
+      l.damp = -2 * std::sqrt(5.0 / 6.0) * beta_of[e];
+      l.mu = 0.5 * (ma.friction + mb.friction);
+      l.mu_roll = 0.5 * (ma.rolling_friction + mb.rolling_friction);
+      l.clip = clip_;
+    }
+}
+
+void Contacts::setup(System& sys) {
+  build_laws(sys);
+  const GrainSet& g = sys.grains;
+  material_.resize(g.size());
+  for (std::size_t i = 0; i < g.size(); ++i) material_[i] = sys.species[g.species[i]].material;
+  if (loaded_ && ids_at_build_ != g.id) {
+    // The grains are not those of the checkpoint (order or count changed): keep the history by
+    // grain ids, rebuild the list, and accept that this restart is not bit-for-bit.
+    if (list_) {
+      const auto& rs = list_->row_start();
+      const auto& nb = list_->nbr();
+      for (std::size_t i = 0; i + 1 < rs.size(); ++i)
+        for (int k = rs[i]; k < rs[i + 1]; ++k)
+          if (touch_[k]) pending_[{ids_at_build_[i], ids_at_build_[nb[k]]}] = xi_[k];
+    }
+    list_.reset();
+    loaded_ = false;
+    vel_.reset();
+  }
+  if (!loaded_) vel_.reset();
+  loaded_ = false;
+}
+
+void Contacts::rebuild(const System& sys) {
+  const GrainSet& g = sys.grains;
+  const std::size_t n = g.size();
+  std::vector<std::int32_t> old_rs, old_nb;
+  std::vector<Vec3> old_xi;
+  const bool have_old = list_->pairs() > 0 || list_->builds() > 0;
+  if (have_old) {
+    old_rs = list_->row_start();
+    old_nb = list_->nbr();
+    old_xi.swap(xi_);
+  }
+  const bool same_grains = have_old && ids_at_build_ == g.id;
+  if (have_old && !same_grains) {
+    for (std::size_t i = 0; i + 1 < old_rs.size(); ++i)
+      for (int k = old_rs[i]; k < old_rs[i + 1]; ++k)
+        if (norm2(old_xi[k]) > 0)
+          pending_[{ids_at_build_[i], ids_at_build_[old_nb[k]]}] = old_xi[k];
+  }
+  list_->build(g, sys.domain);
+  const auto& rs = list_->row_start();
+  const auto& nb = list_->nbr();
+  const std::size_t m = nb.size();
+  xi_.assign(m, {});
+  ft_.assign(m, {});
+  fn_.assign(m, 0.0);
+  touch_.assign(m, 0);
+  if (same_grains) {
+    // Rows are sorted by j: merge old and new rows.
+    for (std::size_t i = 0; i < n; ++i) {
+      int a = old_rs[i];
+      const int a_end = old_rs[i + 1];
+      for (int k = rs[i]; k < rs[i + 1] && a < a_end; ++k) {
+        while (a < a_end && old_nb[a] < nb[k]) ++a;
+        if (a < a_end && old_nb[a] == nb[k]) xi_[k] = old_xi[a];
+      }
+    }
+  } else if (!pending_.empty()) {
+    for (std::size_t i = 0; i < n; ++i)
+      for (int k = rs[i]; k < rs[i + 1]; ++k) {
+        const std::int64_t a = g.id[i], b = g.id[nb[k]];
+        if (auto it = pending_.find({a, b}); it != pending_.end())
+          xi_[k] = it->second;
+        else if (auto jt = pending_.find({b, a}); jt != pending_.end())
+          xi_[k] = -jt->second;
+      }
+    pending_.clear();
+  }
+  ids_at_build_ = g.id;
+}
+
+void Contacts::add_grain_forces(System& sys) {
+  GrainSet& g = sys.grains;
+  const std::size_t n = g.size();
+  if (n < 2) return;  // one grain: no neighbour search is ever built
+  if (material_.size() != n) setup(sys);
+  const bool first = vel_.first();
+  vel_.update(g);
+  const double dt = first ? 0.0 : sys.clock.dt;  // the spring does not advance at t = 0
+  const double h = sys.clock.dt;
+
+  if (!list_) {
+    list_ = std::make_unique<NeighbourList>(skin_);
+    rebuild(sys);
+  } else if (list_->needs_rebuild(g, sys.domain)) {
+    rebuild(sys);
+  }
+
+  fc_.assign(n, Vec3{});
+  tc_.assign(n, Vec3{});
+  const PeriodicImage image(sys.domain);
+  const std::int32_t* rs = list_->row_start().data();
+  const std::int32_t* nb = list_->nbr().data();
+  const Vec3* x = g.position.data();
+  const Vec3* v = g.velocity.data();
+  const Vec3* w = g.omega.data();
+  const Vec3* ve = vel_.velocity().data();
+  const Vec3* we = vel_.omega().data();
+  const double* rad = g.radius.data();
+  const double* mass = g.mass.data();
+  const int* mat = material_.data();
+  Vec3* fc = fc_.data();
+  Vec3* tc = tc_.data();
+  Vec3* xi = xi_.data();
+  const bool one_law = n_materials_ == 1;
+
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 xi_pos = x[i];
+    const double ri = rad[i];
+    Vec3 fi{}, ti{};
+    for (int k = rs[i]; k < rs[i + 1]; ++k) {
+      const std::int32_t j = nb[k];
+      const Vec3 d = image(xi_pos, x[j]);
+      const double rsum = ri + rad[j];
+      const double dist2 = norm2(d);
+      if (dist2 >= rsum * rsum) {
+        if (touch_[k]) {
+          touch_[k] = 0;
+          xi[k] = {};
+        }
+        continue;
+      }
+      const PairLaw& law = one_law ? laws_[0] : laws_[mat[i] * n_materials_ + mat[j]];
+      const double dist = std::sqrt(dist2);
+      const Vec3 nrm = (1.0 / dist) * d;
+      const double rj = rad[j];
+      const double r_eff = ri * rj / rsum;
+      const double m_eff = mass[i] * mass[j] / (mass[i] + mass[j]);
+      // Lever arms to the middle of the overlap: they sum to the distance, so the pair's
+      // torques conserve angular momentum exactly.
+      const double ov = rsum - dist, li = ri - 0.5 * ov, lj = rj - 0.5 * ov;
+      const Vec3 v_step = contact_velocity(v[i], v[j], w[i], w[j], li, lj, nrm);
+      const Vec3 v_est = contact_velocity(ve[i], ve[j], we[i], we[j], li, lj, nrm);
+      const ContactForce cf =
+          hertz_mindlin(law, ov, nrm, r_eff, m_eff, v_step, v_est, dt, h, xi[k]);
+      const Vec3 f = cf.fn * nrm + cf.ft;
+      const Vec3 c = cross(nrm, cf.ft);
+      fi += f;
+      fc[j] -= f;
+      ti -= li * c;
+      tc[j] -= lj * c;
+      if (law.mu_roll > 0) {
+        const Vec3 tr = rolling_torque(law, r_eff, cf.fn, we[i] - we[j]);
+        ti += tr;
+        tc[j] -= tr;
+      }
+      touch_[k] = 1;
+      fn_[k] = cf.fn;
+      ft_[k] = cf.ft;
+    }
+    fc[i] += fi;
+    tc[i] += ti;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    g.force[i] += fc[i];
+    g.torque[i] += tc[i];
+  }
+}
+
+StepLimit Contacts::step_limit(const System& sys) const {
+  const GrainSet& g = sys.grains;
+  if (g.size() < 2) return {};
+  std::size_t s = 0;
+  for (std::size_t i = 1; i < g.size(); ++i)
+    if (g.radius[i] < g.radius[s]) s = i;
+  const Material& m = sys.material_of(s);
+  StepLimit l;
+  l.warn = 0.2 * rayleigh_time(g.radius[s], g.mass[s] / g.volume(s), m);
+  const double E =
+      effective_youngs(m.youngs_modulus, m.poisson_ratio, m.youngs_modulus, m.poisson_ratio);
+  const double e = m.restitution;
+  const double damp = -2 * std::sqrt(5.0 / 6.0) * calibrated_beta(e, clip_);
+  l.refuse = hertz_stable_step(E, 0.5 * g.radius[s], 0.5 * g.mass[s], damp, max_impact_speed_);
+  l.reason = fmt::format(
+      "contacts: 20 % of the Rayleigh time of the smallest grain (d = {:.3g} mm) is {:.3g} s; "
+      "the explicit step is unstable above {:.3g} s for a head-on impact of two such grains at "
+      "{:g} m/s (max_impact_speed)",
+      2e3 * g.radius[s], l.warn, l.refuse, max_impact_speed_);
+  return l;
+}
+
+std::size_t Contacts::contact_count() const {
+  return static_cast<std::size_t>(std::count(touch_.begin(), touch_.end(), std::uint8_t{1}));
+}
+
+void Contacts::probe(const System& sys, std::map<std::string, double>& out) const {
+  const double c = static_cast<double>(contact_count());
+  out["contacts/count"] = c;
+  const std::size_t n = sys.grains.size();
+  out["contacts/coordination"] = n ? 2 * c / static_cast<double>(n) : 0.0;
+  out["contacts/neighbour_builds"] = list_ ? static_cast<double>(list_->builds()) : 0.0;
+}
+
+void Contacts::publish(const System& sys, std::vector<Dataset>& out) const {
+  out.reserve(out.size() + 5);  // the five references below must survive the push_backs
+  Dataset& di = dataset(out, "contacts/i", "-", 1, "grain id of the first grain");
+  Dataset& dj = dataset(out, "contacts/j", "-", 1,
+                        "grain id of the second grain; -1 - wall index for a wall");
+  Dataset& dp = dataset(out, "contacts/point", "m", 3, "contact point (middle of the overlap)");
+  Dataset& dn = dataset(out, "contacts/force_normal", "N", 3, "normal force on grain i");
+  Dataset& dt = dataset(out, "contacts/force_tangential", "N", 3, "tangential force on grain i");
+  if (!list_) return;
+  const GrainSet& g = sys.grains;
+  const PeriodicImage image(sys.domain);
+  const auto& rs = list_->row_start();
+  const auto& nb = list_->nbr();
+  for (std::size_t i = 0; i + 1 < rs.size() && i < g.size(); ++i)
+    for (int k = rs[i]; k < rs[i + 1]; ++k) {
+      if (!touch_[k]) continue;
+      const std::int32_t j = nb[k];
+      const Vec3 d = image(g.position[i], g.position[j]);
+      const double dist = norm(d);
+      const Vec3 nrm = (1.0 / dist) * d;
+      const double overlap = g.radius[i] + g.radius[j] - dist;
+      append_row(di, static_cast<double>(g.id[i]));
+      append_row(dj, static_cast<double>(g.id[j]));
+      append_row(dp, sys.domain.wrap(g.position[i] - (g.radius[i] - 0.5 * overlap) * nrm));
+      append_row(dn, fn_[k] * nrm);
+      append_row(dt, ft_[k]);
+    }
+}
+
+void Contacts::save(StateWriter& w) const {
+  w.put("contacts/ids_at_build", ids_at_build_);
+  w.put("contacts/has_list", std::vector<std::int64_t>{list_ ? 1 : 0});
+  if (list_) {
+    w.put("contacts/list_row_start", to_int64(list_->row_start()));
+    w.put("contacts/list_nbr", to_int64(list_->nbr()));
+    w.put("contacts/list_x_built", flatten(list_->built_positions()));
+    w.put("contacts/list_builds", std::vector<std::int64_t>{list_->builds()});
+  }
+  w.put("contacts/xi", flatten(xi_));
+  w.put("contacts/ft", flatten(ft_));
+  w.put("contacts/fn", fn_);
+  w.put("contacts/touch", to_int64(touch_));
+  w.put("contacts/velocity_mode", std::vector<std::int64_t>{vel_.mode()});
+  w.put("contacts/v_prev", flatten(vel_.v_prev()));
+  w.put("contacts/w_prev", flatten(vel_.w_prev()));
+}
+
+void Contacts::load(const StateReader& r) {
+  ids_at_build_ = r.get_int("contacts/ids_at_build");
+  if (r.get_int("contacts/has_list").at(0)) {
+    auto to32 = [](const std::vector<std::int64_t>& v) {
+      return std::vector<std::int32_t>(v.begin(), v.end());
+    };
+    list_ = std::make_unique<NeighbourList>(skin_);
+    list_->restore(to32(r.get_int("contacts/list_row_start")), to32(r.get_int("contacts/list_nbr")),
+                   unflatten(r.get_real("contacts/list_x_built")),
+                   r.get_int("contacts/list_builds").at(0));
+  } else {
+    list_.reset();
+  }
+  xi_ = unflatten(r.get_real("contacts/xi"));
+  ft_ = unflatten(r.get_real("contacts/ft"));
+  fn_ = r.get_real("contacts/fn");
+  const auto t = r.get_int("contacts/touch");
+  touch_.assign(t.begin(), t.end());
+  vel_.restore(static_cast<int>(r.get_int("contacts/velocity_mode").at(0)),
+               unflatten(r.get_real("contacts/v_prev")), unflatten(r.get_real("contacts/w_prev")));
+  loaded_ = true;
+}
+
+}  // namespace bedshear

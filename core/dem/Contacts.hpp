@@ -1,0 +1,68 @@
+#pragma once
+// Grain-grain contacts: Hertz-Mindlin with tangential history and Coulomb friction (HertzMindlin),
+// optional rolling resistance, damping from the restitution (RestitutionDamping), attractive
+// end-of-contact force kept or clipped. Neighbour search: cell list + Verlet skin (NeighbourList),
+// built only when the scene has two grains or more. The tangential history lives in arrays aligned
+// with the neighbour list and is carried across rebuilds and periodic wraps (matched by pair).
+// Pair constants mix the two materials: E*, G* by Hertz's rules; e, mu, mu_r as the mean.
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "common/Params.hpp"
+#include "dem/HertzMindlin.hpp"
+#include "dem/NeighbourList.hpp"
+#include "dem/VelocityEstimate.hpp"
+#include "sim/Effect.hpp"
+
+namespace bedshear {
+
+class Contacts final : public Effect {
+ public:
+  static SectionSchema schema();
+  Contacts(const Params& p, System& sys);
+  std::string_view name() const override { return "contacts"; }
+
+  void setup(System& sys) override;
+  void add_grain_forces(System& sys) override;
+  StepLimit step_limit(const System& sys) const override;
+  void probe(const System& sys, std::map<std::string, double>& out) const override;
+  void publish(const System& sys, std::vector<Dataset>& out) const override;
+  void save(StateWriter& w) const override;
+  void load(const StateReader& r) override;
+
+  bool has_neighbour_search() const { return list_ != nullptr; }
+  const NeighbourList* neighbour_list() const { return list_.get(); }
+  std::size_t contact_count() const;
+  const PairLaw& law(int material_a, int material_b) const {
+    return laws_[material_a * n_materials_ + material_b];
+  }
+
+ private:
+  void build_laws(const System& sys);
+  void rebuild(const System& sys);
+
+  bool clip_;
+  double skin_;
+  double max_impact_speed_;
+
+  int n_materials_ = 0;
+  std::vector<PairLaw> laws_;
+  std::vector<int> material_;  // per grain
+
+  std::unique_ptr<NeighbourList> list_;
+  // Per neighbour-list slot: spring, in-contact flag, last normal force and tangential force.
+  std::vector<Vec3> xi_, ft_;
+  std::vector<double> fn_;
+  std::vector<std::uint8_t> touch_;
+  std::vector<std::int64_t> ids_at_build_;
+  // Contact contribution of the evaluation, per grain (summed in pair order, then added).
+  std::vector<Vec3> fc_, tc_;
+  VelocityEstimate vel_;
+  bool loaded_ = false;
+  // History read from a checkpoint for a list that could not be restored as is, by grain ids.
+  std::map<std::pair<std::int64_t, std::int64_t>, Vec3> pending_;
+};
+
+}  // namespace bedshear

@@ -1,0 +1,108 @@
+#pragma once
+// Hertz-Mindlin contact law with tangential history, as LIGGGHTS's `hertz` + `tangential history`
+// (Di Renzo & Di Maio 2004; Tsuji, Tanaka & Ishida 1992 for the damping):
+//   k_n = 4/3 E* sqrt(R* d)   (secant: F_el = k_n d),   S_n = 2 E* sqrt(R* d),   S_t = 8 G* sqrt(R*
+//   d) F_n = k_n d - g_n v_n,    g_n = -2 sqrt(5/6) beta sqrt(S_n m*)   (beta from
+//   RestitutionDamping) F_t = -S_t xi - g_t v_t,  g_t = -2 sqrt(5/6) beta sqrt(S_t m*),  |F_t| <=
+//   mu |F_n|
+// The normal damping g_n(d) d' = C d^(1/4) d' = d/dt (4/5 C d^(5/4)) is a time derivative, so it
+// is applied as its exact mean over the step centred on the evaluation, with the overlap
+// extrapolated linearly (d +- d' h/2, clipped at 0):
+//   F_damp = 4/5 C [d+^(5/4) - d-^(5/4)] / h.
+// It equals C d^(1/4) d' to O(h^2) inside a contact and removes the O(h^(5/4)) impulse error of
+// sampling d^(1/4) where it is not smooth, at the start and end of the contact (e = 0.051 at
+// dt = 1e-6 s: +0.7 % kept, +1.7 % clipped when sampled; see docs/dem.md).
+// Pure functions of the overlap, the relative velocities and the pair coefficients: no state
+// other than the tangential spring xi, which the caller owns.
+#include <algorithm>
+#include <cmath>
+
+#include "common/Vec3.hpp"
+
+namespace bedshear {
+
+// Constants of one material pair (or material and wall), precomputed once.
+struct PairLaw {
+  double E_star = 0;   // Pa, effective Young's modulus
+  double G_star = 0;   // Pa, effective shear modulus
+  double damp = 0;     // -2 sqrt(5/6) beta  (>= 0), beta from the (calibrated) restitution
+  double mu = 0;       // Coulomb sliding friction
+  double mu_roll = 0;  // rolling resistance (constant directional torque), 0: off
+  bool clip = false;   // true: the normal force is clipped at zero (no attraction at the end)
+};
+
+// E* and G* of two materials (LIGGGHTS's mixing rules, DESIGN section 1).
+inline double effective_youngs(double E1, double nu1, double E2, double nu2) {
+  return 1.0 / ((1 - nu1 * nu1) / E1 + (1 - nu2 * nu2) / E2);
+}
+inline double effective_shear(double E1, double nu1, double E2, double nu2) {
+  return 1.0 / (2 * (2 - nu1) * (1 + nu1) / E1 + 2 * (2 - nu2) * (1 + nu2) / E2);
+}
+
+// The force of one contact. Inputs: overlap d > 0, unit normal n (pointing towards grain i),
+// effective radius and mass, relative contact-point velocities of i with respect to j: `v_step`
+// (mid-step, integrates the spring over `dt`) and `v_est` (full-step estimate, for the damping),
+// the time step h of the damping mean (h = 0: sampled). Updates xi; returns the normal force
+// (signed, > 0 repulsive) and F_t on i.
+struct ContactForce {
+  double fn;  // N, along n, on grain i
+  Vec3 ft;    // N, on grain i
+};
+
+inline ContactForce hertz_mindlin(const PairLaw& law, double d, const Vec3& n, double r_eff,
+                                  double m_eff, const Vec3& v_step, const Vec3& v_est, double dt,
+                                  double h, Vec3& xi) {
+  const double a = std::sqrt(r_eff * d);  // contact radius
+  const double sn = 2 * law.E_star * a;
+  const double st = 8 * law.G_star * a;
+  const double vn = dot(v_est, n);  // < 0 approaching: d' = -vn
+  double fn = (2.0 / 3.0) * sn * d;
+  if (law.damp > 0) {
+    const double c = law.damp * std::sqrt(2 * law.E_star * std::sqrt(r_eff) * m_eff);
+    if (h > 0) {
+      const double dp = std::max(d - 0.5 * h * vn, 0.0), dm = std::max(d + 0.5 * h * vn, 0.0);
+      fn += 0.8 * c * (dp * std::sqrt(std::sqrt(dp)) - dm * std::sqrt(std::sqrt(dm))) / h;
+    } else {
+      fn -= c * std::sqrt(std::sqrt(d)) * vn;
+    }
+  }
+  if (law.clip && fn < 0) fn = 0;
+
+  // Spring: integrate the mid-step tangential velocity, then rotate xi into the tangent plane
+  // keeping its length (the contact frame turns with the grains).
+  const Vec3 vt_step = v_step - dot(v_step, n) * n;
+  xi += dt * vt_step;
+  const double xi2 = norm2(xi);
+  if (xi2 > 0) {
+    const Vec3 proj = xi - dot(xi, n) * n;
+    const double p2 = norm2(proj);
+    xi = p2 > 0 ? std::sqrt(xi2 / p2) * proj : Vec3{};
+  }
+  const Vec3 vt = v_est - vn * n;
+  const double gt = law.damp * std::sqrt(st * m_eff);
+  Vec3 ft = -st * xi - gt * vt;
+  const double ft2 = norm2(ft);
+  const double cap = law.mu * std::fabs(fn);
+  if (ft2 > cap * cap) {
+    // Sliding: scale to the Coulomb limit; the spring keeps the part the damping does not carry.
+    ft *= cap / std::sqrt(ft2);
+    xi = (-1.0 / st) * (ft + gt * vt);
+  }
+  return {fn, ft};
+}
+
+// Relative velocity of the contact point of i with respect to j (n points from j to i).
+inline Vec3 contact_velocity(const Vec3& vi, const Vec3& vj, const Vec3& wi, const Vec3& wj,
+                             double ri, double rj, const Vec3& n) {
+  return vi - vj - cross(ri * wi + rj * wj, n);
+}
+
+// Constant directional torque rolling resistance (LIGGGHTS `rolling_friction cdt`, Zhou et al.
+// 1999): T_i = -mu_r R* |F_n| w_rel/|w_rel|, w_rel = w_i - w_j; grain j gets -T_i.
+inline Vec3 rolling_torque(const PairLaw& law, double r_eff, double fn, const Vec3& w_rel) {
+  const double w = norm(w_rel);
+  if (law.mu_roll <= 0 || w <= 0) return {};
+  return (-law.mu_roll * r_eff * std::fabs(fn) / w) * w_rel;
+}
+
+}  // namespace bedshear

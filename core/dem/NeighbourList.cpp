@@ -1,0 +1,121 @@
+#include "dem/NeighbourList.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/Error.hpp"
+
+namespace bedshear {
+
+PeriodicImage::PeriodicImage(const Domain& d) {
+  for (int a = 0; a < 3; ++a)
+    if (d.periodic[a]) {
+      L[a] = d.hi[a] - d.lo[a];
+      inv[a] = 1.0 / L[a];
+    }
+}
+
+void NeighbourList::build(const GrainSet& g, const Domain& d) {
+  const std::size_t n = g.size();
+  const PeriodicImage image(d);
+  double r_max = 0;
+  for (double r : g.radius) r_max = std::max(r_max, r);
+  const double cut = 2 * r_max + skin_;
+
+  // Cells at least `cut` wide, coarsened if the box is huge compared with the grain count.
+  int nc[3];
+  double width[3];
+  const Vec3 L = d.size();
+  for (int a = 0; a < 3; ++a) {
+    if (d.periodic[a] && L[a] < 2 * cut)
+      throw InputError("domain",
+                       "a periodic side is shorter than two neighbour cut-offs (" +
+                           std::to_string(2 * cut) + " m)",
+                       "enlarge the box along its periodic axes");
+    nc[a] = std::max(1, static_cast<int>(std::floor(L[a] / cut)));
+  }
+  while (static_cast<double>(nc[0]) * nc[1] * nc[2] > 8.0 * static_cast<double>(n) + 1000)
+    for (int a = 0; a < 3; ++a) nc[a] = std::max(1, nc[a] / 2);
+  for (int a = 0; a < 3; ++a) width[a] = L[a] / nc[a];
+  const std::size_t ncell = static_cast<std::size_t>(nc[0]) * nc[1] * nc[2];
+
+  auto coord = [&](double x, int a) {
+    int c = static_cast<int>(std::floor((x - d.lo[a]) / width[a]));
+    return std::clamp(c, 0, nc[a] - 1);  // grains pushed slightly out of a wall: boundary cell
+  };
+  cell_of_.resize(n);
+  cell_start_.assign(ncell + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3& x = g.position[i];
+    const int c = coord(x.x, 0) + nc[0] * (coord(x.y, 1) + nc[1] * coord(x.z, 2));
+    cell_of_[i] = c;
+    ++cell_start_[c + 1];
+  }
+  for (std::size_t c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
+  cell_items_.resize(n);
+  {
+    std::vector<std::int32_t>& fill = row_start_;  // reused as a cursor before rows are built
+    fill.assign(cell_start_.begin(), cell_start_.end() - 1);
+    for (std::size_t i = 0; i < n; ++i)
+      cell_items_[fill[cell_of_[i]]++] = static_cast<std::int32_t>(i);
+  }
+
+  row_start_.assign(n + 1, 0);
+  nbr_.clear();
+  int stencil[27];
+  for (std::size_t i = 0; i < n; ++i) {
+    row_start_[i] = static_cast<std::int32_t>(nbr_.size());
+    const int c = cell_of_[i];
+    const int cx = c % nc[0], cy = (c / nc[0]) % nc[1], cz = c / (nc[0] * nc[1]);
+    int ns = 0;
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          int q[3] = {cx + dx, cy + dy, cz + dz};
+          bool ok = true;
+          for (int a = 0; a < 3; ++a) {
+            if (q[a] >= 0 && q[a] < nc[a]) continue;
+            if (!d.periodic[a])
+              ok = false;
+            else
+              q[a] = (q[a] + nc[a]) % nc[a];
+          }
+          if (!ok) continue;
+          const int id = q[0] + nc[0] * (q[1] + nc[1] * q[2]);
+          if (std::find(stencil, stencil + ns, id) == stencil + ns) stencil[ns++] = id;
+        }
+    const Vec3 xi = g.position[i];
+    const double ri = g.radius[i] + skin_;
+    for (int s = 0; s < ns; ++s)
+      for (int k = cell_start_[stencil[s]]; k < cell_start_[stencil[s] + 1]; ++k) {
+        const std::int32_t j = cell_items_[k];
+        if (j <= static_cast<std::int32_t>(i)) continue;
+        const double rc = ri + g.radius[j];
+        if (norm2(image(xi, g.position[j])) < rc * rc) nbr_.push_back(j);
+      }
+    std::sort(nbr_.begin() + row_start_[i], nbr_.end());
+  }
+  row_start_[n] = static_cast<std::int32_t>(nbr_.size());
+  x_built_.assign(g.position.begin(), g.position.end());
+  ++builds_;
+}
+
+bool NeighbourList::needs_rebuild(const GrainSet& g, const Domain& d) const {
+  const std::size_t n = g.size();
+  if (x_built_.size() != n) return true;
+  const PeriodicImage image(d);
+  const double lim = 0.25 * skin_ * skin_;
+  for (std::size_t i = 0; i < n; ++i)
+    if (norm2(image(g.position[i], x_built_[i])) > lim) return true;
+  return false;
+}
+
+void NeighbourList::restore(std::vector<std::int32_t> row_start, std::vector<std::int32_t> nbr,
+                            std::vector<Vec3> x_built, long long builds) {
+  row_start_ = std::move(row_start);
+  nbr_ = std::move(nbr);
+  x_built_ = std::move(x_built);
+  builds_ = builds;
+}
+
+}  // namespace bedshear

@@ -1,0 +1,58 @@
+#pragma once
+// Half Verlet neighbour list built from a cell list: pairs (i, j), j > i, whose gap is below the
+// skin when built. Cost is linear in the number of grains; it is rebuilt only when some grain has
+// moved more than half the skin since the last build (then no contact can have been missed).
+// Rows are stored CSR-like (row i: nbr[row_start[i] .. row_start[i+1])) and sorted by j, so
+// per-pair data (contact history) can live in arrays aligned with `nbr`.
+#include <cstdint>
+#include <vector>
+
+#include "grains/GrainSet.hpp"
+#include "sim/Domain.hpp"
+
+namespace bedshear {
+
+// Minimum-image separation a - b along periodic axes, without branches on the hot path.
+struct PeriodicImage {
+  double L[3] = {0, 0, 0}, inv[3] = {0, 0, 0};  // 0 along non-periodic axes
+  explicit PeriodicImage(const Domain& d);
+  PeriodicImage() = default;
+  Vec3 operator()(const Vec3& a, const Vec3& b) const {
+    Vec3 s = a - b;
+    if (L[0] > 0) s.x -= L[0] * std::nearbyint(s.x * inv[0]);
+    if (L[1] > 0) s.y -= L[1] * std::nearbyint(s.y * inv[1]);
+    if (L[2] > 0) s.z -= L[2] * std::nearbyint(s.z * inv[2]);
+    return s;
+  }
+};
+
+class NeighbourList {
+ public:
+  explicit NeighbourList(double skin) : skin_(skin) {}
+
+  // Builds the list for the current positions.
+  void build(const GrainSet& g, const Domain& d);
+  // True when a grain moved more than skin/2 since the build (or the grain count changed).
+  bool needs_rebuild(const GrainSet& g, const Domain& d) const;
+
+  const std::vector<std::int32_t>& row_start() const { return row_start_; }
+  const std::vector<std::int32_t>& nbr() const { return nbr_; }
+  std::size_t pairs() const { return nbr_.size(); }
+  long long builds() const { return builds_; }
+  double skin() const { return skin_; }
+
+  // Exact state for checkpoints (the list order fixes the force summation order).
+  const std::vector<Vec3>& built_positions() const { return x_built_; }
+  void restore(std::vector<std::int32_t> row_start, std::vector<std::int32_t> nbr,
+               std::vector<Vec3> x_built, long long builds);
+
+ private:
+  double skin_;
+  long long builds_ = 0;
+  std::vector<std::int32_t> row_start_, nbr_;
+  std::vector<Vec3> x_built_;
+  // Workspace reused between builds (no allocation in steady state).
+  std::vector<std::int32_t> cell_of_, cell_start_, cell_items_;
+};
+
+}  // namespace bedshear

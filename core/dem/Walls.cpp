@@ -1,0 +1,223 @@
+#include "dem/Walls.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "common/Error.hpp"
+#include "dem/RayleighTime.hpp"
+#include "dem/RestitutionDamping.hpp"
+#include "dem/StateArrays.hpp"
+
+namespace bedshear {
+
+SectionSchema Walls::schema() {
+  return {"walls",
+          "Plane walls at the non-periodic sides of the box and the moving lid (top plane), "
+          "Hertz-Mindlin with the grain material's restitution and friction.",
+          {choice("convention", {"half_space", "rigid"},
+                  "wall stiffness: 'half_space' of the wall material (LIGGGHTS) or 'rigid'")
+               .def(std::string("half_space")),
+           text("material", "material of the half-space walls; empty: each grain's own")
+               .def(std::string("")),
+           choice("tensile", {"kept", "clipped"},
+                  "end-of-contact attraction kept or clipped (see contacts.tensile)")
+               .def(std::string("kept")),
+           real("max_impact_speed", "m/s",
+                "largest impact speed on a wall expected; sets the refused time-step bound")
+               .def(1.0)
+               .above(0)},
+          {}};
+}
+
+Walls::Walls(const Params& p, System& sys)
+    : rigid_(p.text("convention") == "rigid"),
+      clip_(p.text("tensile") == "clipped"),
+      wall_material_(p.text("material")),
+      max_impact_speed_(p.real("max_impact_speed")) {
+  if (!wall_material_.empty() && index_of(sys.materials, wall_material_) < 0)
+    throw InputError("walls.material", "no material named '" + wall_material_ + "'",
+                     "name one of the scene's materials or leave it empty");
+}
+
+void Walls::setup(System& sys) {
+  planes_.clear();
+  for (int a = 0; a < 3; ++a) {
+    if (sys.domain.periodic[a]) continue;
+    planes_.push_back({a, false, false});
+    planes_.push_back({a, true, a == 2 && sys.domain.lid});
+  }
+  const int wm = wall_material_.empty() ? -1 : index_of(sys.materials, wall_material_);
+  laws_.assign(sys.materials.size(), {});
+  std::map<double, double> beta_of;
+  for (std::size_t k = 0; k < sys.materials.size(); ++k) {
+    const Material& m = sys.materials[k];
+    const Material& w = wm >= 0 ? sys.materials[wm] : m;
+    PairLaw& l = laws_[k];
+    if (rigid_) {
+      l.E_star = m.youngs_modulus / (1 - m.poisson_ratio * m.poisson_ratio);
+      l.G_star = m.youngs_modulus / (2 * (2 - m.poisson_ratio) * (1 + m.poisson_ratio));
+    } else {
+      l.E_star =
+          effective_youngs(m.youngs_modulus, m.poisson_ratio, w.youngs_modulus, w.poisson_ratio);
+      l.G_star =
+          effective_shear(m.youngs_modulus, m.poisson_ratio, w.youngs_modulus, w.poisson_ratio);
+    }
+    if (!beta_of.count(m.restitution))
+      beta_of[m.restitution] = calibrated_beta(m.restitution, clip_);
+    l.damp = -2 * std::sqrt(5.0 / 6.0) * beta_of[m.restitution];
+    l.mu = m.friction;
+    l.mu_roll = m.rolling_friction;
+    l.clip = clip_;
+  }
+  const GrainSet& g = sys.grains;
+  material_.resize(g.size());
+  for (std::size_t i = 0; i < g.size(); ++i) material_[i] = sys.species[g.species[i]].material;
+  const std::size_t slots = g.size() * planes_.size();
+  if (loaded_ && (ids_ != g.id || xi_.size() != slots)) loaded_ = false;
+  if (!loaded_) {
+    vel_.reset();
+    if (xi_.size() != slots) {
+      xi_.assign(slots, {});
+      ft_.assign(slots, {});
+      fn_.assign(slots, 0.0);
+      touch_.assign(slots, 0);
+    }
+  }
+  ids_ = g.id;
+  loaded_ = false;
+}
+
+void Walls::add_grain_forces(System& sys) {
+  GrainSet& g = sys.grains;
+  const std::size_t n = g.size();
+  if (n == 0 || planes_.empty()) return;
+  if (material_.size() != n || xi_.size() != n * planes_.size()) setup(sys);
+  const bool first = vel_.first();
+  vel_.update(g);
+  const double dt = first ? 0.0 : sys.clock.dt;
+  const double h = sys.clock.dt;
+  // Forces are evaluated at the end of the step being taken (time + dt), except at t = 0.
+  const double u_lid = sys.domain.lid_schedule.velocity(sys.clock.time + dt);
+  const std::size_t nw = planes_.size();
+  const Vec3 lo = sys.domain.lo, hi = sys.domain.hi;
+  fc_.assign(n, Vec3{});
+  tc_.assign(n, Vec3{});
+  const Vec3* ve = vel_.velocity().data();
+  const Vec3* we = vel_.omega().data();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = g.radius[i];
+    const Vec3 x = g.position[i];
+    for (std::size_t p = 0; p < nw; ++p) {
+      const WallPlane& wp = planes_[p];
+      const std::size_t s = i * nw + p;
+      const double gap = wp.high ? hi[wp.axis] - x[wp.axis] : x[wp.axis] - lo[wp.axis];
+      if (gap >= r) {
+        if (touch_[s]) {
+          touch_[s] = 0;
+          xi_[s] = {};
+        }
+        continue;
+      }
+      Vec3 nrm{};
+      nrm[wp.axis] = wp.high ? -1.0 : 1.0;
+      const Vec3 vw = wp.lid ? Vec3{u_lid, 0, 0} : Vec3{};
+      const PairLaw& law = laws_[material_[i]];
+      const double lever = 0.5 * (r + gap);  // to the middle of the overlap
+      const Vec3 v_step = contact_velocity(g.velocity[i], vw, g.omega[i], {}, lever, 0, nrm);
+      const Vec3 v_est = contact_velocity(ve[i], vw, we[i], {}, lever, 0, nrm);
+      const ContactForce cf =
+          hertz_mindlin(law, r - gap, nrm, r, g.mass[i], v_step, v_est, dt, h, xi_[s]);
+      fc_[i] += cf.fn * nrm + cf.ft;
+      tc_[i] -= lever * cross(nrm, cf.ft);
+      if (law.mu_roll > 0) tc_[i] += rolling_torque(law, r, cf.fn, we[i]);
+      touch_[s] = 1;
+      fn_[s] = cf.fn;
+      ft_[s] = cf.ft;
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    g.force[i] += fc_[i];
+    g.torque[i] += tc_[i];
+  }
+}
+
+StepLimit Walls::step_limit(const System& sys) const {
+  const GrainSet& g = sys.grains;
+  if (g.empty() || laws_.empty()) return {};
+  std::size_t s = 0;
+  for (std::size_t i = 1; i < g.size(); ++i)
+    if (g.radius[i] < g.radius[s]) s = i;
+  const Material& m = sys.material_of(s);
+  const PairLaw& l = laws_[sys.species[g.species[s]].material];
+  StepLimit lim;
+  lim.warn = 0.2 * rayleigh_time(g.radius[s], g.mass[s] / g.volume(s), m);
+  lim.refuse = hertz_stable_step(l.E_star, g.radius[s], g.mass[s], l.damp, max_impact_speed_);
+  lim.reason = fmt::format(
+      "walls: 20 % of the Rayleigh time of the smallest grain (d = {:.3g} mm) is {:.3g} s; the "
+      "explicit step is unstable above {:.3g} s for its impact on a wall at {:g} m/s",
+      2e3 * g.radius[s], lim.warn, lim.refuse, max_impact_speed_);
+  return lim;
+}
+
+std::size_t Walls::contact_count() const {
+  return static_cast<std::size_t>(std::count(touch_.begin(), touch_.end(), std::uint8_t{1}));
+}
+
+void Walls::probe(const System&, std::map<std::string, double>& out) const {
+  out["walls/count"] = static_cast<double>(contact_count());
+}
+
+void Walls::publish(const System& sys, std::vector<Dataset>& out) const {
+  out.reserve(out.size() + 5);  // the five references below must survive the push_backs
+  Dataset& di = dataset(out, "contacts/i", "-", 1, "grain id of the first grain");
+  Dataset& dj = dataset(out, "contacts/j", "-", 1,
+                        "grain id of the second grain; -1 - wall index for a wall");
+  Dataset& dp = dataset(out, "contacts/point", "m", 3, "contact point (middle of the overlap)");
+  Dataset& dn = dataset(out, "contacts/force_normal", "N", 3, "normal force on grain i");
+  Dataset& dt = dataset(out, "contacts/force_tangential", "N", 3, "tangential force on grain i");
+  const GrainSet& g = sys.grains;
+  const std::size_t nw = planes_.size();
+  for (std::size_t s = 0; s < touch_.size(); ++s) {
+    if (!touch_[s]) continue;
+    const std::size_t i = s / nw, p = s % nw;
+    if (i >= g.size()) break;
+    const WallPlane& wp = planes_[p];
+    Vec3 nrm{};
+    nrm[wp.axis] = wp.high ? -1.0 : 1.0;
+    const double gap = wp.high ? sys.domain.hi[wp.axis] - g.position[i][wp.axis]
+                               : g.position[i][wp.axis] - sys.domain.lo[wp.axis];
+    append_row(di, static_cast<double>(g.id[i]));
+    append_row(dj, -1.0 - static_cast<double>(p));
+    append_row(dp, g.position[i] - 0.5 * (g.radius[i] + gap) * nrm);
+    append_row(dn, fn_[s] * nrm);
+    append_row(dt, ft_[s]);
+  }
+}
+
+void Walls::save(StateWriter& w) const {
+  w.put("walls/ids", ids_);
+  w.put("walls/xi", flatten(xi_));
+  w.put("walls/ft", flatten(ft_));
+  w.put("walls/fn", fn_);
+  w.put("walls/touch", to_int64(touch_));
+  w.put("walls/velocity_mode", std::vector<std::int64_t>{vel_.mode()});
+  w.put("walls/v_prev", flatten(vel_.v_prev()));
+  w.put("walls/w_prev", flatten(vel_.w_prev()));
+}
+
+void Walls::load(const StateReader& r) {
+  ids_ = r.get_int("walls/ids");
+  xi_ = unflatten(r.get_real("walls/xi"));
+  ft_ = unflatten(r.get_real("walls/ft"));
+  fn_ = r.get_real("walls/fn");
+  const auto t = r.get_int("walls/touch");
+  touch_.assign(t.begin(), t.end());
+  vel_.restore(static_cast<int>(r.get_int("walls/velocity_mode").at(0)),
+               unflatten(r.get_real("walls/v_prev")), unflatten(r.get_real("walls/w_prev")));
+  loaded_ = true;
+}
+
+}  // namespace bedshear

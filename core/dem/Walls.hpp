@@ -1,0 +1,64 @@
+#pragma once
+// Grain-wall contacts on the planes at the non-periodic sides of the domain; the top plane
+// z = hi.z is the lid, moving in +x with domain.lid_schedule when domain.lid is set.
+// Same Hertz-Mindlin law as grain-grain contacts with R* = R, m* = m and
+//   convention "half_space" (LIGGGHTS): the wall is a half-space of a material (by default the
+//     grain's own), E* = [(1-nu^2)/E + (1-nu_w^2)/E_w]^-1, i.e. E/(2(1-nu^2)) for the same
+//     material;
+//   convention "rigid": E* = E/(1-nu^2), G* = E/(2(2-nu)(1+nu)).
+// Restitution, friction and rolling friction are the grain material's. Wall index (for the
+// contact list, j = -1 - index): axes in order x, y, z, low side before high side.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "common/Params.hpp"
+#include "dem/HertzMindlin.hpp"
+#include "dem/VelocityEstimate.hpp"
+#include "sim/Effect.hpp"
+
+namespace bedshear {
+
+struct WallPlane {
+  int axis = 2;
+  bool high = false;  // the plane at hi[axis] (normal -e_axis), else at lo[axis] (normal +e_axis)
+  bool lid = false;   // moves in +x with the lid schedule
+};
+
+class Walls final : public Effect {
+ public:
+  static SectionSchema schema();
+  Walls(const Params& p, System& sys);
+  std::string_view name() const override { return "walls"; }
+
+  void setup(System& sys) override;
+  void add_grain_forces(System& sys) override;
+  StepLimit step_limit(const System& sys) const override;
+  void probe(const System& sys, std::map<std::string, double>& out) const override;
+  void publish(const System& sys, std::vector<Dataset>& out) const override;
+  void save(StateWriter& w) const override;
+  void load(const StateReader& r) override;
+
+  const std::vector<WallPlane>& planes() const { return planes_; }
+  const PairLaw& law(int material) const { return laws_[material]; }
+  std::size_t contact_count() const;
+
+ private:
+  bool rigid_;
+  bool clip_;
+  std::string wall_material_;
+  double max_impact_speed_;
+  std::vector<WallPlane> planes_;
+  std::vector<PairLaw> laws_;  // per grain material
+  std::vector<int> material_;  // per grain
+  // Per (grain, plane): spring, in-contact flag, last forces (normal signed along the normal).
+  std::vector<Vec3> xi_, ft_;
+  std::vector<double> fn_;
+  std::vector<std::uint8_t> touch_;
+  std::vector<Vec3> fc_, tc_;
+  std::vector<std::int64_t> ids_;
+  VelocityEstimate vel_;
+  bool loaded_ = false;
+};
+
+}  // namespace bedshear

@@ -1,0 +1,224 @@
+// The contacts and walls effects through the time loop: lazy neighbour search, conservation,
+// history across rebuilds and periodic wraps, restart bit-for-bit, step limits, published list.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <numbers>
+
+#include "dem/Contacts.hpp"
+#include "dem/DemSimulation.hpp"
+#include "dem/RayleighTime.hpp"
+#include "dem/Walls.hpp"
+#include "grains/Generation.hpp"
+
+namespace bedshear {
+namespace {
+
+Material glass(double e = 0.5) {
+  Material m;
+  m.restitution = e;
+  return m;
+}
+
+Domain open_box() {
+  Domain d;
+  d.lo = {0, 0, 0};
+  d.hi = {0.02, 0.02, 0.02};
+  d.periodic[0] = true;
+  d.periodic[1] = d.periodic[2] = false;
+  d.lid = false;
+  return d;
+}
+
+// A small bed falling and sliding: many contacts forming, sliding and breaking.
+System falling_bed(std::uint64_t seed = 3) {
+  System s = single_material_system(glass(0.3), open_box(), 2e-6);
+  GrainBatch b;
+  b.count = 120;
+  b.diameter_mean = 2e-3;
+  b.diameter_std = 1e-4;
+  b.diameter_cut = 2e-4;
+  b.region_lo = {0, 0, 0};
+  b.region_hi = {0.02, 0.02, 0.02};
+  b.seed = seed;
+  generate_batch(b, 0, s.domain.lo, s.domain.hi, s.domain.periodic, "g", s.grains);
+  for (std::size_t i = 0; i < s.grains.size(); ++i) s.grains.velocity[i] = {0.3, 0, 0};
+  return s;
+}
+
+TEST(Contacts, OneGrainBuildsNoNeighbourSearch) {
+  System s = single_material_system(glass(), open_box(), 1e-6);
+  s.grains.add(0, {0.01, 0.01, 0.0009}, 2e-3, 2500, 0, {0.1, 0, -0.1});
+  Simulation sim = make_dem_simulation(std::move(s));
+  for (int k = 0; k < 200; ++k) sim.step();
+  const auto* c = dynamic_cast<const Contacts*>(sim.find("contacts"));
+  ASSERT_NE(c, nullptr);
+  EXPECT_FALSE(c->has_neighbour_search());
+  EXPECT_GT(dynamic_cast<const Walls*>(sim.find("walls"))->contact_count(), 0u);
+
+  System s2 = single_material_system(glass(), open_box(), 1e-6);
+  s2.grains.add(0, {0.005, 0.01, 0.01}, 2e-3, 2500, 0);
+  s2.grains.add(1, {0.012, 0.01, 0.01}, 2e-3, 2500, 0);
+  Simulation sim2 = make_dem_simulation(std::move(s2));
+  sim2.step();
+  EXPECT_TRUE(dynamic_cast<const Contacts*>(sim2.find("contacts"))->has_neighbour_search());
+}
+
+TEST(Contacts, MomentumAndAngularMomentumConservedWithoutWalls) {
+  System s = falling_bed();
+  s.domain.periodic[0] = false;
+  s.domain.lo = {-1, -1, -1};
+  s.domain.hi = {1, 1, 1};
+  for (std::size_t i = 0; i < s.grains.size(); ++i)  // converge on the centre
+    s.grains.velocity[i] = -5.0 * (s.grains.position[i] - Vec3{0.01, 0.01, 0.01});
+  DemOptions o;
+  o.walls = false;
+  Simulation sim = make_dem_simulation(std::move(s), o);
+  const GrainSet& g = sim.system().grains;
+  auto angular = [&] {
+    Vec3 L;
+    for (std::size_t i = 0; i < g.size(); ++i)
+      L += g.mass[i] * cross(g.position[i], g.velocity[i]) + g.inertia[i] * g.omega[i];
+    return L;
+  };
+  const Vec3 p0 = g.momentum(), L0 = angular();
+  double pscale = 0;
+  for (std::size_t i = 0; i < g.size(); ++i) pscale += g.mass[i] * norm(g.velocity[i]);
+  for (int k = 0; k < 3000; ++k) sim.step();
+  const auto* c = dynamic_cast<const Contacts*>(sim.find("contacts"));
+  EXPECT_GT(c->contact_count(), 20u);
+  EXPECT_LT(norm(g.momentum() - p0), 1e-12 * pscale);
+  EXPECT_LT(norm(angular() - L0), 1e-12 * pscale * 0.01);
+}
+
+TEST(Contacts, HistoryIsCarriedAcrossRebuildsBitForBit) {
+  // Pair forces are summed in (i, j) order whatever the list holds, so a run whose list is
+  // rebuilt hundreds of times must equal one that almost never rebuilds, if the springs carry.
+  auto run = [](double skin, long long& builds) {
+    DemOptions o;
+    o.gravity = true;
+    o.skin = skin;
+    Simulation sim = make_dem_simulation(falling_bed(), o);
+    for (int k = 0; k < 6000; ++k) sim.step();
+    builds = dynamic_cast<const Contacts*>(sim.find("contacts"))->neighbour_list()->builds();
+    return sim.system().grains;
+  };
+  long long few = 0, many = 0;
+  const GrainSet a = run(4e-3, few), b = run(2e-5, many);
+  EXPECT_GT(many, 20 * few);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a.position[i], b.position[i]) << i;
+    ASSERT_EQ(a.omega[i], b.omega[i]) << i;
+  }
+}
+
+TEST(Contacts, PairSlidingAcrossThePeriodicBoundaryFeelsNoBoundary) {
+  // Two grains pressed together and sheared, once straddling x = 0 and once in the middle.
+  auto run = [](double x0) {
+    Domain d = open_box();
+    System s = single_material_system(glass(0.5), d, 1e-6);
+    s.grains.add(0, {x0, 0.01, 0.01}, 2e-3, 2500, 0, {0.05, 0.02, -0.01});
+    s.grains.add(1, {x0 + 1.97e-3, 0.01, 0.0102}, 2e-3, 2500, 0, {-0.05, 0, 0.01});
+    DemOptions o;
+    o.walls = false;
+    Simulation sim = make_dem_simulation(std::move(s), o);
+    for (int k = 0; k < 300; ++k) sim.step();
+    return sim.system().grains;
+  };
+  const GrainSet a = run(0.019), b = run(0.009);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_NEAR(norm(a.velocity[i] - b.velocity[i]), 0.0, 1e-9);
+    EXPECT_NEAR(norm(a.omega[i] - b.omega[i]), 0.0, 1e-6);
+  }
+  EXPECT_GT(norm(a.omega[0]), 1.0);   // the tangential spring did work
+  EXPECT_LT(a.position[1].x, 0.005);  // grain 1 did wrap
+}
+
+// In-memory checkpoint.
+class MemoryState : public StateWriter, public StateReader {
+ public:
+  void put(const std::string& n, const std::vector<double>& d) override { real_[n] = d; }
+  void put(const std::string& n, const std::vector<std::int64_t>& d) override { int_[n] = d; }
+  std::vector<double> get_real(const std::string& n) const override { return real_.at(n); }
+  std::vector<std::int64_t> get_int(const std::string& n) const override { return int_.at(n); }
+  bool has(const std::string& n) const override { return real_.count(n) || int_.count(n); }
+
+ private:
+  std::map<std::string, std::vector<double>> real_;
+  std::map<std::string, std::vector<std::int64_t>> int_;
+};
+
+TEST(Contacts, RestartContinuesBitForBit) {
+  DemOptions o;
+  o.gravity = true;
+  o.skin = 1e-4;
+  Simulation a = make_dem_simulation(falling_bed(), o);
+  for (int k = 0; k < 3000; ++k) a.step();
+  MemoryState state;
+  for (const auto& e : a.effects()) e->save(state);
+  System copy = single_material_system(glass(0.3), a.system().domain, a.system().clock.dt);
+  copy.grains = a.system().grains;
+  copy.clock = a.system().clock;
+  Simulation b = make_dem_simulation(std::move(copy), o);
+  for (auto& e : b.effects()) e->load(state);
+  b.resume();
+  for (int k = 0; k < 3000; ++k) {
+    a.step();
+    b.step();
+  }
+  const GrainSet &ga = a.system().grains, &gb = b.system().grains;
+  for (std::size_t i = 0; i < ga.size(); ++i) {
+    ASSERT_EQ(ga.position[i], gb.position[i]) << i;
+    ASSERT_EQ(ga.velocity[i], gb.velocity[i]) << i;
+    ASSERT_EQ(ga.omega[i], gb.omega[i]) << i;
+  }
+}
+
+TEST(Contacts, StepLimitsFromRayleighTimeAndStability) {
+  System s = single_material_system(glass(0.051), open_box(), 1e-6);
+  s.grains.add(0, {0.005, 0.01, 0.01}, 1.8e-3, 2500, 0);
+  s.grains.add(1, {0.012, 0.01, 0.01}, 3e-3, 2500, 0);
+  Simulation sim = make_dem_simulation(std::move(s));
+  sim.initialise();
+  const StepLimit l = sim.step_limit();
+  const double G = 0.46e9 / (2 * 1.245);
+  const double tr = std::numbers::pi * 0.9e-3 * std::sqrt(2500 / G) / (0.1631 * 0.245 + 0.8766);
+  EXPECT_NEAR(l.warn, 0.2 * tr, 1e-15);
+  EXPECT_GT(l.refuse, l.warn);
+  EXPECT_LT(l.refuse, 10 * tr);
+  EXPECT_NE(l.reason.find("Rayleigh"), std::string::npos);
+}
+
+TEST(Contacts, PublishedListBalancesAndMatchesTheCount) {
+  DemOptions o;
+  o.gravity = true;
+  Simulation sim = make_dem_simulation(falling_bed(), o);
+  for (int k = 0; k < 5000; ++k) sim.step();
+  std::vector<Dataset> out;
+  for (const auto& e : sim.effects()) e->publish(sim.system(), out);
+  std::map<std::string, const Dataset*> by;
+  for (const auto& d : out) by[d.name] = &d;
+  ASSERT_TRUE(by.count("contacts/i") && by.count("contacts/force_normal"));
+  const std::size_t m = by["contacts/i"]->shape[0];
+  const std::size_t pp = dynamic_cast<const Contacts*>(sim.find("contacts"))->contact_count();
+  const std::size_t pw = dynamic_cast<const Walls*>(sim.find("walls"))->contact_count();
+  EXPECT_EQ(m, pp + pw);
+  EXPECT_GT(pp, 50u);
+  EXPECT_EQ(by["contacts/point"]->data.size(), 3 * m);
+  // Sum of all contact forces on the grains = what the effects added (gravity aside).
+  Vec3 sum_list, sum_grains;
+  const auto& j = by["contacts/j"]->data;
+  const auto& fnd = by["contacts/force_normal"]->data;
+  const auto& ftd = by["contacts/force_tangential"]->data;
+  for (std::size_t k = 0; k < m; ++k)
+    if (j[k] < 0)
+      sum_list += Vec3{fnd[3 * k] + ftd[3 * k], fnd[3 * k + 1] + ftd[3 * k + 1],
+                       fnd[3 * k + 2] + ftd[3 * k + 2]};
+  const GrainSet& g = sim.system().grains;
+  for (std::size_t i = 0; i < g.size(); ++i)
+    sum_grains += g.force[i] - g.mass[i] * sim.system().gravity;
+  EXPECT_LT(norm(sum_list - sum_grains), 1e-9 * norm(sum_grains) + 1e-12);
+}
+
+}  // namespace
+}  // namespace bedshear

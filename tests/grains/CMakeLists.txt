@@ -1,0 +1,1 @@
+bedshear_test(grains tests_generation.cpp)
