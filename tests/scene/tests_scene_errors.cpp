@@ -125,3 +125,17 @@ TEST(SceneErrors, SceneWithoutEffectsIsRefused) {
   const std::string m = error_of(replaced(kGood, "[effects.gravity]", ""));
   EXPECT_NE(m.find("names no effects"), std::string::npos) << m;
 }
+
+TEST(SceneErrors, NegativeViscosityIsOutOfBounds) {
+  const std::string m = error_of(replaced(kGood, "[effects.gravity]",
+                                          "[effects.gravity]\n[effects.fluid]\nviscosity = -0.651"));
+  EXPECT_NE(m.find("[effects.fluid] key 'viscosity'"), std::string::npos) << m;
+  EXPECT_NE(m.find("out of bounds > 0"), std::string::npos) << m;
+}
+
+TEST(SceneErrors, CouplingWithoutFluidNamesTheMissingEffect) {
+  const std::string m =
+      error_of(replaced(kGood, "[effects.gravity]", "[effects.gravity]\n[effects.drag]"));
+  EXPECT_NE(m.find("[effects.drag]"), std::string::npos) << m;
+  EXPECT_NE(m.find("needs effect 'fluid'"), std::string::npos) << m;
+}
