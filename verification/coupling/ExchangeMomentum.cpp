@@ -1,8 +1,11 @@
 // Momentum budget of the coupled system with the real fluid solver: grains thrown through still
 // liquid in a box periodic in x and y. The x-momentum of liquid and grains may change only by the
 // shear on the bottom wall and the lid; the table gives the budget residual against the momentum
-// the drag exchanged, for the coupling's cell-centred bookkeeping (exact by construction) and as
-// the staggered solver realises it.
+// the drag exchanged. Known to fail its check (see docs/coupling.md): the coupling's ledger
+// assumes the liquid took K (u(t + dt) - v) dt, as the FluidField contract says, while the
+// multi-stage implicit integrator applies K (u_stage - v) at its stages; and where alpha varies,
+// the solver's momentum form (divided by alpha rho, exchange interpolated to faces) is not
+// conservative. Not registered as a ctest for that reason; `bedshear verify` runs it.
 #include <cmath>
 #include <random>
 
@@ -53,9 +56,9 @@ CaseResult exchange_momentum(const Options& opt) {
       "exchange interpolated to faces, which conserves momentum only where alpha is uniform.";
   Table t("x-momentum budget",
           {"kernel", "virtual mass", "exchanged [kg m/s]", "residual / exchanged", "wall [s]"});
-  for (const std::string kernel : {"centre", "divided", "gaussian"})
+  for (const std::string kernel : {"none", "centre", "divided", "gaussian"})
     for (bool vm : {false, true}) {
-      if (opt.quick && kernel == "centre" && vm) continue;
+      if (opt.quick && (kernel == "centre" || kernel == "none") && vm) continue;
       Timer run;
       System sys;
       const double d = 0.002;
@@ -69,10 +72,12 @@ CaseResult exchange_momentum(const Options& opt) {
                        {0.05 + 0.05 * u(rng), 0, 0});
       std::vector<std::unique_ptr<Effect>> effects;
       effects.push_back(make_effect<FluidEffect>(sys, {{"cells", cells(8, 8, 8)}}));
-      effects.push_back(make_effect<VoidFraction>(sys, {{"kernel", kernel}}));
+      if (kernel != "none") effects.push_back(make_effect<VoidFraction>(sys, {{"kernel", kernel}}));
       effects.push_back(make_effect<Drag>(sys));
-      effects.push_back(make_effect<PressureGradientForce>(sys));
-      effects.push_back(make_effect<ViscousForce>(sys));
+      if (kernel != "none") {  // without a void fraction the liquid fills the cells: drag only
+        effects.push_back(make_effect<PressureGradientForce>(sys));
+        effects.push_back(make_effect<ViscousForce>(sys));
+      }
       if (vm) effects.push_back(make_effect<VirtualMass>(sys));
       Simulation sim(std::move(sys), std::move(effects));
       sim.initialise();
@@ -112,6 +117,10 @@ CaseResult exchange_momentum(const Options& opt) {
       const double residual = total() - p0 - wall_impulse;
       t.add_row(
           {kernel, std::string(vm ? "on" : "off"), exchanged, residual / exchanged, run.seconds()});
+      if (kernel == "none")
+        r.checks.push_back({"x-momentum budget residual / exchanged, alpha = 1, drag only",
+                            residual / exchanged, 0.0, 1e-9, false,
+                            "momentum conservation (to round-off and solver tolerance)"});
     }
   r.tables.push_back(t);
   r.wall_seconds = timer.seconds();
