@@ -112,17 +112,23 @@ void Contacts::rebuild(const System& sys) {
       const int a_end = old_rs[i + 1];
       for (int k = rs[i]; k < rs[i + 1] && a < a_end; ++k) {
         while (a < a_end && old_nb[a] < nb[k]) ++a;
-        if (a < a_end && old_nb[a] == nb[k]) xi_[k] = old_xi[a];
+        if (a < a_end && old_nb[a] == nb[k]) {
+          xi_[k] = old_xi[a];
+          touch_[k] = 1;  // so that the spring is reset if the pair has just separated
+        }
       }
     }
   } else if (!pending_.empty()) {
     for (std::size_t i = 0; i < n; ++i)
       for (int k = rs[i]; k < rs[i + 1]; ++k) {
         const std::int64_t a = g.id[i], b = g.id[nb[k]];
-        if (auto it = pending_.find({a, b}); it != pending_.end())
+        if (auto it = pending_.find({a, b}); it != pending_.end()) {
           xi_[k] = it->second;
-        else if (auto jt = pending_.find({b, a}); jt != pending_.end())
+          touch_[k] = 1;
+        } else if (auto jt = pending_.find({b, a}); jt != pending_.end()) {
           xi_[k] = -jt->second;
+          touch_[k] = 1;
+        }
       }
     pending_.clear();
   }

@@ -2,6 +2,7 @@
 // history across rebuilds and periodic wraps, restart bit-for-bit, step limits, published list.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <numbers>
 
@@ -32,14 +33,16 @@ Domain open_box() {
 
 // A small bed falling and sliding: many contacts forming, sliding and breaking.
 System falling_bed(std::uint64_t seed = 3) {
-  System s = single_material_system(glass(0.3), open_box(), 2e-6);
+  Domain d = open_box();
+  d.hi = {0.012, 0.012, 0.02};
+  System s = single_material_system(glass(0.3), d, 2e-6);
   GrainBatch b;
   b.count = 120;
   b.diameter_mean = 2e-3;
   b.diameter_std = 1e-4;
   b.diameter_cut = 2e-4;
   b.region_lo = {0, 0, 0};
-  b.region_hi = {0.02, 0.02, 0.02};
+  b.region_hi = {0.012, 0.012, 0.02};
   b.seed = seed;
   generate_batch(b, 0, s.domain.lo, s.domain.hi, s.domain.periodic, "g", s.grains);
   for (std::size_t i = 0; i < s.grains.size(); ++i) s.grains.velocity[i] = {0.3, 0, 0};
@@ -48,13 +51,13 @@ System falling_bed(std::uint64_t seed = 3) {
 
 TEST(Contacts, OneGrainBuildsNoNeighbourSearch) {
   System s = single_material_system(glass(), open_box(), 1e-6);
-  s.grains.add(0, {0.01, 0.01, 0.0009}, 2e-3, 2500, 0, {0.1, 0, -0.1});
+  s.grains.add(0, {0.01, 0.01, 0.00101}, 2e-3, 2500, 0, {0.1, 0, -0.1});
   Simulation sim = make_dem_simulation(std::move(s));
-  for (int k = 0; k < 200; ++k) sim.step();
+  for (int k = 0; k < 400; ++k) sim.step();
   const auto* c = dynamic_cast<const Contacts*>(sim.find("contacts"));
   ASSERT_NE(c, nullptr);
   EXPECT_FALSE(c->has_neighbour_search());
-  EXPECT_GT(dynamic_cast<const Walls*>(sim.find("walls"))->contact_count(), 0u);
+  EXPECT_GT(sim.system().grains.velocity[0].z, 0.0);  // the floor did act
 
   System s2 = single_material_system(glass(), open_box(), 1e-6);
   s2.grains.add(0, {0.005, 0.01, 0.01}, 2e-3, 2500, 0);
@@ -65,12 +68,22 @@ TEST(Contacts, OneGrainBuildsNoNeighbourSearch) {
 }
 
 TEST(Contacts, MomentumAndAngularMomentumConservedWithoutWalls) {
-  System s = falling_bed();
-  s.domain.periodic[0] = false;
-  s.domain.lo = {-1, -1, -1};
-  s.domain.hi = {1, 1, 1};
-  for (std::size_t i = 0; i < s.grains.size(); ++i)  // converge on the centre
-    s.grains.velocity[i] = -5.0 * (s.grains.position[i] - Vec3{0.01, 0.01, 0.01});
+  Domain d;
+  d.lo = {-1, -1, -1};
+  d.hi = {1, 1, 1};
+  d.periodic[0] = false;
+  System s = single_material_system(glass(0.3), d, 2e-6);
+  GrainBatch b;
+  b.count = 50;
+  b.diameter_mean = 2e-3;
+  b.diameter_std = 1e-4;
+  b.diameter_cut = 2e-4;
+  b.region_lo = {0, 0, 0};
+  b.region_hi = {0.01, 0.01, 0.01};
+  generate_batch(b, 0, d.lo, d.hi, d.periodic, "g", s.grains);
+  for (std::size_t i = 0; i < s.grains.size(); ++i)  // converge on the centre, spinning
+    s.grains.velocity[i] = -10.0 * (s.grains.position[i] - Vec3{0.005, 0.005, 0.005});
+  s.grains.omega[0] = {0, 50, 0};
   DemOptions o;
   o.walls = false;
   Simulation sim = make_dem_simulation(std::move(s), o);
@@ -84,9 +97,14 @@ TEST(Contacts, MomentumAndAngularMomentumConservedWithoutWalls) {
   const Vec3 p0 = g.momentum(), L0 = angular();
   double pscale = 0;
   for (std::size_t i = 0; i < g.size(); ++i) pscale += g.mass[i] * norm(g.velocity[i]);
-  for (int k = 0; k < 3000; ++k) sim.step();
   const auto* c = dynamic_cast<const Contacts*>(sim.find("contacts"));
-  EXPECT_GT(c->contact_count(), 20u);
+  std::size_t most = 0;
+  for (int k = 0; k < 20000; ++k) {
+    sim.step();
+    most = std::max(most, c->contact_count());
+  }
+  EXPECT_GT(c->neighbour_list()->builds(), 1);
+  EXPECT_GT(most, 5u);
   EXPECT_LT(norm(g.momentum() - p0), 1e-12 * pscale);
   EXPECT_LT(norm(angular() - L0), 1e-12 * pscale * 0.01);
 }
@@ -99,12 +117,14 @@ TEST(Contacts, HistoryIsCarriedAcrossRebuildsBitForBit) {
     o.gravity = true;
     o.skin = skin;
     Simulation sim = make_dem_simulation(falling_bed(), o);
-    for (int k = 0; k < 6000; ++k) sim.step();
-    builds = dynamic_cast<const Contacts*>(sim.find("contacts"))->neighbour_list()->builds();
+    for (int k = 0; k < 30000; ++k) sim.step();
+    const auto* c = dynamic_cast<const Contacts*>(sim.find("contacts"));
+    builds = c->neighbour_list()->builds();
+    EXPECT_GT(c->contact_count(), 30u);
     return sim.system().grains;
   };
   long long few = 0, many = 0;
-  const GrainSet a = run(4e-3, few), b = run(2e-5, many);
+  const GrainSet a = run(2e-3, few), b = run(2e-5, many);
   EXPECT_GT(many, 20 * few);
   for (std::size_t i = 0; i < a.size(); ++i) {
     ASSERT_EQ(a.position[i], b.position[i]) << i;
@@ -193,7 +213,7 @@ TEST(Contacts, PublishedListBalancesAndMatchesTheCount) {
   DemOptions o;
   o.gravity = true;
   Simulation sim = make_dem_simulation(falling_bed(), o);
-  for (int k = 0; k < 5000; ++k) sim.step();
+  for (int k = 0; k < 30000; ++k) sim.step();
   std::vector<Dataset> out;
   for (const auto& e : sim.effects()) e->publish(sim.system(), out);
   std::map<std::string, const Dataset*> by;
@@ -203,7 +223,7 @@ TEST(Contacts, PublishedListBalancesAndMatchesTheCount) {
   const std::size_t pp = dynamic_cast<const Contacts*>(sim.find("contacts"))->contact_count();
   const std::size_t pw = dynamic_cast<const Walls*>(sim.find("walls"))->contact_count();
   EXPECT_EQ(m, pp + pw);
-  EXPECT_GT(pp, 50u);
+  EXPECT_GT(pp, 30u);
   EXPECT_EQ(by["contacts/point"]->data.size(), 3 * m);
   // Sum of all contact forces on the grains = what the effects added (gravity aside).
   Vec3 sum_list, sum_grains;

@@ -94,7 +94,7 @@ TEST(Generation, CountFromSolidVolume) {
 
 TEST(Generation, NoOverlapInsideRegionIdsContinue) {
   GrainSet g;
-  GrainBatch large = small_batch(150, 3);
+  GrainBatch large = small_batch(100, 3);
   large.diameter_mean = 3e-3;
   large.region_lo = {0, 0, 0};
   large.region_hi = {0.03, 0.015, 0.015};
