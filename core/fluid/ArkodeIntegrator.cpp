@@ -38,6 +38,8 @@ class Arkode final : public TimeIntegrator {
     check(ARKStepSetPreconditioner(mem_, psetup, psolve), "ARKStepSetPreconditioner");
     check(ARKStepSetJacTimes(mem_, nullptr, jtimes), "ARKStepSetJacTimes");
     check(ARKStepSetLinear(mem_, 0), "ARKStepSetLinear");  // affine f_I, constant Jacobian
+    // f_I at a stage solution follows from the stage equation: saves one f_I per stage.
+    check(ARKStepSetDeduceImplicitRhs(mem_, SUNTRUE), "ARKStepSetDeduceImplicitRhs");
     check(ARKStepSetMaxNumSteps(mem_, s.max_steps), "ARKStepSetMaxNumSteps");
   }
   ~Arkode() override {

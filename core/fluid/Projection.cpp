@@ -66,7 +66,7 @@ void Projection::set_coefficients(const Eigen::VectorXd& coef) {
     coef_mean_ = mean;
     SpMat Sm = poisson(ops_, mean, 0);
     pin_ = Sm.coeff(0, 0);
-    pre_.factor(poisson(ops_, mean, pin_), nx, ops_.lay.cells() / nx, pin_);
+    pre_.factor(Sm, nx, ops_.lay.cells() / nx, pin_);  // the solver adds the pin itself
   }
   if (!uniform_) S_ = poisson(ops_, coef, pin_);
 }

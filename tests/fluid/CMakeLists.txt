@@ -1,0 +1,1 @@
+bedshear_test(fluid tests_operators.cpp tests_solver.cpp tests_hard_cases.cpp tests_effect.cpp)

@@ -1,0 +1,83 @@
+// Discrete operators of the staggered grid against identities they must satisfy exactly.
+#include <gtest/gtest.h>
+
+#include "fluid/MacOperators.hpp"
+#include "fluid/PeriodicXSolver.hpp"
+#include "fluid/Projection.hpp"
+
+namespace bedshear {
+namespace {
+
+Grid paper_grid(int nx, int ny, int nz, double stretch = 1, bool py = false) {
+  return Grid::box({0, 0, 0}, {0.1, 0.04, 0.03}, nx, ny, nz, stretch, py);
+}
+
+TEST(FluidOperators, DivergenceIsMinusGradientTranspose) {
+  const MacOperators ops(paper_grid(6, 5, 4, 3.0));
+  const SpMat R = ops.D + SpMat(ops.G.transpose()) * ops.volume.asDiagonal();
+  EXPECT_LT(R.cwiseAbs().sum(), 1e-18);
+  // Divergence of a constant field along periodic x is zero; of the gradient of a constant too.
+  Eigen::VectorXd ones = Eigen::VectorXd::Ones(static_cast<Eigen::Index>(ops.lay.cells()));
+  EXPECT_LT((ops.G * ones).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+TEST(FluidOperators, ViscousMatrixSymmetricAndExactForLinearProfile) {
+  const MacOperators ops(paper_grid(3, 4, 7, 5.0));
+  const SpMat K = ops.K;
+  EXPECT_LT((K - SpMat(K.transpose())).cwiseAbs().sum(), 1e-15 * K.cwiseAbs().sum());
+  // u = z / H along x has zero Laplacian with the lid at 1 and the bottom at 0 (no side walls
+  // would be needed for that: use periodic y).
+  const MacOperators op2(paper_grid(3, 4, 7, 5.0, true));
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(op2.lay.size));
+  for (std::size_t f = 0; f < op2.lay.block(0); ++f)
+    u[static_cast<Eigen::Index>(f)] = op2.lay.centre(2, op2.lay.where(0, f)[2]) / 0.03;
+  const Eigen::VectorXd r = op2.K * u - op2.lid_K;
+  EXPECT_LT(r.cwiseAbs().maxCoeff(), 1e-13 * op2.K.diagonal().maxCoeff());
+}
+
+TEST(FluidOperators, PeriodicXSolverInvertsItsOperator) {
+  const MacOperators ops(paper_grid(7, 5, 6, 2.0));
+  const Eigen::Index n = ops.length(1);
+  SpMat M = 0.3 * SpMat(ops.K.block(ops.begin(1), ops.begin(1), n, n));
+  M += SpMat(ops.volume.segment(ops.begin(1), n).asDiagonal());
+  PeriodicXSolver s;
+  s.factor(M, 7, ops.lay.lines(1));
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -1, 2).array().sin();
+  Eigen::VectorXd x(n);
+  s.solve(b.data(), x.data());
+  EXPECT_LT((M * x - b).norm(), 1e-12 * b.norm());
+}
+
+TEST(FluidOperators, ProjectionSatisfiesVariableAlphaContinuity) {
+  const MacOperators ops(paper_grid(8, 6, 10, 2.0));
+  const auto C = static_cast<Eigen::Index>(ops.lay.cells());
+  const auto N = static_cast<Eigen::Index>(ops.lay.size);
+  // A bed-like alpha varying in x and z, a random predicted velocity and d(alpha)/dt with zero
+  // total (grain volume is conserved).
+  Eigen::VectorXd alpha(C), dadt(C);
+  for (int k = 0; k < 10; ++k)
+    for (int j = 0; j < 6; ++j)
+      for (int i = 0; i < 8; ++i) {
+        const auto c = static_cast<Eigen::Index>(ops.lay.cell(i, j, k));
+        alpha[c] = k < 5 ? 0.45 + 0.05 * std::sin(i + 2.0 * j) : 1.0;
+        dadt[c] = k < 5 ? 0.01 * std::cos(3.0 * i + j) : 0.0;
+      }
+  dadt.array() -= dadt.dot(ops.cell_volume) / ops.cell_volume.sum();
+  const Eigen::VectorXd af = ops.to_faces * alpha;
+  Eigen::VectorXd u = Eigen::VectorXd::LinSpaced(N, 0, 50).array().sin() * 0.1;
+  Projection P(ops);
+  P.set_coefficients(af);
+  Eigen::VectorXd phi;
+  double incompat = 0;
+  const double s = 1e-4 / 931;
+  const int it =
+      P.solve((ops.D * af.cwiseProduct(u) + ops.cell_volume.cwiseProduct(dadt)) / s, phi, incompat);
+  EXPECT_GT(it, 0);  // non-uniform along x: conjugate gradients
+  u -= s * ops.G * phi;
+  const Eigen::VectorXd res = dadt + (ops.D * af.cwiseProduct(u)).cwiseQuotient(ops.cell_volume);
+  EXPECT_LT(res.cwiseAbs().maxCoeff(), 1e-9);  // against a divergence of O(100) 1/s before
+  EXPECT_LT(std::abs(incompat * s), 1e-12);    // returned in the units of the scaled rhs
+}
+
+}  // namespace
+}  // namespace bedshear
