@@ -184,6 +184,20 @@ void Contacts::add_grain_forces(System& sys) {
           touch_[k] = 0;
           xi[k] = {};
         }
+        // About to touch or just apart: the damping window may still overlap the contact.
+        // (Windows are h |v_n| / 2 wide, well below 1 % of the radii at DEM speeds.)
+        if (h > 0 && dist2 < 1.0201 * rsum * rsum) {
+          const PairLaw& law = one_law ? laws_[0] : laws_[mat[i] * n_materials_ + mat[j]];
+          const double dist = std::sqrt(dist2);
+          const Vec3 nrm = (1.0 / dist) * d;
+          const double vn = dot(ve[i] - ve[j], nrm);  // rotation has no normal component
+          const double fn = window_damping(law, rsum - dist, vn, ri * rad[j] / rsum,
+                                           mass[i] * mass[j] / (mass[i] + mass[j]), h);
+          if (fn != 0) {
+            fi += fn * nrm;
+            fc[j] -= fn * nrm;
+          }
+        }
         continue;
       }
       const PairLaw& law = one_law ? laws_[0] : laws_[mat[i] * n_materials_ + mat[j]];

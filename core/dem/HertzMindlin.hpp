@@ -39,6 +39,30 @@ inline double effective_shear(double E1, double nu1, double E2, double nu2) {
   return 1.0 / (2 * (2 - nu1) * (1 + nu1) / E1 + 2 * (2 - nu2) * (1 + nu2) / E2);
 }
 
+// Normal damping force (> 0 repulsive) for overlap d (may be <= 0) and normal relative velocity
+// vn (< 0 approaching): the mean over the step window [t - h/2, t + h/2] described above. It is
+// nonzero also just before and just after the contact, when the window overlaps it; h = 0 gives
+// the sampled C d^(1/4) d'.
+inline double normal_damping(const PairLaw& law, double d, double vn, double r_eff, double m_eff,
+                             double h) {
+  if (law.damp <= 0) return 0;
+  const double c = law.damp * std::sqrt(2 * law.E_star * std::sqrt(r_eff) * m_eff);
+  if (h > 0) {
+    const double dp = std::max(d - 0.5 * h * vn, 0.0), dm = std::max(d + 0.5 * h * vn, 0.0);
+    return 0.8 * c * (dp * std::sqrt(std::sqrt(dp)) - dm * std::sqrt(std::sqrt(dm))) / h;
+  }
+  return d > 0 ? -c * std::sqrt(std::sqrt(d)) * vn : 0.0;
+}
+
+// The damping impulse of a pair whose window touches the contact while the grains do not
+// overlap at t (d <= 0, |d| < h |vn| / 2): no spring, no friction; clipped if asked.
+inline double window_damping(const PairLaw& law, double d, double vn, double r_eff, double m_eff,
+                             double h) {
+  if (h <= 0 || d + 0.5 * h * std::fabs(vn) <= 0) return 0;
+  const double f = normal_damping(law, d, vn, r_eff, m_eff, h);
+  return law.clip && f < 0 ? 0.0 : f;
+}
+
 // The force of one contact. Inputs: overlap d > 0, unit normal n (pointing towards grain i),
 // effective radius and mass, relative contact-point velocities of i with respect to j: `v_step`
 // (mid-step, integrates the spring over `dt`) and `v_est` (full-step estimate, for the damping),
@@ -57,15 +81,7 @@ inline ContactForce hertz_mindlin(const PairLaw& law, double d, const Vec3& n, d
   const double st = 8 * law.G_star * a;
   const double vn = dot(v_est, n);  // < 0 approaching: d' = -vn
   double fn = (2.0 / 3.0) * sn * d;
-  if (law.damp > 0) {
-    const double c = law.damp * std::sqrt(2 * law.E_star * std::sqrt(r_eff) * m_eff);
-    if (h > 0) {
-      const double dp = std::max(d - 0.5 * h * vn, 0.0), dm = std::max(d + 0.5 * h * vn, 0.0);
-      fn += 0.8 * c * (dp * std::sqrt(std::sqrt(dp)) - dm * std::sqrt(std::sqrt(dm))) / h;
-    } else {
-      fn -= c * std::sqrt(std::sqrt(d)) * vn;
-    }
-  }
+  fn += normal_damping(law, d, vn, r_eff, m_eff, h);
   if (law.clip && fn < 0) fn = 0;
 
   // Spring: integrate the mid-step tangential velocity, then rotate xi into the tangent plane
@@ -78,15 +94,18 @@ inline ContactForce hertz_mindlin(const PairLaw& law, double d, const Vec3& n, d
     const double p2 = norm2(proj);
     xi = p2 > 0 ? std::sqrt(xi2 / p2) * proj : Vec3{};
   }
+  // Coulomb: the trial force (spring and damping) is capped at mu |F_n|. When sliding, the
+  // spring is set to carry the capped force alone (Luding 2008), so the trial force of the next
+  // step keeps the sliding direction and the friction impulse while sliding is exactly mu times
+  // the normal one (keeping the damping's share in the spring instead, as LAMMPS does, leaves a
+  // spring that pushes forward as the contact unloads: 15 % less spin at e = 0.5).
   const Vec3 vt = v_est - vn * n;
-  const double gt = law.damp * std::sqrt(st * m_eff);
-  Vec3 ft = -st * xi - gt * vt;
-  const double ft2 = norm2(ft);
+  Vec3 ft = -st * xi - law.damp * std::sqrt(st * m_eff) * vt;
   const double cap = law.mu * std::fabs(fn);
+  const double ft2 = norm2(ft);
   if (ft2 > cap * cap) {
-    // Sliding: scale to the Coulomb limit; the spring keeps the part the damping does not carry.
     ft *= cap / std::sqrt(ft2);
-    xi = (-1.0 / st) * (ft + gt * vt);
+    xi = (-1.0 / st) * ft;
   }
   return {fn, ft};
 }

@@ -114,17 +114,22 @@ void Walls::add_grain_forces(System& sys) {
       const WallPlane& wp = planes_[p];
       const std::size_t s = i * nw + p;
       const double gap = wp.high ? hi[wp.axis] - x[wp.axis] : x[wp.axis] - lo[wp.axis];
+      Vec3 nrm{};
+      nrm[wp.axis] = wp.high ? -1.0 : 1.0;
+      const Vec3 vw = wp.lid ? Vec3{u_lid, 0, 0} : Vec3{};
+      const PairLaw& law = laws_[material_[i]];
       if (gap >= r) {
         if (touch_[s]) {
           touch_[s] = 0;
           xi_[s] = {};
         }
+        // About to touch or just apart: the damping window may still overlap the contact.
+        if (h > 0 && gap < 1.01 * r) {
+          const double fn = window_damping(law, r - gap, dot(ve[i] - vw, nrm), r, g.mass[i], h);
+          if (fn != 0) fc_[i] += fn * nrm;
+        }
         continue;
       }
-      Vec3 nrm{};
-      nrm[wp.axis] = wp.high ? -1.0 : 1.0;
-      const Vec3 vw = wp.lid ? Vec3{u_lid, 0, 0} : Vec3{};
-      const PairLaw& law = laws_[material_[i]];
       const double lever = 0.5 * (r + gap);  // to the middle of the overlap
       const Vec3 v_step = contact_velocity(g.velocity[i], vw, g.omega[i], {}, lever, 0, nrm);
       const Vec3 v_est = contact_velocity(ve[i], vw, we[i], {}, lever, 0, nrm);

@@ -31,7 +31,8 @@ CaseResult oblique_impact(const Options& opt) {
     double tan_theta;
   };
   std::vector<Row> rows = {{1.0, "kept", 6.0}, {0.5, "clipped", 4.0}};
-  if (!opt.quick) rows.insert(rows.end(), {{1.0, "kept", 10.0}, {0.5, "clipped", 8.0}});
+  if (!opt.quick)
+    rows.insert(rows.end(), {{1.0, "kept", 10.0}, {0.9, "clipped", 6.0}, {0.5, "clipped", 8.0}});
   for (const Row& row : rows) {
     ImpactSetup s;
     s.wall = true;
