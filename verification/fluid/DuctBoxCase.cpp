@@ -11,10 +11,10 @@
 
 namespace bedshear::verify {
 
-std::vector<DuctRun> duct_meshes(const DuctBox& b, bool quick) {
+// Meshes 16x15 * 2^l for l = first..last (one cell in x).
+std::vector<DuctRun> duct_meshes(const DuctBox& b, int first, int last) {
   std::vector<DuctRun> runs;
-  const int max_level = quick ? 3 : 4;  // 16x15, 32x30, 64x60 (, 128x120)
-  for (int l = 0; l < max_level; ++l) runs.push_back(solve_duct(b, 1, 16 << l, 15 << l));
+  for (int l = first; l <= last; ++l) runs.push_back(solve_duct(b, 1, 16 << l, 15 << l));
   return runs;
 }
 
@@ -30,7 +30,7 @@ CaseResult duct_box(const Options& opt) {
   const double uc = duct_velocity(b.W / 2, b.H / 2, b.U, b.W, b.H);
   const double Q = duct_flow_rate(b.U, b.W, b.H);
   const double Fb = duct_bottom_force(b.U, b.W, b.H, b.mu, b.L);
-  const auto runs = duct_meshes(b, opt.quick);
+  const auto runs = duct_meshes(b, 0, opt.quick ? 2 : 3);
   Table t("Duct: errors against the series (one cell in x)",
           {"mesh", "centre err / U", "order", "centre-line err / U", "L2 err / U", "order",
            "flow rate rel. err", "order", "bottom force rel. err", "order", "lid force [N]",

@@ -11,7 +11,7 @@
 
 namespace bedshear::verify {
 
-std::vector<DuctRun> duct_meshes(const DuctBox& b, bool quick);
+std::vector<DuctRun> duct_meshes(const DuctBox& b, int first, int last);
 
 CaseResult duct_gci(const Options& opt) {
   Timer timer;
@@ -22,7 +22,9 @@ CaseResult duct_gci(const Options& opt) {
       "Grid convergence index on the duct meshes (refinement ratio 2, one cell in x): "
       "apparent order, extrapolated value, GCI_fine, asymptotic-range ratio, and whether "
       "GCI_fine brackets the true error of the finest mesh against the series.";
-  const auto runs = duct_meshes(b, opt.quick);
+  // The probed centre (W/2, H/2) is a cell centre in z on 16x15 but a face on the finer meshes, so
+  // 16x15 is not geometrically similar for that quantity: the checks use the finest triplet.
+  const auto runs = duct_meshes(b, opt.quick ? 1 : 0, opt.quick ? 3 : 4);
   struct Q {
     std::string name;
     double exact;
