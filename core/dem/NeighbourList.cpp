@@ -11,7 +11,7 @@ PeriodicImage::PeriodicImage(const Domain& d) {
   for (int a = 0; a < 3; ++a)
     if (d.periodic[a]) {
       L[a] = d.hi[a] - d.lo[a];
-      inv[a] = 1.0 / L[a];
+      half[a] = 0.5 * L[a];
     }
 }
 

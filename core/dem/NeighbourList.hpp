@@ -12,16 +12,23 @@
 
 namespace bedshear {
 
-// Minimum-image separation a - b along periodic axes, without branches on the hot path.
+// Minimum-image separation a - b along periodic axes. Positions are wrapped into the box, so one
+// correction by L suffices (a branch, cheaper than rounding, which is a library call here).
 struct PeriodicImage {
-  double L[3] = {0, 0, 0}, inv[3] = {0, 0, 0};  // 0 along non-periodic axes
+  double L[3] = {0, 0, 0}, half[3] = {0, 0, 0};  // 0 along non-periodic axes
   explicit PeriodicImage(const Domain& d);
   PeriodicImage() = default;
+  static void fold(double& s, double L, double half) {
+    if (s > half)
+      s -= L;
+    else if (s < -half)
+      s += L;
+  }
   Vec3 operator()(const Vec3& a, const Vec3& b) const {
     Vec3 s = a - b;
-    if (L[0] > 0) s.x -= L[0] * std::nearbyint(s.x * inv[0]);
-    if (L[1] > 0) s.y -= L[1] * std::nearbyint(s.y * inv[1]);
-    if (L[2] > 0) s.z -= L[2] * std::nearbyint(s.z * inv[2]);
+    if (L[0] > 0) fold(s.x, L[0], half[0]);
+    if (L[1] > 0) fold(s.y, L[1], half[1]);
+    if (L[2] > 0) fold(s.z, L[2], half[2]);
     return s;
   }
 };

@@ -102,7 +102,8 @@ void Walls::add_grain_forces(System& sys) {
   // Forces are evaluated at the end of the step being taken (time + dt), except at t = 0.
   const double u_lid = sys.domain.lid_schedule.velocity(sys.clock.time + dt);
   const std::size_t nw = planes_.size();
-  const Vec3 lo = sys.domain.lo, hi = sys.domain.hi;
+  const double lo[3] = {sys.domain.lo.x, sys.domain.lo.y, sys.domain.lo.z};
+  const double hi[3] = {sys.domain.hi.x, sys.domain.hi.y, sys.domain.hi.z};
   fc_.assign(n, Vec3{});
   tc_.assign(n, Vec3{});
   const Vec3* ve = vel_.velocity().data();
@@ -110,10 +111,18 @@ void Walls::add_grain_forces(System& sys) {
   for (std::size_t i = 0; i < n; ++i) {
     const double r = g.radius[i];
     const Vec3 x = g.position[i];
+    const double* xc = &x.x;
     for (std::size_t p = 0; p < nw; ++p) {
       const WallPlane& wp = planes_[p];
       const std::size_t s = i * nw + p;
-      const double gap = wp.high ? hi[wp.axis] - x[wp.axis] : x[wp.axis] - lo[wp.axis];
+      const double gap = wp.high ? hi[wp.axis] - xc[wp.axis] : xc[wp.axis] - lo[wp.axis];
+      if (gap >= 1.01 * r) {  // the common case: far from this wall
+        if (touch_[s]) {
+          touch_[s] = 0;
+          xi_[s] = {};
+        }
+        continue;
+      }
       Vec3 nrm{};
       nrm[wp.axis] = wp.high ? -1.0 : 1.0;
       const Vec3 vw = wp.lid ? Vec3{u_lid, 0, 0} : Vec3{};
@@ -124,7 +133,7 @@ void Walls::add_grain_forces(System& sys) {
           xi_[s] = {};
         }
         // About to touch or just apart: the damping window may still overlap the contact.
-        if (h > 0 && gap < 1.01 * r) {
+        if (h > 0) {
           const double fn = window_damping(law, r - gap, dot(ve[i] - vw, nrm), r, g.mass[i], h);
           if (fn != 0) fc_[i] += fn * nrm;
         }
