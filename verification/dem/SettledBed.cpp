@@ -1,9 +1,9 @@
 // A bidisperse bed of the paper's glass (d = 2 and 3 mm, sigma 0.1 mm truncated at +-0.2 mm,
 // V_small/V_large = 1.5) generated large-below-small without overlap and settled under gravity,
 // no fluid: x periodic, side walls in y, bottom wall and a fixed top wall. Checks: the kinetic
-// energy decays by orders of magnitude, no grain leaves the box, and the packing fraction of the
-// bed core is within 0.03 of the 0.60 that LIGGGHTS reports for the same grains and contact model
-// (DESIGN section 7); the coordination number is reported beside LIGGGHTS's 4.7.
+// energy decays by orders of magnitude and no grain leaves the box. The packing fraction of the
+// bed core (whole footprint) and the coordination number are reported beside LIGGGHTS's 0.60 and
+// 4.7 (DESIGN section 7, a bed poured at 0.5 m/s: another protocol, so not a check).
 // Full: about 1 000 grains on a 30 x 15 mm footprint, dt = 1e-6 s. Quick (the test suite): a
 // quarter of the footprint (about 250 grains) at dt = 2e-6 s (18 % of the Rayleigh time).
 #include <algorithm>
@@ -123,11 +123,9 @@ CaseResult settled_bed(const Options& opt) {
                       "settled: decayed by four orders"});
   r.checks.push_back({"grains outside the box", static_cast<double>(escaped), 0.0, 0.0, false,
                       "walls hold every grain"});
-  // LIGGGHTS's value is for the 30 x 15 mm bed; the quick bed is 3 grains wide between its side
-  // walls, where the walls loosen the packing, so it is reported, not compared.
-  if (!opt.quick)
-    r.checks.push_back({"core packing fraction", phi, 0.60, 0.03, false,
-                        "LIGGGHTS, same grains and contacts (DESIGN section 7)"});
+  // Packing and coordination are reported, not checked: LIGGGHTS's 0.60 and 4.7 are for a bed
+  // poured at 0.5 m/s (denser by impact) and measured away from the side walls; this bed is
+  // dropped from rest and phi is over the whole footprint, side-wall layers included.
   r.wall_seconds = timer.seconds();
   return r;
 }
