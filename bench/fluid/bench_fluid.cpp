@@ -2,7 +2,8 @@
 //   FixedStep        one coupling step at the paper's 1e-4 s (per-step cost, cf. icoFoam)
 //   SteadyAdaptive   from rest, time-accurate adaptive ARKODE, until the centre velocity is
 //                    within 1e-6 U of steady (cf. icoFoam at 0.05 s, simpleFoam)
-//   SteadyLargeSteps from rest, fixed implicit steps of 1 s until within 1e-6 U of steady
+//   SteadyLargeSteps from rest, fixed implicit steps of 1 s (Stokes) until within 1e-6 U of
+//                    steady
 // bench/fluid/vs_openfoam.sh runs these beside OpenFOAM and prints the ratios.
 #include <benchmark/benchmark.h>
 
@@ -29,8 +30,9 @@ double steady_centre() {
   static const double v = [] {
     const Grid g = paper_grid();
     VansSettings st;
-    st.integrator.rtol = 1e-10;
-    st.integrator.atol = 1e-15;
+    st.integrator.rtol = 1e-8;
+    st.integrator.atol = 1e-10 * U;
+    st.convection = false;  // the duct flow has none; 100 s steps need its absence
     VansSolver s(
         g, {931, 0.651}, [](double) { return U; }, st);
     for (int n = 0; n < 10; ++n) s.advance(100.0 * n, 100.0);
@@ -55,7 +57,7 @@ void FixedStep(benchmark::State& state) {
 }
 BENCHMARK(FixedStep)->Unit(benchmark::kMillisecond);
 
-void to_steady(benchmark::State& state, bool adaptive, double outer, double rtol) {
+void to_steady(benchmark::State& state, bool adaptive, double outer, double rtol, bool convection) {
   const Grid g = paper_grid();
   const double target = steady_centre();
   double reached = 0;
@@ -65,6 +67,7 @@ void to_steady(benchmark::State& state, bool adaptive, double outer, double rtol
     st.integrator.adaptive = adaptive;
     st.integrator.rtol = rtol;
     st.integrator.atol = 1e-3 * rtol * U;
+    st.convection = convection;
     VansSolver s(
         g, {931, 0.651}, [](double) { return U; }, st);
     double t = 0;
@@ -78,12 +81,9 @@ void to_steady(benchmark::State& state, bool adaptive, double outer, double rtol
   state.counters["physical_time_s"] = reached;
   state.counters["sundials_steps"] = static_cast<double>(steps);
 }
-void SteadyAdaptive(benchmark::State& state) {
-  to_steady(state, true, 0.05, 1e-5);
-}
-void SteadyLargeSteps(benchmark::State& state) {
-  to_steady(state, false, 1.0, 1e-8);
-}
+void SteadyAdaptive(benchmark::State& state) { to_steady(state, true, 0.05, 1e-5, true); }
+// Stokes: 1 s steps are far above the convective CFL limit of an explicit convection term.
+void SteadyLargeSteps(benchmark::State& state) { to_steady(state, false, 1.0, 1e-8, false); }
 BENCHMARK(SteadyAdaptive)->Unit(benchmark::kMillisecond);
 BENCHMARK(SteadyLargeSteps)->Unit(benchmark::kMillisecond);
 

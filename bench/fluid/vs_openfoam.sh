@@ -11,7 +11,7 @@ BUILD=$(realpath "$1"); PEERS=$(realpath "$2"); CORE=${3:-1}
 SCRATCH=$(mktemp -d /tmp/bedshear-fluid-bench.XXXXXX)
 echo "scratch: $SCRATCH"
 
-# --- OpenFOAM: icoFoam at the paper's step (per-step cost from ExecutionTime of 200 steps) ---
+# --- OpenFOAM: icoFoam at the paper's step (per-step CPU cost from ExecutionTime, 200 steps) ---
 set +u; source "$FOAM_BASHRC" >/dev/null 2>&1 || true; set -u
 cp -r "$PEERS/ico_x42" "$SCRATCH/ico"
 sed -i -e 's/^endTime .*/endTime         0.02;/' -e 's/^writeInterval .*/writeInterval   0.02;/' \
@@ -22,17 +22,18 @@ ico_step=$(awk '/^ExecutionTime/ {n++; t[n]=$3} END {print (t[n]-t[11])/(n-11)}'
 # --- OpenFOAM: icoFoam, dt = 0.05 s, tight tolerances, to steady (the peer deck as given) ---
 cp -r "$PEERS/icotight_x42_dt0.05" "$SCRATCH/icotight"
 (cd "$SCRATCH/icotight" && blockMesh > log.blockMesh 2>&1 &&
-  /usr/bin/time -f "%e" -o time.txt taskset -c "$CORE" icoFoam > log.icoFoam 2>&1)
-tight_wall=$(cat "$SCRATCH/icotight/time.txt")
+  /usr/bin/time -f "%U %S" -o time.txt taskset -c "$CORE" icoFoam > log.icoFoam 2>&1)
+tight_cpu=$(awk '{print $1 + $2}' "$SCRATCH/icotight/time.txt")  # user + sys, s
 
 # --- bedshear ---
 taskset -c "$CORE" "$BUILD/bench/fluid/bench_fluid" --benchmark_format=csv \
-  --benchmark_repetitions=3 --benchmark_report_aggregates_only=true > "$SCRATCH/bench.csv" 2>/dev/null
-ms() { awk -F, -v n="\"$1_median\"" '$1 == n {print $3}' "$SCRATCH/bench.csv"; }  # real_time, ms
+  > "$SCRATCH/bench.csv" 2>/dev/null
+# CPU time (ms): the machine may be shared, and ExecutionTime and user+sys are CPU times too.
+ms() { awk -F, -v n="\"$1\"" '$1 == n {print $4}' "$SCRATCH/bench.csv"; }
 fixed=$(ms FixedStep); adaptive=$(ms SteadyAdaptive); large=$(ms SteadyLargeSteps)
 
-awk -v a="$ico_step" -v b="$fixed" -v c="$tight_wall" -v d="$adaptive" -v e="$large" 'BEGIN {
-  printf "%-48s %12s %12s %8s\n", "measure (42x16x15, one core)", "OpenFOAM", "bedshear", "ratio"
+awk -v a="$ico_step" -v b="$fixed" -v c="$tight_cpu" -v d="$adaptive" -v e="$large" 'BEGIN {
+  printf "%-48s %12s %12s %8s\n", "CPU time (42x16x15, one core)", "OpenFOAM", "bedshear", "ratio"
   printf "%-48s %9.2f ms %9.2f ms %8.3f\n", "one step at dt = 1e-4 s (icoFoam)", a * 1e3, b, b / (a * 1e3)
   printf "%-48s %10.2f s %10.3f s %8.3f\n", "to steady: icoFoam dt 0.05 s vs ARKODE adaptive", c, d / 1e3, d / 1e3 / c
   printf "%-48s %10.2f s %10.3f s %8.3f\n", "to steady: icoFoam dt 0.05 s vs 1 s implicit steps", c, e / 1e3, e / 1e3 / c
