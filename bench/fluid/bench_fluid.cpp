@@ -52,8 +52,11 @@ void FixedStep(benchmark::State& state) {
     s.advance(t, 1e-4);
     t += 1e-4;
   }
-  state.counters["linear_iters_per_step"] = benchmark::Counter(
-      static_cast<double>(s.stats().linear_iterations) / static_cast<double>(s.stats().steps));
+  // The same counters in every benchmark (the CSV reporter needs them).
+  state.counters["linear_iters_per_step"] =
+      static_cast<double>(s.stats().linear_iterations) / static_cast<double>(s.stats().steps);
+  state.counters["physical_time_s"] = t;
+  state.counters["sundials_steps"] = static_cast<double>(s.stats().steps);
 }
 BENCHMARK(FixedStep)->Unit(benchmark::kMillisecond);
 
@@ -78,12 +81,17 @@ void to_steady(benchmark::State& state, bool adaptive, double outer, double rtol
     reached = t;
     steps = s.stats().steps;
   }
+  state.counters["linear_iters_per_step"] = 0;
   state.counters["physical_time_s"] = reached;
   state.counters["sundials_steps"] = static_cast<double>(steps);
 }
-void SteadyAdaptive(benchmark::State& state) { to_steady(state, true, 0.05, 1e-5, true); }
+void SteadyAdaptive(benchmark::State& state) {
+  to_steady(state, true, 0.05, 1e-5, true);
+}
 // Stokes: 1 s steps are far above the convective CFL limit of an explicit convection term.
-void SteadyLargeSteps(benchmark::State& state) { to_steady(state, false, 1.0, 1e-8, false); }
+void SteadyLargeSteps(benchmark::State& state) {
+  to_steady(state, false, 1.0, 1e-8, false);
+}
 BENCHMARK(SteadyAdaptive)->Unit(benchmark::kMillisecond);
 BENCHMARK(SteadyLargeSteps)->Unit(benchmark::kMillisecond);
 
