@@ -32,7 +32,10 @@ HertzReference hertz_reference(const ImpactSetup& s) {
   const double v = s.speed;
   h.overlap_max = std::pow(15 * h.m_eff * v * v / (16 * h.E_star * std::sqrt(h.r_eff)), 0.4);
   h.force_max = 4.0 / 3.0 * h.E_star * std::sqrt(h.r_eff) * std::pow(h.overlap_max, 1.5);
-  h.contact_time = 2.9432 * h.overlap_max / v;
+  // t_c = 2 (delta_max / v) int_0^1 (1 - x^(5/2))^(-1/2) dx = (4/5) B(2/5, 1/2) delta_max / v;
+  // the constant's customary 2.9432 is short by 2.6e-5, more than the finest steps' error.
+  const double c = 0.8 * std::tgamma(0.4) * std::tgamma(0.5) / std::tgamma(0.9);  // 2.943275...
+  h.contact_time = c * h.overlap_max / v;
   return h;
 }
 
