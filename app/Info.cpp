@@ -12,6 +12,12 @@
 namespace bedshear::app {
 
 namespace {
+// A pipe inside a markdown table cell ends the cell.
+std::string cell(std::string s) {
+  for (std::size_t p = 0; (p = s.find('|', p)) != std::string::npos; p += 2) s.insert(p, "\\");
+  return s;
+}
+
 void print_section(const SectionSchema& s, const std::string& format, const std::string& heading) {
   if (format == "markdown") {
     std::cout << fmt::format("### `{}`\n\n{}\n\n", heading, s.doc);
@@ -31,7 +37,7 @@ void print_section(const SectionSchema& s, const std::string& format, const std:
                                p.unit.empty() ? "1" : p.unit,
                                p.default_value ? "`" + format_value(*p.default_value) + "`"
                                                : "required",
-                               format_bounds(p), p.doc);
+                               cell(format_bounds(p)), cell(p.doc));
     std::cout << "\n";
     return;
   }
