@@ -1,12 +1,14 @@
 #!/usr/bin/env python3
 """Plots of the verification report: for every table with an error column and a wall-time
-column, error against wall time (the accuracy-cost curve), log-log; one PNG per table.
+column, error against wall time (the accuracy-cost curve), log-log, points joined in the table's order
+(coarse to fine); one PNG per table.
 
 usage: plot_report.py out/verification/results.json out/verification/plots
 """
 import json
 import math
 import os
+import textwrap
 import sys
 
 import matplotlib
@@ -42,14 +44,13 @@ def main(results_path, out_dir):
                        and r[wall] > 0 and r[e] and math.isfinite(r[e])]
                 if len(pts) < 2:
                     continue
-                pts.sort()
                 ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o-", label=cols[e])
             if not ax.lines:
                 plt.close(fig)
                 continue
             ax.set_xlabel(cols[wall])
             ax.set_ylabel("error")
-            ax.set_title(f"{case['name']}: {table['title']}", fontsize=9)
+            ax.set_title(textwrap.fill(f"{case['name']}: {table['title']}", 60), fontsize=8)
             ax.grid(True, which="both", alpha=0.3)
             ax.legend(fontsize=7)
             fig.tight_layout()
