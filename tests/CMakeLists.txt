@@ -1,10 +1,19 @@
 # Unit and integration tests, one folder per core module.
 include(GoogleTest)
+# Registers a test executable's tests; in the sanitizer build with the leak suppressions.
+function(bedshear_discover target)
+  if(BEDSHEAR_SANITIZE)
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT
+      "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizer/lsan.supp")
+  else()
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60)
+  endif()
+endfunction()
 function(bedshear_test name)
   add_executable(test_${name} ${ARGN})
   target_link_libraries(test_${name} PRIVATE GTest::gtest_main bedshear::verification bedshear_warnings)
   target_include_directories(test_${name} PRIVATE ${PROJECT_SOURCE_DIR})
-  gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60)
+  bedshear_discover(test_${name})
 endfunction()
 
 add_subdirectory(analysis)

@@ -9,6 +9,10 @@ target_link_libraries(bedshear_verification PUBLIC bedshear::scene bedshear::ana
 function(bedshear_verification_case name)
   add_test(NAME verify.${name} COMMAND bedshear verify --quick --case ${name})
   set_tests_properties(verify.${name} PROPERTIES LABELS verification)
+  if(BEDSHEAR_SANITIZE)
+    set_tests_properties(verify.${name} PROPERTIES ENVIRONMENT
+      "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizer/lsan.supp")
+  endif()
 endfunction()
 
 add_subdirectory(analysis)  # GCI

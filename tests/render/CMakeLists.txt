@@ -3,4 +3,4 @@ add_executable(test_render tests_render.cpp)
 target_link_libraries(test_render PRIVATE GTest::gtest_main bedshear::render PNG::PNG
                       bedshear_warnings)
 target_include_directories(test_render PRIVATE ${PROJECT_SOURCE_DIR})
-gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60)
+bedshear_discover(test_render)
