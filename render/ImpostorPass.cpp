@@ -78,8 +78,8 @@ float f(double x) {
 }  // namespace
 
 ImpostorPass::ImpostorPass() {
-  sphere_prog_ = link(shaders::sphere_vertex, shaders::sphere_fragment);
-  capsule_prog_ = link(shaders::capsule_vertex, shaders::capsule_fragment);
+  sphere_prog_ = link(shaders::sphere_vertex, shaders::sphere_fragment.c_str());
+  capsule_prog_ = link(shaders::capsule_vertex, shaders::capsule_fragment.c_str());
 }
 
 ImpostorPass::~ImpostorPass() {

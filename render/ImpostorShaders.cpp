@@ -1,5 +1,7 @@
 #include "render/ImpostorShaders.hpp"
 
+#include <string>
+
 namespace bedshear::render::shaders {
 
 // clang-format off
@@ -82,13 +84,8 @@ void main() {
 }
 )GLSL";
 
-const char* const sphere_fragment = R"GLSL(#version 450 core
-layout(depth_greater) out float gl_FragDepth;
-in vec3 v_pos;
-flat in vec4 v_sphere;
-flat in vec3 v_colour;
-flat in vec4 v_occlusion;
-out vec4 o_colour;
+// What both fragment shaders share: sRGB transfer, the view ray, the lighting, the depth write.
+const char* const fragment_common = R"GLSL(out vec4 o_colour;
 uniform mat4 u_proj;
 uniform int u_ortho;
 uniform int u_flat;
@@ -133,7 +130,15 @@ void write_depth(vec3 p) {
   vec4 clip = u_proj * vec4(p, 1.0);
   gl_FragDepth = 0.5 * (clip.z / clip.w) + 0.5;
 }
-void main() {
+)GLSL";
+
+const std::string sphere_fragment = std::string(R"GLSL(#version 450 core
+layout(depth_greater) out float gl_FragDepth;
+in vec3 v_pos;
+flat in vec4 v_sphere;
+flat in vec3 v_colour;
+flat in vec4 v_occlusion;
+)GLSL") + fragment_common + R"GLSL(void main() {
   vec3 ro, rd;
   view_ray(v_pos, ro, rd);
   vec3 c = v_sphere.xyz;
@@ -152,58 +157,13 @@ void main() {
 }
 )GLSL";
 
-const char* const capsule_fragment = R"GLSL(#version 450 core
+const std::string capsule_fragment = std::string(R"GLSL(#version 450 core
 layout(depth_greater) out float gl_FragDepth;
 in vec3 v_pos;
 flat in vec4 v_end0;
 flat in vec3 v_end1;
 flat in vec3 v_colour;
-out vec4 o_colour;
-uniform mat4 u_proj;
-uniform int u_ortho;
-uniform int u_flat;
-
-// Exact sRGB transfer: light in linear space, store sRGB.
-vec3 to_linear(vec3 c) {
-  return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(0.04045, c));
-}
-vec3 to_srgb(vec3 c) {
-  c = clamp(c, 0.0, 1.0);
-  return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(0.0031308, c));
-}
-
-// The view ray through this fragment, in view space (camera at the origin looking along -z).
-void view_ray(vec3 pos, out vec3 ro, out vec3 rd) {
-  if (u_ortho == 1) {
-    ro = vec3(pos.xy, 0.0);
-    rd = vec3(0.0, 0.0, -1.0);
-  } else {
-    ro = vec3(0.0);
-    rd = normalize(pos);
-  }
-}
-
-// Key light from the upper left front, a dimmer fill from the right, hemispheric ambient, a
-// soft highlight and a darkened rim that outlines each shape like an ink line.
-vec3 shade(vec3 base, vec3 n, vec3 v, float ao) {
-  if (u_flat == 1) return base;
-  vec3 albedo = to_linear(base);
-  vec3 key = normalize(vec3(-0.45, 0.70, 0.55));
-  vec3 fill = normalize(vec3(0.70, -0.15, 0.70));
-  float diffuse = 0.72 * max(dot(n, key), 0.0) + 0.20 * max(dot(n, fill), 0.0);
-  float ambient = 0.16 + 0.10 * (0.5 + 0.5 * n.y);
-  float spec = 0.18 * pow(max(dot(n, normalize(key + v)), 0.0), 48.0);
-  vec3 c = albedo * (ambient * ao + diffuse * mix(1.0, ao, 0.6)) + vec3(spec * ao);
-  float facing = max(dot(n, v), 0.0);
-  c *= mix(0.30, 1.0, smoothstep(0.05, 0.32, facing));
-  return to_srgb(c);
-}
-
-void write_depth(vec3 p) {
-  vec4 clip = u_proj * vec4(p, 1.0);
-  gl_FragDepth = 0.5 * (clip.z / clip.w) + 0.5;
-}
-// Nearest hit of ro + t rd with a sphere (t may be negative: the ray starts mid-scene).
+)GLSL") + fragment_common + R"GLSL(// Nearest hit of ro + t rd with a sphere (t may be negative: the ray starts mid-scene).
 float sphere_hit(vec3 ro, vec3 rd, vec3 c, float r) {
   vec3 oc = ro - c;
   float b = dot(oc, rd);
