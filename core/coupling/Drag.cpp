@@ -73,7 +73,8 @@ void Drag::after_fluid(System& sys) {
   resize(g.size());
   if (g.empty()) return;
   const GrainWeights& w = grain_weights(sys);
-  for (std::size_t i = 0; i < g.size(); ++i) uf_[i] = w.sample(i, sys.fluid->u);
+  // The velocity the liquid's drag acted on: the grains then get exactly the opposite.
+  for (std::size_t i = 0; i < g.size(); ++i) uf_[i] = w.sample(i, sys.fluid->u_exchange);
 }
 
 void Drag::add_grain_forces(System& sys) {

@@ -1,5 +1,6 @@
 // The only file that speaks SUNDIALS: ARKODE's ARKStep with SPGMR and user preconditioning.
 #include <arkode/arkode_arkstep.h>
+#include <arkode/arkode_butcher.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_spgmr.h>
@@ -10,48 +11,105 @@
 #include <string>
 
 #include "common/Error.hpp"
+#include "fluid/SundialsEigenOps.hpp"
 #include "fluid/TimeIntegrator.hpp"
 
 namespace bedshear {
 
 namespace {
 
+// IMEX Euler as an additive pair, ARS(1,1,1): stage 1 is y_n, stage 2 backward Euler for f_I
+// with f_E(y_n) explicit; y_{n+1} is stage 2. No embedding: fixed steps only.
+struct EulerTables {
+  ARKodeButcherTable implicit = nullptr, explicit_ = nullptr;
+  EulerTables() {
+    double c[2] = {0, 1}, ai[4] = {0, 0, 0, 1}, bi[2] = {0, 1}, ae[4] = {0, 0, 1, 0},
+           be[2] = {1, 0};
+    implicit = ARKodeButcherTable_Create(2, 1, 0, c, ai, bi, nullptr);
+    explicit_ = ARKodeButcherTable_Create(2, 1, 0, c, ae, be, nullptr);
+  }
+  ~EulerTables() {
+    ARKodeButcherTable_Free(implicit);
+    ARKodeButcherTable_Free(explicit_);
+  }
+  EulerTables(const EulerTables&) = delete;
+  EulerTables& operator=(const EulerTables&) = delete;
+};
+
 class Arkode final : public TimeIntegrator {
  public:
   Arkode(SplitOde& ode, const IntegratorSettings& s) : ode_(ode), set_(s) {
+    if (s.method == Method::euler && s.adaptive)
+      throw InputError("fluid.method", "euler has no error estimate to adapt its steps with",
+                       "use method = \"ark324\" with integrator = \"adaptive\", or fixed steps");
     check(SUNContext_Create(nullptr, &ctx_), "SUNContext_Create");
     y_ = N_VNew_Serial(static_cast<sunindextype>(ode.size()), ctx_);
     N_VConst(0.0, y_);
+    use_eigen_ops(y_);  // before anything clones it
+    yn_ = N_VClone(y_);
+    stage_sum_ = N_VClone(y_);
+    mean_ = N_VClone(y_);
     mem_ = ARKStepCreate(ode.has_explicit() ? fe : nullptr, fi, 0.0, y_, ctx_);
     if (!mem_) throw NumericalError("fluid: ARKStepCreate failed");
     ARKStepSetErrHandlerFn(mem_, quiet, this);
+    // Lagrange dense output needs no right-hand side at the step ends (Hermite costs two more
+    // f_E + f_I per step); nothing here reads dense output.
+    check(ARKStepSetInterpolantType(mem_, ARK_INTERP_LAGRANGE), "ARKStepSetInterpolantType");
     ARKStepSetUserData(mem_, this);
     check(ARKStepSStolerances(mem_, s.rtol, s.atol), "ARKStepSStolerances");
-    if (ode.has_explicit())
-      check(ARKStepSetTableNum(mem_, ARKODE_ARK324L2SA_DIRK_4_2_3, ARKODE_ARK324L2SA_ERK_4_2_3),
+    const bool ex = ode.has_explicit();
+    if (s.method == Method::euler) {
+      check(ARKStepSetTables(mem_, 1, 0, euler_.implicit, ex ? euler_.explicit_ : nullptr),
+            "ARKStepSetTables");
+    } else {
+      check(ARKStepSetTableNum(mem_, ARKODE_ARK324L2SA_DIRK_4_2_3,
+                               ex ? ARKODE_ARK324L2SA_ERK_4_2_3 : ARKODE_ERK_NONE),
             "ARKStepSetTableNum");
-    else
-      check(ARKStepSetTableNum(mem_, ARKODE_ARK324L2SA_DIRK_4_2_3, ARKODE_ERK_NONE),
-            "ARKStepSetTableNum");
+    }
+    ARKodeButcherTable bi = nullptr, be = nullptr;
+    check(ARKStepGetCurrentButcherTables(mem_, &bi, &be), "ARKStepGetCurrentButcherTables");
+    c_.assign(bi->c, bi->c + bi->stages);
+    b_.assign(bi->b, bi->b + bi->stages);
+    stiffly_accurate_ = true;
+    for (int i = 0; i < bi->stages; ++i)
+      stiffly_accurate_ = stiffly_accurate_ && bi->A[bi->stages - 1][i] == bi->b[i];
+    check(ARKStepSetPostprocessStageFn(mem_, stage_done), "ARKStepSetPostprocessStageFn");
+    check(ARKStepSetPostprocessStepFn(mem_, step_done), "ARKStepSetPostprocessStepFn");
     ls_ = SUNLinSol_SPGMR(y_, SUN_PREC_RIGHT, 30, ctx_);
     check(ARKStepSetLinearSolver(mem_, ls_, nullptr), "ARKStepSetLinearSolver");
     check(ARKStepSetPreconditioner(mem_, psetup, psolve), "ARKStepSetPreconditioner");
     check(ARKStepSetJacTimes(mem_, nullptr, jtimes), "ARKStepSetJacTimes");
     check(ARKStepSetLinear(mem_, 0), "ARKStepSetLinear");  // affine f_I, constant Jacobian
-    // f_I at a stage solution follows from the stage equation: saves one f_I per stage.
-    check(ARKStepSetDeduceImplicitRhs(mem_, SUNTRUE), "ARKStepSetDeduceImplicitRhs");
     check(ARKStepSetMaxNumSteps(mem_, s.max_steps), "ARKStepSetMaxNumSteps");
   }
   ~Arkode() override {
     ARKStepFree(&mem_);
+    N_VDestroy(yn_);
+    N_VDestroy(stage_sum_);
+    N_VDestroy(mean_);
     SUNLinSolFree(ls_);
     N_VDestroy(y_);
     SUNContext_Free(&ctx_);
   }
 
-  void advance(double t, double dt, double* y) override {
+  void advance(double t, double dt, double* y, double* mean) override {
     const auto n = static_cast<sunindextype>(ode_.size());
     std::copy(y, y + n, N_VGetArrayPointer(y_));
+    // With a mean requested, f_I is evaluated at each stage solution: then y_{n+1} - y_n =
+    // h sum b_i f(Y_i) holds to round-off, which the exact exchange relies on. Without, f_I is
+    // deduced from the stage equation, which keeps the Krylov residual out of y_{n+1}: better for
+    // steps far beyond the viscous time (there f_I(Y) amplifies it by h |J|).
+    const bool deduce = mean == nullptr;
+    if (deduce != deduce_)
+      check(ARKStepSetDeduceImplicitRhs(mem_, deduce ? SUNTRUE : SUNFALSE),
+            "ARKStepSetDeduceImplicitRhs");
+    deduce_ = deduce;
+    N_VScale(1.0, y_, yn_);
+    N_VConst(0.0, mean_);
+    nodes_.clear();
+    tn_ = t;
+    dt_ = dt;
+    seen_.assign(c_.size(), false);
     check(ARKStepReInit(mem_, ode_.has_explicit() ? fe : nullptr, fi, t, y_), "ARKStepReInit");
     check(ARKStepSetStopTime(mem_, t + dt), "ARKStepSetStopTime");
     if (set_.adaptive) {
@@ -63,7 +121,11 @@ class Arkode final : public TimeIntegrator {
     }
     double tret = t;
     check(ARKStepEvolve(mem_, t + dt, y_, &tret, ARK_NORMAL), "ARKStepEvolve");
-    std::copy(N_VGetArrayPointer(y_), N_VGetArrayPointer(y_) + n, y);
+    // The result is the last step's own solution (step_done keeps it), not what Evolve returns
+    // at the stop time: that is the dense-output interpolant, of degree 0 (a mean of the two
+    // ends) for a first-order table.
+    std::copy(N_VGetArrayPointer(yn_), N_VGetArrayPointer(yn_) + n, y);
+    if (mean) std::copy(N_VGetArrayPointer(mean_), N_VGetArrayPointer(mean_) + n, mean);
 
     long v = 0, e = 0, i = 0;
     ARKStepGetNumSteps(mem_, &v), stats_.steps += v;
@@ -74,9 +136,13 @@ class Arkode final : public TimeIntegrator {
     if (set_.adaptive) ARKStepGetLastStep(mem_, &h0_);
   }
   const IntegratorStats& stats() const override { return stats_; }
+  const std::vector<Node>& quadrature() const override { return nodes_; }
   double last_step() const override { return h0_; }
   void set_initial_step(double h) override { h0_ = h; }
   const char* method() const override {
+    if (set_.method == Method::euler)
+      return ode_.has_explicit() ? "ARKODE ARKStep IMEX Euler ARS(1,1,1), SPGMR"
+                                 : "ARKODE ARKStep backward Euler, SPGMR";
     return ode_.has_explicit() ? "ARKODE ARKStep IMEX ARK3(2)4L[2]SA, SPGMR"
                                : "ARKODE ARKStep ESDIRK ARK3(2)4L[2]SA, SPGMR";
   }
@@ -106,6 +172,54 @@ class Arkode final : public TimeIntegrator {
     self(p).ode_.preconditioner_solve(N_VGetArrayPointer(r), N_VGetArrayPointer(z), gamma);
     return 0;
   }
+  // Stage bookkeeping for the time average. A stage is known by its time t_n + c_i h; a stage at
+  // or before the last one seen starts a new attempt of the step (the previous one failed).
+  static int stage_done(sunrealtype t, N_Vector y, void* p) {
+    Arkode& a = self(p);
+    sunrealtype h = 0;
+    ARKStepGetCurrentStep(a.mem_, &h);
+    std::size_t i = 0;
+    for (std::size_t k = 1; k < a.c_.size(); ++k)
+      if (std::abs(t - (a.tn_ + a.c_[k] * h)) < std::abs(t - (a.tn_ + a.c_[i] * h))) i = k;
+    const bool restart =
+        std::find(a.seen_.begin() + static_cast<long>(i), a.seen_.end(), true) != a.seen_.end();
+    if (restart || h != a.h_) {
+      a.seen_.assign(a.c_.size(), false);
+      N_VConst(0.0, a.stage_sum_);
+    }
+    a.h_ = h;
+    a.seen_[i] = true;
+    N_VLinearSum(1.0, a.stage_sum_, a.b_[i], y, a.stage_sum_);
+    return 0;
+  }
+  static int step_done(sunrealtype t, N_Vector y, void* p) {
+    Arkode& a = self(p);
+    // Stages ARKODE may not report: an explicit first stage is y_n, the last stage of a stiffly
+    // accurate table is y_{n+1}. Any other unreported stage would make the average wrong.
+    const std::size_t s = a.c_.size();
+    if (!a.seen_[0]) N_VLinearSum(1.0, a.stage_sum_, a.b_[0], a.yn_, a.stage_sum_);
+    if (s > 1 && !a.seen_[s - 1]) {
+      if (!a.stiffly_accurate_) return a.unreported(s - 1);
+      N_VLinearSum(1.0, a.stage_sum_, a.b_[s - 1], y, a.stage_sum_);
+    }
+    for (std::size_t i = 1; i + 1 < s; ++i)
+      if (!a.seen_[i] && a.b_[i] != 0) return a.unreported(i);
+    if (std::none_of(a.seen_.begin(), a.seen_.end(), [](bool b) { return b; }))
+      ARKStepGetCurrentStep(a.mem_, &a.h_);
+    const double w = a.h_ / a.dt_;
+    N_VLinearSum(1.0, a.mean_, w, a.stage_sum_, a.mean_);
+    for (std::size_t i = 0; i < a.c_.size(); ++i)
+      if (a.b_[i] != 0) a.nodes_.push_back({a.tn_ + a.c_[i] * a.h_, w * a.b_[i]});
+    a.tn_ = t;
+    N_VScale(1.0, y, a.yn_);
+    a.seen_.assign(a.c_.size(), false);
+    N_VConst(0.0, a.stage_sum_);
+    return 0;
+  }
+  int unreported(std::size_t i) {
+    last_error_ = "stage " + std::to_string(i) + " was not reported: no time average";
+    return -1;
+  }
   static void quiet(int, const char*, const char* fn, char* msg, void* p) {
     self(p).last_error_ = std::string(fn) + ": " + msg;
   }
@@ -120,6 +234,14 @@ class Arkode final : public TimeIntegrator {
 
   SplitOde& ode_;
   IntegratorSettings set_;
+  EulerTables euler_;
+  std::vector<double> c_, b_;  // implicit nodes and weights
+  std::vector<bool> seen_;     // stages of the current attempt
+  bool stiffly_accurate_ = false;
+  bool deduce_ = false;  // ARKODE's default
+  N_Vector yn_ = nullptr, stage_sum_ = nullptr, mean_ = nullptr;
+  std::vector<Node> nodes_;
+  double tn_ = 0, dt_ = 0, h_ = 0;
   SUNContext ctx_ = nullptr;
   N_Vector y_ = nullptr;
   SUNLinearSolver ls_ = nullptr;

@@ -24,6 +24,11 @@ SectionSchema FluidEffect::schema() {
                  "fixed: one ARKODE step per coupling step; adaptive: ARKODE chooses its steps "
                  "inside each coupling step to meet rtol/atol")
               .def(std::string("fixed")),
+          choice("method", {"ark324", "euler"},
+                 "time integrator: ark324, additive Runge-Kutta ARK3(2)4L[2]SA (third order, "
+                 "three implicit stages, adaptive or fixed); euler, IMEX Euler ARS(1,1,1) (first "
+                 "order, one implicit stage, fixed steps only, about a third of the cost)")
+              .def(std::string("ark324")),
           real("rtol", "", "relative tolerance (step control when adaptive; Krylov solves always)")
               .def(1e-6)
               .above(0)
@@ -67,6 +72,7 @@ FluidEffect::FluidEffect(const Params& p, System& sys) {
 
   VansSettings s;
   s.integrator.adaptive = p.text("integrator") == "adaptive";
+  s.integrator.method = p.text("method") == "euler" ? Method::euler : Method::ark324;
   s.integrator.rtol = p.real("rtol");
   s.integrator.atol = p.real("atol");
   s.convection = p.boolean("convection");
@@ -140,23 +146,33 @@ void FluidEffect::save(StateWriter& w) const {
   const VansSolver::State s = solver_->state();
   w.put("fluid/velocity", s.u);
   w.put("fluid/velocity_start", s.u_start);
+  w.put("fluid/velocity_mean", s.u_mean);
+  w.put("fluid/velocity_exchange", s.u_exchange);
+  w.put("fluid/alpha_faces", s.alpha_faces);
+  w.put("fluid/alpha_cells", s.alpha_cells);
   w.put("fluid/pressure", s.p);
-  w.put("fluid/scalars", std::vector<double>{s.t_end, s.dt_last, s.h_last, max_residual_run_});
+  w.put("fluid/scalars",
+        std::vector<double>{s.t_end, s.dt_last, s.h_last, max_residual_run_, s.lid_mean});
 }
 
 void FluidEffect::load(const StateReader& r) {
   VansSolver::State s;
   s.u = r.get_real("fluid/velocity");
   s.u_start = r.get_real("fluid/velocity_start");
+  s.u_mean = r.get_real("fluid/velocity_mean");
+  s.u_exchange = r.get_real("fluid/velocity_exchange");
+  s.alpha_faces = r.get_real("fluid/alpha_faces");
+  s.alpha_cells = r.get_real("fluid/alpha_cells");
   s.p = r.get_real("fluid/pressure");
   const auto sc = r.get_real("fluid/scalars");
-  if (sc.size() != 4)
+  if (sc.size() != 5)
     throw InputError("checkpoint", "fluid/scalars has the wrong length",
                      "restart from a checkpoint written by this version");
   s.t_end = sc[0];
   s.dt_last = sc[1];
   s.h_last = sc[2];
   max_residual_run_ = sc[3];
+  s.lid_mean = sc[4];
   solver_->set_state(s);
 }
 

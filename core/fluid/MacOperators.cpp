@@ -139,6 +139,9 @@ MacOperators::MacOperators(const Grid& g) : lay(g) {
     to_centres[a] = assemble(C, N, tc);
     grad_to_centres[a] = assemble(C, N, tgc);
   }
+  SpMat stacked = to_centres[0] + to_centres[1] + to_centres[2];  // disjoint column blocks
+  from_centres =
+      volume.cwiseInverse().asDiagonal() * SpMat(stacked.transpose()) * cell_volume.asDiagonal();
 }
 
 }  // namespace bedshear

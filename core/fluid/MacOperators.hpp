@@ -24,6 +24,10 @@ struct MacOperators {
   SpMat D, G;                       // divergence (with areas) and gradient
   SpMat to_faces;                   // average of the two cells either side of each face
   std::array<SpMat, 3> to_centres;  // velocity component a at cell centres
+  // Cell fields to the faces as the adjoint of to_centres in the volume-weighted inner product,
+  // sum_f V_f (from_centres c)_f u_f = sum_c V_c c_c (to_centres u)_c for every face field u:
+  // what the liquid takes on its faces is what the grains see at the centres (exchange terms).
+  SpMat from_centres;
   std::array<SpMat, 3> grad_to_centres;  // face gradients to centres (one-sided at walls)
   std::array<SpMat, 3> advecting;        // I_b: velocity b at every unknown
   std::array<SpMat, 3> derivative;       // Dx_b: d(u_a)/dx_b at every unknown

@@ -5,6 +5,7 @@
 // with f_E non-stiff (convection) and f_I stiff (viscosity, drag, the lid, constant sources).
 #include <cstddef>
 #include <memory>
+#include <vector>
 
 namespace bedshear {
 
@@ -21,7 +22,13 @@ class SplitOde {
   virtual void preconditioner_solve(const double* r, double* z, double gamma) = 0;
 };
 
+enum class Method {
+  ark324,  // ARK3(2)4L[2]SA (Kennedy & Carpenter 2003): third order, embedded second order
+  euler,   // IMEX Euler, ARS(1,1,1) (Ascher, Ruuth & Spiteri 1997): first order, one solve
+};
+
 struct IntegratorSettings {
+  Method method = Method::ark324;
   bool adaptive = false;    // false: fixed steps of `fixed_step` (0: one step per advance)
   double fixed_step = 0;    // s
   double rtol = 1e-6;       // relative tolerance (adaptive error control; Krylov tolerance always)
@@ -43,7 +50,18 @@ class TimeIntegrator {
   virtual ~TimeIntegrator() = default;
   // Advances y from t to t + dt. The method restarts at t (a one-step method keeps no history),
   // so the result depends only on (t, dt, y, initial step): restarts are exact.
-  virtual void advance(double t, double dt, double* y) = 0;
+  // `mean` (may be null) receives the method's own time average of y over [t, t + dt],
+  //   mean = sum_k (h_k / dt) sum_i b_i Y_ki   (internal steps k, stages Y_ki, implicit weights b),
+  // so that for f_I affine in y the integrator applied exactly dt f_I(mean) (constant part aside):
+  // the impulse of any linear term (drag, wall shear) follows from it to round-off. Without a
+  // mean the adapter may compute y more accurately for very stiff steps (ArkodeIntegrator.cpp).
+  virtual void advance(double t, double dt, double* y, double* mean = nullptr) = 0;
+  // Nodes and weights (t_ki, (h_k / dt) b_i) of that average in the last advance; they sum to 1.
+  // Time-dependent forcing (the lid) averages with them as the method applied it.
+  struct Node {
+    double t, w;
+  };
+  virtual const std::vector<Node>& quadrature() const = 0;
   virtual const IntegratorStats& stats() const = 0;
   // Last internal step (adaptive mode): the first trial step of the next advance.
   virtual double last_step() const = 0;
@@ -51,8 +69,9 @@ class TimeIntegrator {
   virtual const char* method() const = 0;
 };
 
-// ARKODE ARKStep, additive Runge-Kutta ARK3(2)4L[2]SA (Kennedy & Carpenter 2003): explicit
-// convection, ESDIRK for the rest, Krylov (GMRES) linear solves with our preconditioner.
+// ARKODE ARKStep with the tables of `s.method`: explicit convection, (ES)DIRK for the rest,
+// Krylov (GMRES) linear solves with our preconditioner. Throws InputError("fluid.method") for
+// adaptive steps with a method that has no embedded error estimate.
 std::unique_ptr<TimeIntegrator> make_arkode_integrator(SplitOde& ode, const IntegratorSettings& s);
 
 }  // namespace bedshear

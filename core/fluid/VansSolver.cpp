@@ -28,11 +28,16 @@ VansSolver::VansSolver(const Grid& grid, const VansProperties& props, LidVelocit
       nu_(props.viscosity / props.density),
       lid_(std::move(lid)),
       settings_(settings),
-      projection_(ops_) {
+      projection_(ops_),
+      convection_(ops_) {
   const auto N = static_cast<Eigen::Index>(ops_.lay.size);
   u_ = Eigen::VectorXd::Zero(N);
   p_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(ops_.lay.cells()));
-  alpha_f_ = Eigen::VectorXd::Ones(N);
+  alpha_f_ = u_mean_ = u_exchange_ = Eigen::VectorXd::Ones(N);
+  u_mean_.setZero();
+  u_exchange_.setZero();
+  alpha_c_ = Eigen::VectorXd::Ones(p_.size());
+  convection_.set_alpha(alpha_f_, alpha_c_);
   drag_ = source_ = Eigen::VectorXd::Zero(N);
   dalpha_dt_ = Eigen::VectorXd::Zero(p_.size());
   kdiag_ = ops_.K.diagonal().cwiseQuotient(ops_.volume);
@@ -48,35 +53,52 @@ VansSolver::~VansSolver() = default;
 void VansSolver::exchange_terms(const FluidField* ex, double dt) {
   const auto C = p_.size();
   const double rho = props_.density;
+  source_ = -(ops_.G * p_) / rho;
   if (!ex) {
     alpha_f_.setOnes();
+    alpha_c_.setOnes(C);
     drag_.setZero();
     dalpha_dt_.setZero();
-    source_ = -(ops_.G * p_) / rho;
+    convection_.set_alpha(alpha_f_, alpha_c_);
     return;
   }
   Eigen::Map<const Eigen::VectorXd> alpha(ex->alpha.data(), C), alpha0(ex->alpha_prev.data(), C);
   Eigen::Map<const Eigen::VectorXd> beta(ex->beta.data(), C);
-  alpha_f_ = ops_.to_faces * alpha;
+  // Faces see the cells through from_centres, the adjoint of the sampling at the centres, so the
+  // liquid takes exactly what the grains get; alpha is held at its new value over the step.
+  const Eigen::VectorXd ones = Eigen::VectorXd::Ones(C);
+  const Eigen::VectorXd alpha_f0 =
+      Eigen::VectorXd::Ones(u_.size()) - ops_.from_centres * (ones - alpha0);
+  alpha_f_ = Eigen::VectorXd::Ones(u_.size()) - ops_.from_centres * (ones - alpha);
+  alpha_c_ = alpha;
+  // The unknown is the momentum rho alpha u: when alpha changes between steps the velocity
+  // follows it, u alpha_f0 / alpha_f (model A in conservation form).
+  u_.array() *= alpha_f0.array() / alpha_f_.array();
   dalpha_dt_ = (alpha - alpha0) / dt;
-  drag_ = ops_.to_faces * (beta.cwiseQuotient(alpha) / rho);
-  source_ = -(ops_.G * p_) / rho;
+  drag_ = (ops_.from_centres * beta).cwiseQuotient(alpha_f_) / rho;
   Eigen::VectorXd cellv(C);
   for (int a = 0; a < 3; ++a) {
     for (Eigen::Index c = 0; c < C; ++c) {
       const auto i = static_cast<std::size_t>(c);
-      cellv[c] = (ex->beta_up[i][a] + ex->explicit_force[i][a]) / (alpha[c] * rho);
+      cellv[c] = ex->beta_up[i][a] + ex->explicit_force[i][a];
     }
     source_.segment(ops_.begin(a), ops_.length(a)) +=
-        (ops_.to_faces * cellv).segment(ops_.begin(a), ops_.length(a));
+        ((ops_.from_centres * cellv).cwiseQuotient(alpha_f_) / rho)
+            .segment(ops_.begin(a), ops_.length(a));
   }
+  convection_.set_alpha(alpha_f_, alpha_c_);
 }
 
 void VansSolver::advance(double t, double dt, const FluidField* ex) {
   if (!(dt > 0)) throw NumericalError("fluid: step must be positive");
   exchange_terms(ex, dt);
   u_start_ = u_;
-  integrator_->advance(t, dt, u_.data());
+  // With grains, the exchange needs the integrator's exact time average; clear liquid asks for
+  // none and takes the end of the step for its views.
+  integrator_->advance(t, dt, u_.data(), ex ? u_mean_.data() : nullptr);
+  lid_mean_ = 0;
+  for (const auto& q : integrator_->quadrature()) lid_mean_ += q.w * lid_(q.t);
+  const Eigen::VectorXd u_integrated = u_;
 
   // Project onto d(alpha)/dt + div(alpha u) = 0 with the drag-weighted operator.
   const double s = dt / props_.density;
@@ -89,6 +111,10 @@ void VansSolver::advance(double t, double dt, const FluidField* ex) {
   incompatibility_ *= s;
   u_ -= s * w.cwiseProduct(ops_.G * phi);
   p_ += phi;
+  // The drag-weighted projection applies drag to its own correction too: over the step the
+  // liquid took beta (u_exchange - u_p) dt exactly, with u_exchange = mean + (u - u_integrated).
+  u_exchange_ = u_mean_ + (u_ - u_integrated);
+  if (!ex) u_mean_ = u_exchange_ = u_, lid_mean_ = lid_(t + dt);
 
   const Eigen::VectorXd residual =
       dalpha_dt_ + (ops_.D * alpha_f_.cwiseProduct(u_)).cwiseQuotient(ops_.cell_volume);
@@ -108,21 +134,11 @@ void VansSolver::implicit_rhs(double t, const double* y, double* f) {
   F = -nu_ * work_.cwiseQuotient(ops_.volume) - drag_.cwiseProduct(Y) + source_;
 }
 
-void VansSolver::convection(double t, const Eigen::VectorXd& y, Eigen::VectorXd& out) const {
-  out.setZero(y.size());
-  const double U = lid_(t);
-  for (int b = 0; b < 3; ++b) {
-    work2_.noalias() = ops_.derivative[b] * y;
-    work2_ += U * ops_.lid_D[b];
-    out += (ops_.advecting[b] * y).cwiseProduct(work2_);
-  }
-}
-
-void VansSolver::explicit_rhs(double t, const double* y, double* f) {
+void VansSolver::explicit_rhs(double, const double* y, double* f) {
   const auto N = u_.size();
-  Eigen::VectorXd out;
-  convection(t, Eigen::Map<const Eigen::VectorXd>(y, N), out);
-  Eigen::Map<Eigen::VectorXd>(f, N) = -out;
+  work2_ = Eigen::Map<const Eigen::VectorXd>(y, N);
+  convection_.apply(work2_, conv_);
+  Eigen::Map<Eigen::VectorXd>(f, N) = -conv_.cwiseQuotient(alpha_f_);
 }
 
 void VansSolver::jacobian_times(const double* v, double* jv) {
@@ -172,20 +188,23 @@ void VansSolver::write_views(FluidField& f, const Vec3& gravity) const {
   const auto C = p_.size();
   const double rho = props_.density, mu = props_.viscosity;
   const Eigen::VectorXd gp = ops_.G * p_;
-  Eigen::VectorXd lap = ops_.K * u_ - lid_(t_end_) * ops_.lid_K;
+  // The viscous stress the liquid applied over the step: at the integrator's mean velocity.
+  Eigen::VectorXd lap = ops_.K * u_mean_ - lid_mean_ * ops_.lid_K;
   lap = -lap.cwiseQuotient(ops_.volume);
-  Eigen::VectorXd conv;
-  convection(t_end_, u_, conv);
+  convection_.apply(u_, conv_);
   const Eigen::VectorXd du =
       dt_last_ > 0 ? Eigen::VectorXd((u_ - u_start_) / dt_last_) : Eigen::VectorXd::Zero(u_.size());
+  const Eigen::VectorXd material = du + conv_.cwiseQuotient(alpha_f_);
   for (int a = 0; a < 3; ++a) {
     const Eigen::VectorXd uc = ops_.to_centres[a] * u_;
+    const Eigen::VectorXd ue = ops_.to_centres[a] * u_exchange_;
     const Eigen::VectorXd gc = ops_.grad_to_centres[a] * gp;
     const Eigen::VectorXd tc = ops_.to_centres[a] * lap;
-    const Eigen::VectorXd dc = ops_.to_centres[a] * (du + conv);
+    const Eigen::VectorXd dc = ops_.to_centres[a] * material;
     for (Eigen::Index c = 0; c < C; ++c) {
       const auto i = static_cast<std::size_t>(c);
       f.u[i][a] = uc[c];
+      f.u_exchange[i][a] = ue[c];
       f.grad_p[i][a] = gc[c] + rho * gravity[a];
       f.div_tau[i][a] = mu * tc[c];
       f.dudt[i][a] = dc[c];
@@ -194,23 +213,29 @@ void VansSolver::write_views(FluidField& f, const Vec3& gravity) const {
 }
 
 VansSolver::State VansSolver::state() const {
+  auto vec = [](const Eigen::VectorXd& v) { return std::vector<double>(v.begin(), v.end()); };
   State s;
-  s.u.assign(u_.begin(), u_.end());
-  s.p.assign(p_.begin(), p_.end());
-  if (u_start_.size() == u_.size())
-    s.u_start.assign(u_start_.begin(), u_start_.end());
-  else
-    s.u_start = s.u;
+  s.u = vec(u_);
+  s.p = vec(p_);
+  s.u_start = u_start_.size() == u_.size() ? vec(u_start_) : s.u;
+  s.u_mean = vec(u_mean_);
+  s.u_exchange = vec(u_exchange_);
+  s.alpha_faces = vec(alpha_f_);
+  s.alpha_cells = vec(alpha_c_);
   s.t_end = t_end_;
   s.dt_last = dt_last_;
   s.h_last = integrator_->last_step();
+  s.lid_mean = lid_mean_;
   return s;
 }
 
 void VansSolver::set_state(const State& s) {
-  if (static_cast<Eigen::Index>(s.u.size()) != u_.size() ||
-      static_cast<Eigen::Index>(s.u_start.size()) != u_.size() ||
-      static_cast<Eigen::Index>(s.p.size()) != p_.size())
+  const auto N = static_cast<std::size_t>(u_.size()), C = static_cast<std::size_t>(p_.size());
+  for (const auto* v : {&s.u, &s.u_start, &s.u_mean, &s.u_exchange, &s.alpha_faces})
+    if (v->size() != N)
+      throw InputError("checkpoint", "the fluid state does not match the grid of this scene",
+                       "restart with the same fluid.cells and domain");
+  if (s.p.size() != C || s.alpha_cells.size() != C)
     throw InputError("checkpoint", "the fluid state does not match the grid of this scene",
                      "restart with the same fluid.cells and domain");
   auto map = [](const std::vector<double>& v) {
@@ -219,30 +244,36 @@ void VansSolver::set_state(const State& s) {
   u_ = map(s.u);
   p_ = map(s.p);
   u_start_ = map(s.u_start);
+  u_mean_ = map(s.u_mean);
+  u_exchange_ = map(s.u_exchange);
+  alpha_f_ = map(s.alpha_faces);
+  alpha_c_ = map(s.alpha_cells);
+  convection_.set_alpha(alpha_f_, alpha_c_);
   t_end_ = s.t_end;
   dt_last_ = s.dt_last;
+  lid_mean_ = s.lid_mean;
   integrator_->set_initial_step(s.h_last);
 }
 
-double VansSolver::bottom_force_x() const {
+double VansSolver::bottom_force_x(const Eigen::VectorXd& u) const {
   const auto& L = ops_.lay;
   double F = 0;
   for (int j = 0; j < L.n[1]; ++j)
     for (int i = 0; i < L.n[0]; ++i) {
       const long f = L.face(0, {i, j, 0});
-      F += props_.viscosity * u_[f] / (0.5 * L.widths[2][0]) * L.widths[0][i] * L.widths[1][j];
+      F += props_.viscosity * u[f] / (0.5 * L.widths[2][0]) * L.widths[0][i] * L.widths[1][j];
     }
   return F;
 }
 
-double VansSolver::lid_force_x(double t) const {
+double VansSolver::lid_force_x(const Eigen::VectorXd& u, double lid) const {
   const auto& L = ops_.lay;
   const int k = L.n[2] - 1;
   double F = 0;
   for (int j = 0; j < L.n[1]; ++j)
     for (int i = 0; i < L.n[0]; ++i) {
       const long f = L.face(0, {i, j, k});
-      F -= props_.viscosity * (lid_(t) - u_[f]) / (0.5 * L.widths[2][k]) * L.widths[0][i] *
+      F -= props_.viscosity * (lid - u[f]) / (0.5 * L.widths[2][k]) * L.widths[0][i] *
            L.widths[1][j];
     }
   return F;

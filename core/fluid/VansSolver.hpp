@@ -13,6 +13,7 @@
 #include <memory>
 
 #include "common/Vec3.hpp"
+#include "fluid/Convection.hpp"
 #include "fluid/MacOperators.hpp"
 #include "fluid/Projection.hpp"
 #include "fluid/TimeIntegrator.hpp"
@@ -60,16 +61,22 @@ class VansSolver final : private SplitOde {
   // Everything the next step depends on (the integrator restarts at every step): restart is
   // bit-for-bit when this is restored.
   struct State {
-    std::vector<double> u, p, u_start;
-    double t_end = 0, dt_last = 0, h_last = 0;
+    std::vector<double> u, p, u_start, u_mean, u_exchange, alpha_faces, alpha_cells;
+    double t_end = 0, dt_last = 0, h_last = 0, lid_mean = 0;
   };
   State state() const;
   void set_state(const State& s);
 
   // Diagnostics in the paper's box: x-force of the liquid on the bottom wall and on the lid
   // (N), flow rate through the plane x = lo.x (m^3/s), x-velocity at the cell centres.
-  double bottom_force_x() const;
-  double lid_force_x(double t) const;
+  double bottom_force_x() const { return bottom_force_x(u_); }
+  double lid_force_x(double t) const { return lid_force_x(u_, lid_(t)); }
+  // The same forces at a given face velocity and lid speed; at mean_velocity() and
+  // mean_lid_velocity() they are the mean forces the integrator applied over the last step.
+  double bottom_force_x(const Eigen::VectorXd& u) const;
+  double lid_force_x(const Eigen::VectorXd& u, double lid) const;
+  const Eigen::VectorXd& mean_velocity() const { return u_mean_; }
+  double mean_lid_velocity() const { return lid_mean_; }
   double flow_rate_x() const;
   Eigen::VectorXd centre_velocity(int component) const;
 
@@ -81,7 +88,6 @@ class VansSolver final : private SplitOde {
   void jacobian_times(const double* v, double* jv) override;
   void setup_preconditioner(double gamma) override;
   void preconditioner_solve(const double* r, double* z, double gamma) override;
-  void convection(double t, const Eigen::VectorXd& y, Eigen::VectorXd& out) const;
   void exchange_terms(const FluidField* ex, double dt);
 
   MacOperators ops_;
@@ -90,17 +96,21 @@ class VansSolver final : private SplitOde {
   LidVelocity lid_;
   VansSettings settings_;
   Projection projection_;
+  Convection convection_;
   std::unique_ptr<TimeIntegrator> integrator_;
 
   Eigen::VectorXd u_, p_, u_start_;
   Eigen::VectorXd alpha_f_, drag_, source_, dalpha_dt_;  // of the current step
-  Eigen::VectorXd kdiag_;                                // K_ii / V_i
+  Eigen::VectorXd alpha_c_;                              // cell void fraction of the step
+  Eigen::VectorXd u_mean_, u_exchange_;  // integrator's time average; velocity drag acted on
+  double lid_mean_ = 0;                  // lid velocity averaged as the integrator applied it
+  Eigen::VectorXd kdiag_;                // K_ii / V_i
   std::array<SpMat, 3> K_blocks_;
   std::array<PeriodicXSolver, 3> pre_;
   double pre_gamma_ = -1;
   Eigen::VectorXd pre_drag_;
   bool jacobi_ = true;
-  mutable Eigen::VectorXd work_, work2_;
+  mutable Eigen::VectorXd work_, work2_, conv_;
   double t_end_ = 0, dt_last_ = 0;
   double mass_residual_ = 0, incompatibility_ = 0;
   int projection_iterations_ = 0;

@@ -1,8 +1,8 @@
 #pragma once
 // The liquid as the coupling sees it: cell-centred fields on the grid, and the exchange terms
 // the grains hand back. The solver (core/fluid) owns how it stores and advances its unknowns; after
-// each step it refreshes the cell-centred views below. Coupling effects (core/coupling) read the views
-// and write alpha and the exchange terms before the next step.
+// each step it refreshes the cell-centred views below. Coupling effects (core/coupling) read the
+// views and write alpha and the exchange terms before the next step.
 #include <vector>
 
 #include "common/Vec3.hpp"
@@ -12,9 +12,9 @@ namespace bedshear {
 
 struct FluidField {
   Grid grid;
-  double density = 931;     // kg/m^3
-  double viscosity = 0.651; // dynamic, Pa s
-  Vec3 gravity{};           // m/s^2, set when the scene has gravity
+  double density = 931;      // kg/m^3
+  double viscosity = 0.651;  // dynamic, Pa s
+  Vec3 gravity{};            // m/s^2, set when the scene has gravity
 
   // Written by the coupling (uniform 1 without grains); size grid.cells().
   std::vector<double> alpha;       // void fraction at the new time level
@@ -26,10 +26,13 @@ struct FluidField {
   std::vector<Vec3> explicit_force;  // other exchange force density on the liquid, N/m^3
 
   // Refreshed by the solver after each step; size grid.cells().
-  std::vector<Vec3> u;          // interstitial velocity, m/s
-  std::vector<Vec3> grad_p;     // pressure gradient (hydrostatic part included), Pa/m
-  std::vector<Vec3> div_tau;    // divergence of the viscous stress, Pa/m
-  std::vector<Vec3> dudt;       // material derivative Du/Dt, m/s^2
+  std::vector<Vec3> u;  // interstitial velocity, m/s
+  // Velocity the drag exchange acted on over the last step (the integrator's time average with
+  // the projection's correction): the liquid took beta u_exchange - beta_up, to round-off.
+  std::vector<Vec3> u_exchange;
+  std::vector<Vec3> grad_p;   // pressure gradient (hydrostatic part included), Pa/m
+  std::vector<Vec3> div_tau;  // divergence of the viscous stress, Pa/m
+  std::vector<Vec3> dudt;     // material derivative Du/Dt, m/s^2
 
   void allocate() {
     const std::size_t n = grid.cells();
@@ -39,6 +42,7 @@ struct FluidField {
     beta_up.assign(n, {});
     explicit_force.assign(n, {});
     u.assign(n, {});
+    u_exchange.assign(n, {});
     grad_p.assign(n, {});
     div_tau.assign(n, {});
     dudt.assign(n, {});

@@ -32,6 +32,7 @@ class MockLiquid final : public Effect {
       const Vec3 u = rhs / (f.density * f.alpha[c] + dt * f.beta[c]);
       f.dudt[c] = (u - f.u[c]) / dt;
       f.u[c] = u;
+      f.u_exchange[c] = u;  // backward Euler: the drag acted on the new velocity
     }
   }
   // Liquid momentum, kg m/s.

@@ -69,11 +69,16 @@ void restart_is_exact(bool adaptive) {
   VansSolver::State mid;
   for (int n = 0; n < 8; ++n) {
     if (n == 4) mid = a.state();
+    F.set_alpha((n + 1) * dt);
     a.advance(n * dt, dt, &F.f);
   }
   VansSolver b = make(F.g, adaptive);
   b.set_state(mid);
-  for (int n = 4; n < 8; ++n) b.advance(n * dt, dt, &F.f);
+  F.set_alpha(4 * dt);
+  for (int n = 4; n < 8; ++n) {
+    F.set_alpha((n + 1) * dt);
+    b.advance(n * dt, dt, &F.f);
+  }
   ASSERT_EQ(a.velocity().size(), b.velocity().size());
   for (Eigen::Index i = 0; i < a.velocity().size(); ++i)
     ASSERT_EQ(a.velocity()[i], b.velocity()[i]);

@@ -4,5 +4,4 @@ target_link_libraries(bedshear_verification PRIVATE bedshear::coupling bedshear:
 bedshear_verification_case(settling_sphere)
 bedshear_verification_case(buoyancy)
 bedshear_verification_case(frozen_bed)
-# exchange_momentum is in the catalogue (bedshear verify) but not a ctest: it fails its check
-# with the current solver, see docs/coupling.md.
+bedshear_verification_case(exchange_momentum)

@@ -1,11 +1,11 @@
 // Momentum budget of the coupled system with the real fluid solver: grains thrown through still
 // liquid in a box periodic in x and y. The x-momentum of liquid and grains may change only by the
 // shear on the bottom wall and the lid; the table gives the budget residual against the momentum
-// the drag exchanged. Known to fail its check (see docs/coupling.md): the coupling's ledger
-// assumes the liquid took K (u(t + dt) - v) dt, as the FluidField contract says, while the
-// multi-stage implicit integrator applies K (u_stage - v) at its stages; and where alpha varies,
-// the solver's momentum form (divided by alpha rho, exchange interpolated to faces) is not
-// conservative. Not registered as a ctest for that reason; `bedshear verify` runs it.
+// the drag exchanged. It closes to round-off because (docs/coupling.md): the liquid's unknown is
+// its momentum rho alpha u (convection in divergence form, alpha held over a step); the faces take
+// the exchange through the adjoint of the sampling at the centres; and the grains feel the drag on
+// the velocity the integrator actually applied it to (its own time average of the stages), with
+// the wall shear taken at that same average.
 #include <cmath>
 #include <random>
 
@@ -50,10 +50,9 @@ CaseResult exchange_momentum(const Options& opt) {
       "Grains thrown in x through still liquid (periodic x and y, walls in z), with drag, "
       "pressure-gradient and viscous forces (and virtual mass): change of the total x-momentum "
       "(liquid on the solver's staggered faces, grains, impulse still owed by the coupling) minus "
-      "the wall shear impulses, against the momentum the drag exchanged. A diagnostic, without a "
-      "pass/fail check: the coupling's bookkeeping is exact on the FluidField contract (tests "
-      "Exchange.*, to 1e-13), while the solver advances momentum divided by alpha rho with the "
-      "exchange interpolated to faces, which conserves momentum only where alpha is uniform.";
+      "the wall shear impulses the integrator applied, against the momentum the drag exchanged. "
+      "Momentum conservation asks for round-off: the budget is a sum of about 1e4 terms of either "
+      "sign, so 1e-12 of the exchange is the bound asserted.";
   Table t("x-momentum budget",
           {"kernel", "virtual mass", "exchanged [kg m/s]", "residual / exchanged", "wall [s]"});
   for (const std::string kernel : {"none", "centre", "divided", "gaussian"})
@@ -104,11 +103,11 @@ CaseResult exchange_momentum(const Options& opt) {
       double wall_impulse = 0;
       for (int s = 0; s < 30; ++s) {
         sim.step();
-        // Wall shear over the step (trapezoid would need the start; the end value is what the
-        // implicit solver applied).
-        wall_impulse -=
-            (fe->solver().bottom_force_x() + fe->solver().lid_force_x(sim.system().clock.time)) *
-            sim.system().clock.fluid_dt();
+        // Wall shear over the step, as the integrator applied it: at its mean velocity.
+        const VansSolver& sv = fe->solver();
+        wall_impulse -= (sv.bottom_force_x(sv.mean_velocity()) +
+                         sv.lid_force_x(sv.mean_velocity(), sv.mean_lid_velocity())) *
+                        sim.system().clock.fluid_dt();
       }
       double grains1 = 0;
       for (std::size_t i = 0; i < sim.system().grains.size(); ++i)
@@ -117,10 +116,10 @@ CaseResult exchange_momentum(const Options& opt) {
       const double residual = total() - p0 - wall_impulse;
       t.add_row(
           {kernel, std::string(vm ? "on" : "off"), exchanged, residual / exchanged, run.seconds()});
-      if (kernel == "none")
-        r.checks.push_back({"x-momentum budget residual / exchanged, alpha = 1, drag only",
-                            residual / exchanged, 0.0, 1e-9, false,
-                            "momentum conservation (to round-off and solver tolerance)"});
+      r.checks.push_back({"x-momentum budget residual / exchanged, kernel " + kernel +
+                              (vm ? ", virtual mass" : ""),
+                          residual / exchanged, 0.0, 1e-12, false,
+                          "momentum conservation of liquid + grains (round-off)"});
     }
   r.tables.push_back(t);
   r.wall_seconds = timer.seconds();

@@ -73,8 +73,12 @@ CaseResult duct_box(const Options& opt) {
   r.checks.push_back({"centre velocity order", pcen, 2.0, 0.3, false, "second-order scheme"});
   r.checks.push_back({"flow rate order", pQ, 2.0, 0.5, false, "second-order scheme"});
   r.checks.push_back({"bottom force order", pF, 2.0, 0.5, false, "second-order scheme"});
-  r.checks.push_back({"42x16x15 equals 1x16x15 (flow uniform in x): centre", full.centre,
-                      runs[0].centre, 1e-12, true, "1x16x15 run"});
+  // Both runs stop once a 100 s step changes the velocity by less than 1e-9 U: they agree to
+  // that bound, not closer (the 42-cell run's Fourier solves round differently).
+  r.checks.push_back(
+      {"42x16x15 equals 1x16x15 (flow uniform in x), to the steady-state stop "
+       "criterion 1e-9 U: centre [m/s]",
+       full.centre, runs[0].centre, 1e-9 * b.U, false, "1x16x15 run"});
   r.checks.push_back({"lid force grows with refinement, no converged value (1 = yes)",
                       std::abs(f1.lid_force) > std::abs(f2.lid_force) ? 1.0 : 0.0, 1.0, 0, false,
                       "ln(1/h) corner singularity"});
