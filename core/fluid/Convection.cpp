@@ -3,75 +3,107 @@
 namespace bedshear {
 
 namespace {
-using Trip = Eigen::Triplet<double>;
 using Idx = std::array<int, 3>;
 }  // namespace
 
 Convection::Convection(const MacOperators& ops) : n_(ops.lay.size) {
   const MacLayout& lay = ops.lay;
-  const auto N = static_cast<Eigen::Index>(lay.size);
-  const auto C = static_cast<Eigen::Index>(lay.cells());
+  const auto zero = static_cast<Index>(n_);  // the trailing zero of u_
+  auto id = [zero](long f) { return f >= 0 ? static_cast<Index>(f) : zero; };
+  for (int a = 0; a < 3; ++a) begin_[a] = static_cast<Eigen::Index>(lay.offset[a]);
+
   for (int a = 0; a < 3; ++a) {
-    begin_[a] = static_cast<Eigen::Index>(lay.offset[a]);
-    length_[a] = static_cast<Eigen::Index>(lay.block(a));
+    Centres& c = centres_[a];
+    for (int k = 0; k < lay.n[2]; ++k)
+      for (int j = 0; j < lay.n[1]; ++j)
+        for (int i = 0; i < lay.n[0]; ++i) {
+          Idx lo{i, j, k}, hi{i, j, k};
+          hi[a] += 1;
+          c.face_lo.push_back(id(lay.face(a, lo)));
+          c.face_hi.push_back(id(lay.face(a, hi)));
+        }
+    for (std::size_t r = lay.offset[a]; r < lay.offset[a] + lay.block(a); ++r) {
+      const Idx f = lay.where(a, r);
+      Idx lo = f, hi = f;
+      lo[a] = lay.wrap(a, f[a] - 1);
+      hi[a] = lay.wrap(a, f[a]);
+      c.cell_lo.push_back(static_cast<Index>(lay.cell(lo[0], lo[1], lo[2])));
+      c.cell_hi.push_back(static_cast<Index>(lay.cell(hi[0], hi[1], hi[2])));
+      c.inv_gap.push_back(1 / lay.centre_gap(a, f[a]));
+    }
   }
-  // b = a: the centres either side, and their difference over the gap (the gradient's rows).
-  for (int a = 0; a < 3; ++a) {
-    centre_[a] = ops.to_centres[a].middleCols(begin_[a], length_[a]);
-    centre_diff_[a] = ops.G.middleRows(begin_[a], length_[a]);
-  }
-  // b != a: edges on the +b side of every unknown, indexed by the unknown.
   for (int b = 0; b < 3; ++b) {
-    std::vector<Trip> tn, tl, td;
+    Edges& e = edges_[b];
+    std::vector<Index> position(n_, -1);
     for (int a = 0; a < 3; ++a) {
       if (a == b) continue;
-      for (Eigen::Index r = begin_[a]; r < begin_[a] + length_[a]; ++r) {
-        const Idx c = lay.where(a, static_cast<std::size_t>(r));
-        Idx up = c, down = c;
-        up[b] += 1;
-        down[b] -= 1;
-        const long fup = lay.face(a, up), fdown = lay.face(a, down);
-        for (int s = -1; s <= 0; ++s) {  // the two b-faces at the edge, cells either side along a
-          Idx q = c;
-          q[b] = c[b] + 1;
-          q[a] = c[a] + s;
-          const long nb = lay.face(b, q);
-          if (nb >= 0) tn.emplace_back(r, nb, 0.5);
-        }
-        tl.emplace_back(r, r, 0.5);
-        if (fup >= 0) tl.emplace_back(r, fup, 0.5);
-        const double w = lay.widths[b][static_cast<std::size_t>(c[b])];
-        td.emplace_back(r, r, 1 / w);
-        if (fdown >= 0) td.emplace_back(r, fdown, -1 / w);  // a wall below passes no flux
+      for (std::size_t r = lay.offset[a]; r < lay.offset[a] + lay.block(a); ++r) {
+        position[r] = static_cast<Index>(e.row.size());
+        e.row.push_back(static_cast<Index>(r));
       }
     }
-    for (auto* m : {&edge_normal_[b], &edge_along_[b], &edge_diff_[b]}) m->resize(N, N);
-    edge_normal_[b].setFromTriplets(tn.begin(), tn.end());
-    edge_along_[b].setFromTriplets(tl.begin(), tl.end());
-    edge_diff_[b].setFromTriplets(td.begin(), td.end());
-    alpha_edge_[b] = Eigen::VectorXd::Ones(N);
+    for (const Index r : e.row) {
+      const int a = r < static_cast<Index>(lay.offset[1])   ? 0
+                    : r < static_cast<Index>(lay.offset[2]) ? 1
+                                                            : 2;
+      const Idx f = lay.where(a, static_cast<std::size_t>(r));
+      Idx up = f, down = f, q0 = f, q1 = f;
+      up[b] += 1;
+      down[b] -= 1;
+      q0[b] = q1[b] = f[b] + 1;  // the two b-faces at the +b edge, cells either side along a
+      q0[a] = f[a] - 1;
+      q1[a] = f[a];
+      e.normal0.push_back(id(lay.face(b, q0)));
+      e.normal1.push_back(id(lay.face(b, q1)));
+      e.up.push_back(id(lay.face(a, up)));
+      const long fd = lay.face(a, down);
+      e.down.push_back(fd >= 0 ? position[static_cast<std::size_t>(fd)] : -1);
+      e.inv_width.push_back(1 / lay.widths[b][static_cast<std::size_t>(f[b])]);
+    }
+    e.alpha.assign(e.row.size(), 1.0);
   }
-  alpha_cells_ = Eigen::VectorXd::Ones(C);
+  alpha_cells_ = Eigen::VectorXd::Ones(static_cast<Eigen::Index>(lay.cells()));
+  u_.assign(n_ + 1, 0.0);
 }
 
 void Convection::set_alpha(const Eigen::VectorXd& alpha_faces, const Eigen::VectorXd& alpha_cells) {
   alpha_cells_ = alpha_cells;
-  for (int b = 0; b < 3; ++b) alpha_edge_[b] = edge_along_[b] * alpha_faces;
+  std::vector<double> af(alpha_faces.begin(), alpha_faces.end());
+  af.push_back(0.0);
+  for (Edges& e : edges_)
+    for (std::size_t q = 0; q < e.row.size(); ++q) {
+      const auto r = static_cast<std::size_t>(e.row[q]), up = static_cast<std::size_t>(e.up[q]);
+      e.alpha[q] = up < n_ ? 0.5 * (af[r] + af[up]) : af[r];  // at a wall the flux is zero
+    }
 }
 
 void Convection::apply(const Eigen::VectorXd& u, Eigen::VectorXd& out) const {
   out.setZero(static_cast<Eigen::Index>(n_));
-  for (int b = 0; b < 3; ++b) {
-    along_.noalias() = edge_along_[b] * u;
-    flux_.noalias() = edge_normal_[b] * u;
-    flux_.array() *= alpha_edge_[b].array() * along_.array();
-    out.noalias() += edge_diff_[b] * flux_;
+  std::copy(u.begin(), u.end(), u_.begin());
+  const double* U = u_.data();
+  for (const Edges& e : edges_) {
+    const std::size_t m = e.row.size();
+    flux_.resize(m);
+    for (std::size_t q = 0; q < m; ++q)
+      flux_[q] =
+          e.alpha[q] * 0.25 * (U[e.normal0[q]] + U[e.normal1[q]]) * (U[e.row[q]] + U[e.up[q]]);
+    for (std::size_t q = 0; q < m; ++q) {
+      const double below = e.down[q] >= 0 ? flux_[static_cast<std::size_t>(e.down[q])] : 0.0;
+      out[e.row[q]] += (flux_[q] - below) * e.inv_width[q];
+    }
   }
   for (int a = 0; a < 3; ++a) {
-    if (length_[a] == 0) continue;
-    centre_u_.noalias() = centre_[a] * u.segment(begin_[a], length_[a]);
-    centre_u_.array() = alpha_cells_.array() * centre_u_.array().square();
-    out.segment(begin_[a], length_[a]).noalias() += centre_diff_[a] * centre_u_;
+    const Centres& c = centres_[a];
+    cflux_.resize(c.face_lo.size());
+    for (std::size_t q = 0; q < cflux_.size(); ++q) {
+      const double uc = 0.5 * (U[c.face_lo[q]] + U[c.face_hi[q]]);
+      cflux_[q] = alpha_cells_[static_cast<Eigen::Index>(q)] * uc * uc;
+    }
+    for (std::size_t r = 0; r < c.cell_lo.size(); ++r)
+      out[begin_[a] + static_cast<Eigen::Index>(r)] +=
+          (cflux_[static_cast<std::size_t>(c.cell_hi[r])] -
+           cflux_[static_cast<std::size_t>(c.cell_lo[r])]) *
+          c.inv_gap[r];
   }
 }
 

@@ -41,6 +41,7 @@ VansSolver::VansSolver(const Grid& grid, const VansProperties& props, LidVelocit
   drag_ = source_ = Eigen::VectorXd::Zero(N);
   dalpha_dt_ = Eigen::VectorXd::Zero(p_.size());
   kdiag_ = ops_.K.diagonal().cwiseQuotient(ops_.volume);
+  K_rows_ = ops_.K;
   for (int a = 0; a < 3; ++a)
     K_blocks_[a] = ops_.K.block(ops_.begin(a), ops_.begin(a), ops_.length(a), ops_.length(a));
   work_.resize(N);
@@ -129,7 +130,7 @@ void VansSolver::implicit_rhs(double t, const double* y, double* f) {
   const auto N = u_.size();
   Eigen::Map<const Eigen::VectorXd> Y(y, N);
   Eigen::Map<Eigen::VectorXd> F(f, N);
-  work_.noalias() = ops_.K * Y;
+  work_.noalias() = K_rows_ * Y;
   work_ -= lid_(t) * ops_.lid_K;
   F = -nu_ * work_.cwiseQuotient(ops_.volume) - drag_.cwiseProduct(Y) + source_;
 }
@@ -144,7 +145,7 @@ void VansSolver::explicit_rhs(double, const double* y, double* f) {
 void VansSolver::jacobian_times(const double* v, double* jv) {
   const auto N = u_.size();
   Eigen::Map<const Eigen::VectorXd> V(v, N);
-  work_.noalias() = ops_.K * V;
+  work_.noalias() = K_rows_ * V;
   Eigen::Map<Eigen::VectorXd>(jv, N) =
       -nu_ * work_.cwiseQuotient(ops_.volume) - drag_.cwiseProduct(V);
 }

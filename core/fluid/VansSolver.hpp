@@ -106,6 +106,7 @@ class VansSolver final : private SplitOde {
   double lid_mean_ = 0;                  // lid velocity averaged as the integrator applied it
   Eigen::VectorXd kdiag_;                // K_ii / V_i
   std::array<SpMat, 3> K_blocks_;
+  Eigen::SparseMatrix<double, Eigen::RowMajor> K_rows_;  // K for products (row-major: faster)
   std::array<PeriodicXSolver, 3> pre_;
   double pre_gamma_ = -1;
   Eigen::VectorXd pre_drag_;
