@@ -1,9 +1,12 @@
 // Cost of the liquid on the paper's 42 x 16 x 15 mesh (box 100 x 40 x 30 mm, lid 106 mm/s):
-//   FixedStep        one coupling step at the paper's 1e-4 s (per-step cost, cf. icoFoam)
-//   SteadyAdaptive   from rest, time-accurate adaptive ARKODE, until the centre velocity is
-//                    within 1e-6 U of steady (cf. icoFoam at 0.05 s, simpleFoam)
-//   SteadyLargeSteps from rest, fixed implicit steps of 1 s (Stokes) until within 1e-6 U of
-//                    steady
+//   FixedStep              one step at the paper's 1e-4 s, ark324 (per-step cost, cf. icoFoam)
+//   FixedStepEuler         the same with fluid.method = euler (first order, as icoFoam)
+//   FixedStepWithExchange  ark324 with the exchange terms present (alpha = 1, no drag): the
+//                          path coupled runs take, with the integrator's exact time average
+//   SteadyAdaptive         from rest, time-accurate adaptive ARKODE, until the centre velocity
+//                          is within 1e-6 U of steady (cf. icoFoam at 0.05 s, simpleFoam)
+//   SteadyLargeSteps       from rest, fixed implicit steps of 1 s with convection, until within
+//                          1e-6 U of steady
 // bench/fluid/vs_openfoam.sh runs these beside OpenFOAM and prints the ratios.
 #include <benchmark/benchmark.h>
 
@@ -41,15 +44,20 @@ double steady_centre() {
   return v;
 }
 
-void FixedStep(benchmark::State& state) {
+void fixed_step(benchmark::State& state, Method method, bool exchange) {
   const Grid g = paper_grid();
   VansSettings st;  // fixed: one ARKODE step per coupling step
+  st.integrator.method = method;
   VansSolver s(
       g, {931, 0.651}, [](double) { return U; }, st);
+  FluidField f;
+  f.grid = g;
+  f.allocate();
+  const FluidField* ex = exchange ? &f : nullptr;
   double t = 0;
-  for (int n = 0; n < 20; ++n, t += 1e-4) s.advance(t, 1e-4);  // past the impulsive start
+  for (int n = 0; n < 20; ++n, t += 1e-4) s.advance(t, 1e-4, ex);  // past the impulsive start
   for (auto _ : state) {
-    s.advance(t, 1e-4);
+    s.advance(t, 1e-4, ex);
     t += 1e-4;
   }
   // The same counters in every benchmark (the CSV reporter needs them).
@@ -58,7 +66,18 @@ void FixedStep(benchmark::State& state) {
   state.counters["physical_time_s"] = t;
   state.counters["sundials_steps"] = static_cast<double>(s.stats().steps);
 }
+void FixedStep(benchmark::State& state) {
+  fixed_step(state, Method::ark324, false);
+}
+void FixedStepEuler(benchmark::State& state) {
+  fixed_step(state, Method::euler, false);
+}
+void FixedStepWithExchange(benchmark::State& state) {
+  fixed_step(state, Method::ark324, true);
+}
 BENCHMARK(FixedStep)->Unit(benchmark::kMillisecond);
+BENCHMARK(FixedStepEuler)->Unit(benchmark::kMillisecond);
+BENCHMARK(FixedStepWithExchange)->Unit(benchmark::kMillisecond);
 
 void to_steady(benchmark::State& state, bool adaptive, double outer, double rtol, bool convection) {
   const Grid g = paper_grid();
@@ -88,9 +107,11 @@ void to_steady(benchmark::State& state, bool adaptive, double outer, double rtol
 void SteadyAdaptive(benchmark::State& state) {
   to_steady(state, true, 0.05, 1e-5, true);
 }
-// Stokes: 1 s steps are far above the convective CFL limit of an explicit convection term.
+// 1 s steps, 44 times the convective CFL limit of the explicit convection: stable here because
+// the viscous damping of every mode the box holds is stronger (and the duct flow convects
+// nothing).
 void SteadyLargeSteps(benchmark::State& state) {
-  to_steady(state, false, 1.0, 1e-8, false);
+  to_steady(state, false, 1.0, 1e-8, true);
 }
 BENCHMARK(SteadyAdaptive)->Unit(benchmark::kMillisecond);
 BENCHMARK(SteadyLargeSteps)->Unit(benchmark::kMillisecond);

@@ -30,11 +30,15 @@ taskset -c "$CORE" "$BUILD/bench/fluid/bench_fluid" --benchmark_format=csv \
   > "$SCRATCH/bench.csv" 2>/dev/null
 # CPU time (ms): the machine may be shared, and ExecutionTime and user+sys are CPU times too.
 ms() { awk -F, -v n="\"$1\"" '$1 == n {print $4}' "$SCRATCH/bench.csv"; }
-fixed=$(ms FixedStep); adaptive=$(ms SteadyAdaptive); large=$(ms SteadyLargeSteps)
+fixed=$(ms FixedStep); euler=$(ms FixedStepEuler); exch=$(ms FixedStepWithExchange)
+adaptive=$(ms SteadyAdaptive); large=$(ms SteadyLargeSteps)
 
-awk -v a="$ico_step" -v b="$fixed" -v c="$tight_cpu" -v d="$adaptive" -v e="$large" 'BEGIN {
-  printf "%-48s %12s %12s %8s\n", "CPU time (42x16x15, one core)", "OpenFOAM", "bedshear", "ratio"
-  printf "%-48s %9.2f ms %9.2f ms %8.3f\n", "one step at dt = 1e-4 s (icoFoam)", a * 1e3, b, b / (a * 1e3)
-  printf "%-48s %10.2f s %10.3f s %8.3f\n", "to steady: icoFoam dt 0.05 s vs ARKODE adaptive", c, d / 1e3, d / 1e3 / c
-  printf "%-48s %10.2f s %10.3f s %8.3f\n", "to steady: icoFoam dt 0.05 s vs 1 s implicit steps", c, e / 1e3, e / 1e3 / c
+awk -v a="$ico_step" -v b="$fixed" -v b2="$euler" -v b3="$exch" -v c="$tight_cpu" -v d="$adaptive" \
+    -v e="$large" 'BEGIN {
+  printf "%-52s %12s %12s %8s\n", "CPU time (42x16x15, one core)", "OpenFOAM", "bedshear", "ratio"
+  printf "%-52s %9.2f ms %9.2f ms %8.3f\n", "one step at dt = 1e-4 s: icoFoam vs ark324", a * 1e3, b, b / (a * 1e3)
+  printf "%-52s %9.2f ms %9.2f ms %8.3f\n", "one step at dt = 1e-4 s: icoFoam vs euler", a * 1e3, b2, b2 / (a * 1e3)
+  printf "%-52s %9.2f ms %9.2f ms %8.3f\n", "one step, 1e-4 s: icoFoam vs ark324 with exchange", a * 1e3, b3, b3 / (a * 1e3)
+  printf "%-52s %10.2f s %10.3f s %8.3f\n", "to steady: icoFoam dt 0.05 s vs ARKODE adaptive", c, d / 1e3, d / 1e3 / c
+  printf "%-52s %10.2f s %10.3f s %8.3f\n", "to steady: icoFoam dt 0.05 s vs 1 s implicit steps", c, e / 1e3, e / 1e3 / c
 }'

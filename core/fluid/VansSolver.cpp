@@ -41,7 +41,9 @@ VansSolver::VansSolver(const Grid& grid, const VansProperties& props, LidVelocit
   drag_ = source_ = Eigen::VectorXd::Zero(N);
   dalpha_dt_ = Eigen::VectorXd::Zero(p_.size());
   kdiag_ = ops_.K.diagonal().cwiseQuotient(ops_.volume);
-  K_rows_ = ops_.K;
+  const Eigen::VectorXd nu_over_v = nu_ * ops_.volume.cwiseInverse();
+  K_rows_ = SpMat(nu_over_v.asDiagonal() * ops_.K);
+  lid_scaled_ = nu_ * ops_.lid_K.cwiseQuotient(ops_.volume);
   for (int a = 0; a < 3; ++a)
     K_blocks_[a] = ops_.K.block(ops_.begin(a), ops_.begin(a), ops_.length(a), ops_.length(a));
   work_.resize(N);
@@ -130,9 +132,8 @@ void VansSolver::implicit_rhs(double t, const double* y, double* f) {
   const auto N = u_.size();
   Eigen::Map<const Eigen::VectorXd> Y(y, N);
   Eigen::Map<Eigen::VectorXd> F(f, N);
-  work_.noalias() = K_rows_ * Y;
-  work_ -= lid_(t) * ops_.lid_K;
-  F = -nu_ * work_.cwiseQuotient(ops_.volume) - drag_.cwiseProduct(Y) + source_;
+  F.noalias() = -(K_rows_ * Y);
+  F += lid_(t) * lid_scaled_ - drag_.cwiseProduct(Y) + source_;
 }
 
 void VansSolver::explicit_rhs(double, const double* y, double* f) {
@@ -145,9 +146,9 @@ void VansSolver::explicit_rhs(double, const double* y, double* f) {
 void VansSolver::jacobian_times(const double* v, double* jv) {
   const auto N = u_.size();
   Eigen::Map<const Eigen::VectorXd> V(v, N);
-  work_.noalias() = K_rows_ * V;
-  Eigen::Map<Eigen::VectorXd>(jv, N) =
-      -nu_ * work_.cwiseQuotient(ops_.volume) - drag_.cwiseProduct(V);
+  Eigen::Map<Eigen::VectorXd> JV(jv, N);
+  JV.noalias() = -(K_rows_ * V);
+  JV -= drag_.cwiseProduct(V);
 }
 
 // (I - gamma J) = I + gamma (nu V^-1 K + diag(drag)). While gamma nu K_ii/V_i < 1 the matrix is

@@ -106,7 +106,8 @@ class VansSolver final : private SplitOde {
   double lid_mean_ = 0;                  // lid velocity averaged as the integrator applied it
   Eigen::VectorXd kdiag_;                // K_ii / V_i
   std::array<SpMat, 3> K_blocks_;
-  Eigen::SparseMatrix<double, Eigen::RowMajor> K_rows_;  // K for products (row-major: faster)
+  Eigen::SparseMatrix<double, Eigen::RowMajor> K_rows_;  // nu V^-1 K, row-major for products
+  Eigen::VectorXd lid_scaled_;                           // nu V^-1 lid_K
   std::array<PeriodicXSolver, 3> pre_;
   double pre_gamma_ = -1;
   Eigen::VectorXd pre_drag_;
