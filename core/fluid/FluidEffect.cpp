@@ -27,7 +27,7 @@ SectionSchema FluidEffect::schema() {
           choice("method", {"ark324", "euler"},
                  "time integrator: ark324, additive Runge-Kutta ARK3(2)4L[2]SA (third order, "
                  "three implicit stages, adaptive or fixed); euler, IMEX Euler ARS(1,1,1) (first "
-                 "order, one implicit stage, fixed steps only, about a third of the cost)")
+                 "order, one implicit stage, fixed steps only, about half the cost)")
               .def(std::string("ark324")),
           real("rtol", "", "relative tolerance (step control when adaptive; Krylov solves always)")
               .def(1e-6)
