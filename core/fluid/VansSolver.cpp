@@ -85,9 +85,10 @@ void VansSolver::exchange_terms(const FluidField* ex, double dt) {
       const auto i = static_cast<std::size_t>(c);
       cellv[c] = ex->beta_up[i][a] + ex->explicit_force[i][a];
     }
-    source_.segment(ops_.begin(a), ops_.length(a)) +=
-        ((ops_.from_centres * cellv).cwiseQuotient(alpha_f_) / rho)
-            .segment(ops_.begin(a), ops_.length(a));
+    const auto b = ops_.begin(a), n = ops_.length(a);
+    source_.segment(b, n) += (ops_.from_centres.middleRows(b, n) * cellv)
+                                 .cwiseQuotient(alpha_f_.segment(b, n)) /
+                             rho;
   }
   convection_.set_alpha(alpha_f_, alpha_c_);
 }
