@@ -44,6 +44,7 @@ struct Setting {
   std::string name;
   bool adaptive;
   double value;  // dt or rtol
+  Method method = Method::ark324;
 };
 }  // namespace
 
@@ -54,7 +55,8 @@ CaseResult couette_startup(const Options& opt) {
   r.summary =
       "Start-up Couette flow, H = 30 mm, U = 106 mm/s, paper's liquid, 64 cells in z: "
       "error against the series and against the exact semi-discrete solution (time "
-      "error alone) at several times, for fixed steps and adaptive tolerances.";
+      "error alone) at several times, for fixed steps and adaptive tolerances of ark324, and "
+      "fixed steps of the first-order euler method: what each digit costs.";
   const double times[] = {0.01, 0.05, 0.1, 0.4};
   const double t_end = times[3];
   const Grid g = grid();
@@ -65,6 +67,9 @@ CaseResult couette_startup(const Options& opt) {
       opt.quick ? std::vector<int>{10, 20, 40} : std::vector<int>{10, 20, 40, 80, 160, 320};
   for (int n : nsteps)
     set.push_back({"fixed dt = 0.01/" + std::to_string(n / 10) + " s", false, 0.01 / (n / 10)});
+  for (int n : nsteps)
+    set.push_back({"euler dt = 0.01/" + std::to_string(n / 10) + " s", false, 0.01 / (n / 10),
+                   Method::euler});
   const std::vector<double> rtols = opt.quick ? std::vector<double>{1e-3, 1e-5}
                                               : std::vector<double>{1e-3, 1e-4, 1e-5, 1e-6, 1e-7};
   for (double rt : rtols) {
@@ -78,9 +83,13 @@ CaseResult couette_startup(const Options& opt) {
   Table tc("Accuracy and cost at t = 0.4 s", {"setting", "time error / U", "error vs series / U",
                                               "steps", "linear iters", "wall [s]", "order"});
   double prev_err = 0;
-  std::vector<double> fixed_orders;
+  std::vector<double> fixed_orders, euler_orders;
+  Method prev_method = Method::ark324;
   for (const Setting& s : set) {
+    if (s.method != prev_method) prev_err = 0;
+    prev_method = s.method;
     VansSettings vs;
+    vs.integrator.method = s.method;
     vs.integrator.adaptive = s.adaptive;
     vs.integrator.rtol = s.adaptive ? s.value : 1e-10;
     vs.integrator.atol = s.adaptive ? s.value * 1e-3 * U : 1e-16;
@@ -108,7 +117,7 @@ CaseResult couette_startup(const Options& opt) {
     if (!s.adaptive && prev_err > 0) {
       const double p = std::log2(prev_err / err);
       order = p;
-      fixed_orders.push_back(p);
+      (s.method == Method::euler ? euler_orders : fixed_orders).push_back(p);
     }
     prev_err = s.adaptive ? 0 : err;
     tc.add_row({s.name, err, err_series, static_cast<long long>(solver.stats().steps),
@@ -122,6 +131,8 @@ CaseResult couette_startup(const Options& opt) {
   // ARK3(2)4L[2]SA is third order; the impulsive start (a discontinuous lid) may reduce it.
   r.checks.push_back({"observed temporal order (finest pair of fixed steps)", fixed_orders.back(),
                       3.0, 0.5, false, "order of ARK3(2)4L[2]SA"});
+  r.checks.push_back({"observed temporal order of euler (finest pair)", euler_orders.back(), 1.0,
+                      0.2, false, "order of IMEX Euler"});
   r.wall_seconds = timer.seconds();
   return r;
 }
