@@ -38,13 +38,21 @@ def main(results_path, out_dir):
             if wall is None or not errs:
                 continue
             fig, ax = plt.subplots(figsize=(5.5, 4))
+            families = {}
+            for r in table["rows"]:
+                key = str(r[0]).split(" ")[0] if isinstance(r[0], str) else ""
+                families.setdefault(key, []).append(r)
+            markers = "os^vDx"
             for e in errs:
-                pts = [(r[wall], abs(r[e])) for r in table["rows"]
-                       if isinstance(r[wall], (int, float)) and isinstance(r[e], (int, float))
-                       and r[wall] > 0 and r[e] and math.isfinite(r[e])]
-                if len(pts) < 2:
-                    continue
-                ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o-", label=cols[e])
+                for k, (family, rows) in enumerate(families.items()):
+                    pts = [(r[wall], abs(r[e])) for r in rows
+                           if isinstance(r[wall], (int, float)) and isinstance(r[e], (int, float))
+                           and r[wall] > 0 and r[e] and math.isfinite(r[e])]
+                    if len(pts) < 2:
+                        continue
+                    label = cols[e] if len(families) == 1 else f"{cols[e]}: {family}"
+                    ax.loglog([p[0] for p in pts], [p[1] for p in pts],
+                              markers[k % len(markers)] + "-", label=label)
             if not ax.lines:
                 plt.close(fig)
                 continue
