@@ -1,7 +1,8 @@
 # Volume-averaged Navier-Stokes on a staggered grid; SUNDIALS appears only in the adapter
 # (ArkodeIntegrator.cpp and its vector operations, SundialsEigenOps.cpp).
 add_library(bedshear_fluid MacLayout.cpp PeriodicXSolver.cpp MacOperators.cpp Projection.cpp
-            Convection.cpp ArkodeIntegrator.cpp SundialsEigenOps.cpp VansSolver.cpp
+            Convection.cpp ViscousStencil.cpp ArkodeIntegrator.cpp SundialsEigenOps.cpp
+            VansSolver.cpp
             FluidEffect.cpp)
 add_library(bedshear::fluid ALIAS bedshear_fluid)
 target_link_libraries(bedshear_fluid PUBLIC bedshear::sim Eigen3::Eigen

@@ -42,7 +42,7 @@ VansSolver::VansSolver(const Grid& grid, const VansProperties& props, LidVelocit
   dalpha_dt_ = Eigen::VectorXd::Zero(p_.size());
   kdiag_ = ops_.K.diagonal().cwiseQuotient(ops_.volume);
   const Eigen::VectorXd nu_over_v = nu_ * ops_.volume.cwiseInverse();
-  K_rows_ = SpMat(nu_over_v.asDiagonal() * ops_.K);
+  viscous_ = ViscousStencil(ops_.lay, SpMat(nu_over_v.asDiagonal() * ops_.K));
   lid_scaled_ = nu_ * ops_.lid_K.cwiseQuotient(ops_.volume);
   for (int a = 0; a < 3; ++a)
     K_blocks_[a] = ops_.K.block(ops_.begin(a), ops_.begin(a), ops_.length(a), ops_.length(a));
@@ -86,9 +86,8 @@ void VansSolver::exchange_terms(const FluidField* ex, double dt) {
       cellv[c] = ex->beta_up[i][a] + ex->explicit_force[i][a];
     }
     const auto b = ops_.begin(a), n = ops_.length(a);
-    source_.segment(b, n) += (ops_.from_centres.middleRows(b, n) * cellv)
-                                 .cwiseQuotient(alpha_f_.segment(b, n)) /
-                             rho;
+    source_.segment(b, n) +=
+        (ops_.from_centres.middleRows(b, n) * cellv).cwiseQuotient(alpha_f_.segment(b, n)) / rho;
   }
   convection_.set_alpha(alpha_f_, alpha_c_);
 }
@@ -133,8 +132,8 @@ void VansSolver::implicit_rhs(double t, const double* y, double* f) {
   const auto N = u_.size();
   Eigen::Map<const Eigen::VectorXd> Y(y, N);
   Eigen::Map<Eigen::VectorXd> F(f, N);
-  F.noalias() = -(K_rows_ * Y);
-  F += lid_(t) * lid_scaled_ - drag_.cwiseProduct(Y) + source_;
+  viscous_.apply(y, f);
+  F = lid_(t) * lid_scaled_ - F - drag_.cwiseProduct(Y) + source_;
 }
 
 void VansSolver::explicit_rhs(double, const double* y, double* f) {
@@ -148,8 +147,8 @@ void VansSolver::jacobian_times(const double* v, double* jv) {
   const auto N = u_.size();
   Eigen::Map<const Eigen::VectorXd> V(v, N);
   Eigen::Map<Eigen::VectorXd> JV(jv, N);
-  JV.noalias() = -(K_rows_ * V);
-  JV -= drag_.cwiseProduct(V);
+  viscous_.apply(v, jv);
+  JV = -JV - drag_.cwiseProduct(V);
 }
 
 // (I - gamma J) = I + gamma (nu V^-1 K + diag(drag)). While gamma nu K_ii/V_i < 1 the matrix is

@@ -17,6 +17,7 @@
 #include "fluid/MacOperators.hpp"
 #include "fluid/Projection.hpp"
 #include "fluid/TimeIntegrator.hpp"
+#include "fluid/ViscousStencil.hpp"
 #include "mesh/FluidField.hpp"
 
 namespace bedshear {
@@ -106,8 +107,8 @@ class VansSolver final : private SplitOde {
   double lid_mean_ = 0;                  // lid velocity averaged as the integrator applied it
   Eigen::VectorXd kdiag_;                // K_ii / V_i
   std::array<SpMat, 3> K_blocks_;
-  Eigen::SparseMatrix<double, Eigen::RowMajor> K_rows_;  // nu V^-1 K, row-major for products
-  Eigen::VectorXd lid_scaled_;                           // nu V^-1 lid_K
+  ViscousStencil viscous_;      // nu V^-1 K
+  Eigen::VectorXd lid_scaled_;  // nu V^-1 lid_K
   std::array<PeriodicXSolver, 3> pre_;
   double pre_gamma_ = -1;
   Eigen::VectorXd pre_drag_;

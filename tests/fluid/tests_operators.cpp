@@ -4,6 +4,7 @@
 #include "fluid/MacOperators.hpp"
 #include "fluid/PeriodicXSolver.hpp"
 #include "fluid/Projection.hpp"
+#include "fluid/ViscousStencil.hpp"
 
 namespace bedshear {
 namespace {
@@ -77,6 +78,36 @@ TEST(FluidOperators, ProjectionSatisfiesVariableAlphaContinuity) {
   const Eigen::VectorXd res = dadt + (ops.D * af.cwiseProduct(u)).cwiseQuotient(ops.cell_volume);
   EXPECT_LT(res.cwiseAbs().maxCoeff(), 1e-9);  // against a divergence of O(100) 1/s before
   EXPECT_LT(std::abs(incompat * s), 1e-12);    // returned in the units of the scaled rhs
+}
+
+}  // namespace
+}  // namespace bedshear
+
+namespace bedshear {
+namespace {
+
+// The stencil form of nu V^-1 K equals the sparse product on every kind of grid the solver
+// meets: stretched, periodic y, one and two cells along a periodic direction.
+TEST(FluidOperators, ViscousStencilEqualsTheSparseProduct) {
+  struct Case {
+    int nx, ny, nz;
+    double stretch;
+    bool py;
+  };
+  for (const Case c :
+       {Case{6, 5, 4, 3.0, false}, Case{7, 4, 6, 1.0, true}, Case{1, 16, 15, 1.0, false},
+        Case{2, 2, 15, 4.0, true}, Case{3, 1, 5, 2.0, true}}) {
+    const MacOperators ops(paper_grid(c.nx, c.ny, c.nz, c.stretch, c.py));
+    const Eigen::VectorXd s = 7e-4 * ops.volume.cwiseInverse();
+    const ViscousStencil::RowMat scaled = SpMat(s.asDiagonal() * ops.K);
+    const ViscousStencil st(ops.lay, scaled);
+    const Eigen::VectorXd v = Eigen::VectorXd::Random(static_cast<Eigen::Index>(ops.lay.size));
+    Eigen::VectorXd out(v.size());
+    st.apply(v.data(), out.data());
+    const Eigen::VectorXd ref = scaled * v;
+    EXPECT_LT((out - ref).cwiseAbs().maxCoeff(), 1e-14 * ref.cwiseAbs().maxCoeff())
+        << c.nx << "x" << c.ny << "x" << c.nz;
+  }
 }
 
 }  // namespace
