@@ -2,10 +2,15 @@
 // Volume-averaged Navier-Stokes, "model A" of the paper (Eqs. 6-7):
 //   d(alpha rho u)/dt + div(alpha rho u u) = -alpha grad p - f_exch + alpha div(tau) + alpha rho g,
 //   d(alpha)/dt + div(alpha u) = 0,   f_exch = beta u - beta_up (implicit in u).
-// With continuity the momentum equation divided by alpha rho reads
-//   du/dt = -(u.grad)u - grad(p')/rho + nu lap(u) - (beta u - beta_up)/(alpha rho) + f/(alpha rho),
+// The unknown is the momentum alpha rho u on the faces, alpha held at its new value over a step
+// (u rescaled by alpha_old / alpha_new when it changes), so within a step
+//   du/dt = -div(alpha u u)/alpha - grad(p')/rho + nu lap(u) - (beta u - beta_up)/(alpha rho)
+//           + f/(alpha rho),
 // where p = rho g.x + p' (the hydrostatic part cancels alpha rho g exactly) and, in model A,
 // alpha div(tau) = alpha mu (lap u + grad(div u)/3): its gradient part is absorbed into p'.
+// Exchange terms reach the faces through MacOperators::from_centres and the views report the
+// velocity the drag acted on (the integrator's time average): momentum of liquid and grains is
+// conserved to round-off.
 // Staggered finite volumes (MacOperators); each step: the momentum predictor is integrated by the
 // TimeIntegrator (ARKODE) from t to t + dt with grad p' frozen, then projected onto the discrete
 // continuity equation with the drag-weighted Poisson operator (Projection), p' += phi.
