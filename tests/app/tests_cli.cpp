@@ -20,13 +20,18 @@ namespace {
 
 const std::string kBin = BEDSHEAR_BINARY;
 
+// Scratch paths of this test process: ctest runs the tests of this file in parallel.
+fs::path scratch(const std::string& name) {
+  return fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
+}
+
 struct Result {
   int status;
   std::string out;
 };
 
 Result run(const std::string& args) {
-  const fs::path log = fs::temp_directory_path() / "bedshear_cli_log.txt";
+  const fs::path log = scratch("bedshear_cli_log.txt");
   const int rc = std::system((kBin + " " + args + " > " + log.string() + " 2>&1").c_str());
   std::ifstream in(log);
   std::stringstream ss;
@@ -35,17 +40,16 @@ Result run(const std::string& args) {
 }
 
 fs::path write_scene(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "bedshear_cli";
+  const fs::path dir = scratch("bedshear_cli");
   fs::create_directories(dir);
   const fs::path p = dir / name;
   std::ofstream(p) << text;
   return p;
 }
 
-std::string scene(const std::string& out, const std::string& material_extra = "",
-                  double dt = 1e-6, double end = 2e-4) {
-  return "[domain]\nsize = [0.01, 0.01, 0.02]\n[[materials]]\nname = \"glass\"\n" +
-         material_extra +
+std::string scene(const std::string& out, const std::string& material_extra = "", double dt = 1e-6,
+                  double end = 2e-4) {
+  return "[domain]\nsize = [0.01, 0.01, 0.02]\n[[materials]]\nname = \"glass\"\n" + material_extra +
          "\n[[grains]]\nspecies = \"s\"\nmaterial = \"glass\"\n"
          "positions = [[0.005, 0.005, 0.0016], [0.005, 0.005, 0.0047]]\ndiameters = [3e-3]\n"
          "[effects.gravity]\n[effects.contacts]\n[effects.walls]\n[run]\ndt = " +
@@ -54,7 +58,7 @@ std::string scene(const std::string& out, const std::string& material_extra = ""
 }
 
 void expect_input_error(const std::string& text, const std::string& needle) {
-  const fs::path out = fs::temp_directory_path() / "bedshear_cli_out_bad";
+  const fs::path out = scratch("bedshear_cli_out_bad");
   fs::remove_all(out);
   const fs::path p = write_scene("bad.toml", text);
   const Result r = run("run " + p.string() + " --output " + out.string());
@@ -93,7 +97,7 @@ TEST(Cli, UnwritableOutputFolderExitsTwo) {
 }
 
 TEST(Cli, ProgressIsPlainLinesWhenNotATerminal) {
-  const fs::path out = fs::temp_directory_path() / "bedshear_cli_progress";
+  const fs::path out = scratch("bedshear_cli_progress");
   fs::remove_all(out);
   const fs::path p = write_scene("progress.toml", scene(out.string()));
   const Result r = run("run " + p.string());
@@ -104,7 +108,7 @@ TEST(Cli, ProgressIsPlainLinesWhenNotATerminal) {
 }
 
 TEST(Cli, KilledRunLeavesEverySnapshotReadable) {
-  const fs::path out = fs::temp_directory_path() / "bedshear_cli_killed";
+  const fs::path out = scratch("bedshear_cli_killed");
   fs::remove_all(out);
   const fs::path p = write_scene("long.toml", scene(out.string(), "", 1e-6, 10.0));
   const pid_t pid = fork();
