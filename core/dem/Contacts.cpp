@@ -7,9 +7,9 @@
 #include <numbers>
 
 #include "common/Error.hpp"
+#include "dem/ContactRecords.hpp"
 #include "dem/RayleighTime.hpp"
 #include "dem/RestitutionDamping.hpp"
-#include "dem/StateArrays.hpp"
 
 namespace bedshear {
 
@@ -272,13 +272,7 @@ void Contacts::probe(const System& sys, std::map<std::string, double>& out) cons
 }
 
 void Contacts::publish(const System& sys, std::vector<Dataset>& out) const {
-  out.reserve(out.size() + 5);  // the five references below must survive the push_backs
-  Dataset& di = dataset(out, "contacts/i", "-", 1, "grain id of the first grain");
-  Dataset& dj = dataset(out, "contacts/j", "-", 1,
-                        "grain id of the second grain; -1 - wall index for a wall");
-  Dataset& dp = dataset(out, "contacts/point", "m", 3, "contact point (middle of the overlap)");
-  Dataset& dn = dataset(out, "contacts/force_normal", "N", 3, "normal force on grain i");
-  Dataset& dt = dataset(out, "contacts/force_tangential", "N", 3, "tangential force on grain i");
+  const ContactListDatasets ds = contact_list_datasets(out);
   if (!list_) return;
   const GrainSet& g = sys.grains;
   const PeriodicImage image(sys.domain);
@@ -292,11 +286,11 @@ void Contacts::publish(const System& sys, std::vector<Dataset>& out) const {
       const double dist = norm(d);
       const Vec3 nrm = (1.0 / dist) * d;
       const double overlap = g.radius[i] + g.radius[j] - dist;
-      append_row(di, static_cast<double>(g.id[i]));
-      append_row(dj, static_cast<double>(g.id[j]));
-      append_row(dp, sys.domain.wrap(g.position[i] - (g.radius[i] - 0.5 * overlap) * nrm));
-      append_row(dn, fn_[k] * nrm);
-      append_row(dt, ft_[k]);
+      append_row(*ds.i, static_cast<double>(g.id[i]));
+      append_row(*ds.j, static_cast<double>(g.id[j]));
+      append_row(*ds.point, sys.domain.wrap(g.position[i] - (g.radius[i] - 0.5 * overlap) * nrm));
+      append_row(*ds.normal, fn_[k] * nrm);
+      append_row(*ds.tangential, ft_[k]);
     }
 }
 
@@ -309,13 +303,7 @@ void Contacts::save(StateWriter& w) const {
     w.put("contacts/list_x_built", flatten(list_->built_positions()));
     w.put("contacts/list_builds", std::vector<std::int64_t>{list_->builds()});
   }
-  w.put("contacts/xi", flatten(xi_));
-  w.put("contacts/ft", flatten(ft_));
-  w.put("contacts/fn", fn_);
-  w.put("contacts/touch", to_int64(touch_));
-  w.put("contacts/velocity_mode", std::vector<std::int64_t>{vel_.mode()});
-  w.put("contacts/v_prev", flatten(vel_.v_prev()));
-  w.put("contacts/w_prev", flatten(vel_.w_prev()));
+  save_contact_history(w, "contacts/", {xi_, ft_, fn_, touch_, vel_});
 }
 
 void Contacts::load(const StateReader& r) {
@@ -331,13 +319,7 @@ void Contacts::load(const StateReader& r) {
   } else {
     list_.reset();
   }
-  xi_ = unflatten(r.get_real("contacts/xi"));
-  ft_ = unflatten(r.get_real("contacts/ft"));
-  fn_ = r.get_real("contacts/fn");
-  const auto t = r.get_int("contacts/touch");
-  touch_.assign(t.begin(), t.end());
-  vel_.restore(static_cast<int>(r.get_int("contacts/velocity_mode").at(0)),
-               unflatten(r.get_real("contacts/v_prev")), unflatten(r.get_real("contacts/w_prev")));
+  load_contact_history(r, "contacts/", {xi_, ft_, fn_, touch_, vel_});
   loaded_ = true;
 }
 

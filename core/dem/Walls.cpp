@@ -7,9 +7,9 @@
 #include <map>
 
 #include "common/Error.hpp"
+#include "dem/ContactRecords.hpp"
 #include "dem/RayleighTime.hpp"
 #include "dem/RestitutionDamping.hpp"
-#include "dem/StateArrays.hpp"
 
 namespace bedshear {
 
@@ -185,13 +185,7 @@ void Walls::probe(const System&, std::map<std::string, double>& out) const {
 }
 
 void Walls::publish(const System& sys, std::vector<Dataset>& out) const {
-  out.reserve(out.size() + 5);  // the five references below must survive the push_backs
-  Dataset& di = dataset(out, "contacts/i", "-", 1, "grain id of the first grain");
-  Dataset& dj = dataset(out, "contacts/j", "-", 1,
-                        "grain id of the second grain; -1 - wall index for a wall");
-  Dataset& dp = dataset(out, "contacts/point", "m", 3, "contact point (middle of the overlap)");
-  Dataset& dn = dataset(out, "contacts/force_normal", "N", 3, "normal force on grain i");
-  Dataset& dt = dataset(out, "contacts/force_tangential", "N", 3, "tangential force on grain i");
+  const ContactListDatasets ds = contact_list_datasets(out);
   const GrainSet& g = sys.grains;
   const std::size_t nw = planes_.size();
   for (std::size_t s = 0; s < touch_.size(); ++s) {
@@ -203,34 +197,22 @@ void Walls::publish(const System& sys, std::vector<Dataset>& out) const {
     nrm[wp.axis] = wp.high ? -1.0 : 1.0;
     const double gap = wp.high ? sys.domain.hi[wp.axis] - g.position[i][wp.axis]
                                : g.position[i][wp.axis] - sys.domain.lo[wp.axis];
-    append_row(di, static_cast<double>(g.id[i]));
-    append_row(dj, -1.0 - static_cast<double>(p));
-    append_row(dp, g.position[i] - 0.5 * (g.radius[i] + gap) * nrm);
-    append_row(dn, fn_[s] * nrm);
-    append_row(dt, ft_[s]);
+    append_row(*ds.i, static_cast<double>(g.id[i]));
+    append_row(*ds.j, -1.0 - static_cast<double>(p));
+    append_row(*ds.point, g.position[i] - 0.5 * (g.radius[i] + gap) * nrm);
+    append_row(*ds.normal, fn_[s] * nrm);
+    append_row(*ds.tangential, ft_[s]);
   }
 }
 
 void Walls::save(StateWriter& w) const {
   w.put("walls/ids", ids_);
-  w.put("walls/xi", flatten(xi_));
-  w.put("walls/ft", flatten(ft_));
-  w.put("walls/fn", fn_);
-  w.put("walls/touch", to_int64(touch_));
-  w.put("walls/velocity_mode", std::vector<std::int64_t>{vel_.mode()});
-  w.put("walls/v_prev", flatten(vel_.v_prev()));
-  w.put("walls/w_prev", flatten(vel_.w_prev()));
+  save_contact_history(w, "walls/", {xi_, ft_, fn_, touch_, vel_});
 }
 
 void Walls::load(const StateReader& r) {
   ids_ = r.get_int("walls/ids");
-  xi_ = unflatten(r.get_real("walls/xi"));
-  ft_ = unflatten(r.get_real("walls/ft"));
-  fn_ = r.get_real("walls/fn");
-  const auto t = r.get_int("walls/touch");
-  touch_.assign(t.begin(), t.end());
-  vel_.restore(static_cast<int>(r.get_int("walls/velocity_mode").at(0)),
-               unflatten(r.get_real("walls/v_prev")), unflatten(r.get_real("walls/w_prev")));
+  load_contact_history(r, "walls/", {xi_, ft_, fn_, touch_, vel_});
   loaded_ = true;
 }
 
