@@ -3,30 +3,20 @@
 #include "dem/Contacts.hpp"
 #include "dem/Gravity.hpp"
 #include "dem/Walls.hpp"
+#include "sim/MakeEffect.hpp"
 
 namespace bedshear {
 
 Simulation make_dem_simulation(System sys, const DemOptions& opt) {
   std::vector<std::unique_ptr<Effect>> effects;
-  if (opt.gravity) {
-    Params p = Params::defaults(Gravity::schema());
-    p.set("g", opt.g);
-    effects.push_back(std::make_unique<Gravity>(p, sys));
-  }
-  {
-    Params p = Params::defaults(Contacts::schema());
-    p.set("tensile", opt.tensile);
-    p.set("skin", opt.skin);
-    p.set("max_impact_speed", opt.max_impact_speed);
-    effects.push_back(std::make_unique<Contacts>(p, sys));
-  }
-  if (opt.walls) {
-    Params p = Params::defaults(Walls::schema());
-    p.set("tensile", opt.tensile);
-    p.set("convention", opt.wall_convention);
-    p.set("max_impact_speed", opt.max_impact_speed);
-    effects.push_back(std::make_unique<Walls>(p, sys));
-  }
+  if (opt.gravity) effects.push_back(make_effect<Gravity>(sys, {{"g", opt.g}}));
+  effects.push_back(make_effect<Contacts>(
+      sys,
+      {{"tensile", opt.tensile}, {"skin", opt.skin}, {"max_impact_speed", opt.max_impact_speed}}));
+  if (opt.walls)
+    effects.push_back(make_effect<Walls>(sys, {{"tensile", opt.tensile},
+                                               {"convention", opt.wall_convention},
+                                               {"max_impact_speed", opt.max_impact_speed}}));
   return Simulation(std::move(sys), std::move(effects));
 }
 

@@ -12,18 +12,12 @@
 #include "coupling/VoidFraction.hpp"
 #include "dem/Gravity.hpp"
 #include "fluid/FluidEffect.hpp"
+#include "sim/MakeEffect.hpp"
 #include "sim/TimeLoop.hpp"
 #include "tests/coupling/TestGrains.hpp"
 
 namespace bedshear {
 namespace {
-
-template <class E>
-std::unique_ptr<Effect> make(System& sys, std::map<std::string, Value> set = {}) {
-  Params p = Params::defaults(E::schema());
-  for (auto& [k, v] : set) p.set(k, v);
-  return std::make_unique<E>(p, sys);
-}
 
 void box(System& sys, const Vec3& size, double lid) {
   sys.domain.lo = {0, 0, 0};
@@ -44,12 +38,12 @@ void sheared_dense_bed(const std::string& kernel) {
   sys.clock.dt = 1e-6;
   sys.clock.coupling_interval = 100;
   std::vector<std::unique_ptr<Effect>> effects;
-  effects.push_back(make<FluidEffect>(sys, {{"cells", std::vector<double>{8, 8, 12}}}));
-  effects.push_back(make<VoidFraction>(sys, {{"kernel", kernel}}));
-  effects.push_back(make<Drag>(sys));
-  effects.push_back(make<PressureGradientForce>(sys));
-  effects.push_back(make<ViscousForce>(sys));
-  effects.push_back(make<VirtualMass>(sys));
+  effects.push_back(make_effect<FluidEffect>(sys, {{"cells", std::vector<double>{8, 8, 12}}}));
+  effects.push_back(make_effect<VoidFraction>(sys, {{"kernel", kernel}}));
+  effects.push_back(make_effect<Drag>(sys));
+  effects.push_back(make_effect<PressureGradientForce>(sys));
+  effects.push_back(make_effect<ViscousForce>(sys));
+  effects.push_back(make_effect<VirtualMass>(sys));
   Simulation sim(std::move(sys), std::move(effects));
   for (int s = 0; s < 20; ++s) {
     sim.step();
@@ -77,13 +71,13 @@ TEST(CoupledSolver, LightGrainRisesTwoWayWithVirtualMass) {
   sys.clock.dt = 1e-6;
   sys.clock.coupling_interval = 100;
   std::vector<std::unique_ptr<Effect>> effects;
-  effects.push_back(make<Gravity>(sys));
-  effects.push_back(make<FluidEffect>(sys, {{"cells", std::vector<double>{8, 8, 16}}}));
-  effects.push_back(make<VoidFraction>(sys, {{"kernel", std::string("gaussian")}}));
-  effects.push_back(make<Drag>(sys));
-  effects.push_back(make<PressureGradientForce>(sys));
-  effects.push_back(make<ViscousForce>(sys));
-  effects.push_back(make<VirtualMass>(sys));
+  effects.push_back(make_effect<Gravity>(sys));
+  effects.push_back(make_effect<FluidEffect>(sys, {{"cells", std::vector<double>{8, 8, 16}}}));
+  effects.push_back(make_effect<VoidFraction>(sys, {{"kernel", std::string("gaussian")}}));
+  effects.push_back(make_effect<Drag>(sys));
+  effects.push_back(make_effect<PressureGradientForce>(sys));
+  effects.push_back(make_effect<ViscousForce>(sys));
+  effects.push_back(make_effect<VirtualMass>(sys));
   Simulation sim(std::move(sys), std::move(effects));
   // Stokes terminal rise speed; two-way coupling lets the liquid follow, so allow some more.
   const double vt = (rho_f - rho_p) * 9.81 * d * d / (18 * 0.651);

@@ -12,19 +12,13 @@
 #include "coupling/VirtualMass.hpp"
 #include "coupling/ViscousForce.hpp"
 #include "coupling/VoidFraction.hpp"
+#include "sim/MakeEffect.hpp"
 #include "sim/TimeLoop.hpp"
 #include "tests/coupling/MockLiquid.hpp"
 #include "tests/coupling/TestGrains.hpp"
 
 namespace bedshear {
 namespace {
-
-template <class E>
-std::unique_ptr<Effect> make(System& sys, std::map<std::string, Value> set = {}) {
-  Params p = Params::defaults(E::schema());
-  for (auto& [k, v] : set) p.set(k, v);
-  return std::make_unique<E>(p, sys);
-}
 
 struct Box {
   System sys;
@@ -63,9 +57,9 @@ void run_and_check_conservation(const std::string& kernel, bool virtual_mass) {
   std::mt19937_64 rng(9);
   std::uniform_real_distribution<double> u(-1, 1);
   for (auto& x : sys.fluid->u) x = {0.1 * u(rng), 0.1 * u(rng), 0.1 * u(rng)};
-  effects.push_back(make<VoidFraction>(sys, {{"kernel", kernel}}));
-  effects.push_back(make<Drag>(sys));
-  if (virtual_mass) effects.push_back(make<VirtualMass>(sys));
+  effects.push_back(make_effect<VoidFraction>(sys, {{"kernel", kernel}}));
+  effects.push_back(make_effect<Drag>(sys));
+  if (virtual_mass) effects.push_back(make_effect<VirtualMass>(sys));
   Simulation sim(std::move(sys), std::move(effects));
   sim.initialise();
   auto* drag = dynamic_cast<Drag*>(sim.find("drag"));
@@ -115,8 +109,8 @@ TEST(Exchange, BetaSpreadsEachGrainsCoefficientWithItsWeights) {
   System& sys = box.sys;
   std::vector<std::unique_ptr<Effect>> effects;
   effects.push_back(std::make_unique<test::MockLiquid>(sys, box.grid, false));
-  effects.push_back(make<VoidFraction>(sys, {{"kernel", std::string("gaussian")}}));
-  effects.push_back(make<Drag>(sys, {{"law", std::string("stokes")}}));
+  effects.push_back(make_effect<VoidFraction>(sys, {{"kernel", std::string("gaussian")}}));
+  effects.push_back(make_effect<Drag>(sys, {{"law", std::string("stokes")}}));
   Simulation sim(std::move(sys), std::move(effects));
   sim.initialise();
   const System& s = sim.system();
@@ -149,11 +143,11 @@ TEST(Exchange, AnySubsetOfCouplingEffectsRuns) {
     sys.gravity = {0, 0, -9.81};
     std::vector<std::unique_ptr<Effect>> effects;
     effects.push_back(std::make_unique<test::MockLiquid>(sys, box.grid, true));
-    if (mask & 1) effects.push_back(make<VoidFraction>(sys));
-    if (mask & 2) effects.push_back(make<Drag>(sys));
-    if (mask & 4) effects.push_back(make<PressureGradientForce>(sys));
-    if (mask & 8) effects.push_back(make<ViscousForce>(sys));
-    if (mask & 16) effects.push_back(make<VirtualMass>(sys));
+    if (mask & 1) effects.push_back(make_effect<VoidFraction>(sys));
+    if (mask & 2) effects.push_back(make_effect<Drag>(sys));
+    if (mask & 4) effects.push_back(make_effect<PressureGradientForce>(sys));
+    if (mask & 8) effects.push_back(make_effect<ViscousForce>(sys));
+    if (mask & 16) effects.push_back(make_effect<VirtualMass>(sys));
     Simulation sim(std::move(sys), std::move(effects));
     for (int s = 0; s < 5; ++s) sim.step();
     for (const auto& v : sim.system().grains.velocity)

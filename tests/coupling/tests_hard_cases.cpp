@@ -12,19 +12,13 @@
 #include "coupling/VirtualMass.hpp"
 #include "coupling/VoidFraction.hpp"
 #include "dem/Gravity.hpp"
+#include "sim/MakeEffect.hpp"
 #include "sim/TimeLoop.hpp"
 #include "tests/coupling/MockLiquid.hpp"
 #include "tests/coupling/TestGrains.hpp"
 
 namespace bedshear {
 namespace {
-
-template <class E>
-std::unique_ptr<Effect> make(System& sys, std::map<std::string, Value> set = {}) {
-  Params p = Params::defaults(E::schema());
-  for (auto& [k, v] : set) p.set(k, v);
-  return std::make_unique<E>(p, sys);
-}
 
 // One grain of density rho_p in still liquid (one-way, so the liquid stays still): with Stokes
 // drag, buoyancy through grad p and virtual mass C = 0.5 the vertical velocity is
@@ -42,10 +36,10 @@ double single_grain_against_stokes(double rho_p, double dt) {
   sys.clock.coupling_interval = static_cast<int>(std::lround(1e-4 / dt));  // fluid step 1e-4 s
   std::vector<std::unique_ptr<Effect>> effects;
   effects.push_back(std::make_unique<test::MockLiquid>(sys, grid, true));
-  effects.push_back(make<Gravity>(sys));
-  effects.push_back(make<Drag>(sys, {{"law", std::string("stokes")}, {"two_way", false}}));
-  effects.push_back(make<PressureGradientForce>(sys));
-  effects.push_back(make<VirtualMass>(sys, {{"two_way", false}}));
+  effects.push_back(make_effect<Gravity>(sys));
+  effects.push_back(make_effect<Drag>(sys, {{"law", std::string("stokes")}, {"two_way", false}}));
+  effects.push_back(make_effect<PressureGradientForce>(sys));
+  effects.push_back(make_effect<VirtualMass>(sys, {{"two_way", false}}));
   Simulation sim(std::move(sys), std::move(effects));
   const double vt = (rho_p - rho_f) * g * d * d / (18 * mu);  // negative: sinks; positive: rises
   const double tau = (rho_p + 0.5 * rho_f) * d * d / (18 * mu);
@@ -87,11 +81,11 @@ TEST(HardCases, LightGrainTwoWayStaysBounded) {
   sys.clock.coupling_interval = 100;
   std::vector<std::unique_ptr<Effect>> effects;
   effects.push_back(std::make_unique<test::MockLiquid>(sys, grid, true));
-  effects.push_back(make<Gravity>(sys));
-  effects.push_back(make<VoidFraction>(sys, {{"kernel", std::string("gaussian")}}));
-  effects.push_back(make<Drag>(sys));
-  effects.push_back(make<PressureGradientForce>(sys));
-  effects.push_back(make<VirtualMass>(sys));
+  effects.push_back(make_effect<Gravity>(sys));
+  effects.push_back(make_effect<VoidFraction>(sys, {{"kernel", std::string("gaussian")}}));
+  effects.push_back(make_effect<Drag>(sys));
+  effects.push_back(make_effect<PressureGradientForce>(sys));
+  effects.push_back(make_effect<VirtualMass>(sys));
   Simulation sim(std::move(sys), std::move(effects));
   // Without transport the liquid around the grain can only follow it: grain and liquid together
   // are pushed up by the buoyancy of the grain, at most (rho_f - rho_p) V g / (total mass).
@@ -125,9 +119,9 @@ void dense_bed(const std::string& kernel, double cell) {
     for (int j = 0; j < grid.ny; ++j)
       for (int i = 0; i < grid.nx; ++i)
         sys.fluid->u[grid.index(i, j, k)] = {0.02 * grid.zc(k) / 0.008, 0, 0};
-  effects.push_back(make<VoidFraction>(sys, {{"kernel", kernel}}));
-  effects.push_back(make<Drag>(sys));
-  effects.push_back(make<VirtualMass>(sys));
+  effects.push_back(make_effect<VoidFraction>(sys, {{"kernel", kernel}}));
+  effects.push_back(make_effect<Drag>(sys));
+  effects.push_back(make_effect<VirtualMass>(sys));
   Simulation sim(std::move(sys), std::move(effects));
   sim.initialise();
   const auto& f = *sim.system().fluid;

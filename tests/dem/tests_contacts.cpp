@@ -11,6 +11,7 @@
 #include "dem/RayleighTime.hpp"
 #include "dem/Walls.hpp"
 #include "grains/Generation.hpp"
+#include "tests/io/MemoryState.hpp"
 
 namespace bedshear {
 namespace {
@@ -154,19 +155,7 @@ TEST(Contacts, PairSlidingAcrossThePeriodicBoundaryFeelsNoBoundary) {
   EXPECT_LT(a.position[1].x, 0.005);  // grain 1 did wrap
 }
 
-// In-memory checkpoint.
-class MemoryState : public StateWriter, public StateReader {
- public:
-  void put(const std::string& n, const std::vector<double>& d) override { real_[n] = d; }
-  void put(const std::string& n, const std::vector<std::int64_t>& d) override { int_[n] = d; }
-  std::vector<double> get_real(const std::string& n) const override { return real_.at(n); }
-  std::vector<std::int64_t> get_int(const std::string& n) const override { return int_.at(n); }
-  bool has(const std::string& n) const override { return real_.count(n) || int_.count(n); }
-
- private:
-  std::map<std::string, std::vector<double>> real_;
-  std::map<std::string, std::vector<std::int64_t>> int_;
-};
+using test::MemoryState;
 
 TEST(Contacts, RestartContinuesBitForBit) {
   DemOptions o;

@@ -5,22 +5,12 @@
 
 #include "common/Error.hpp"
 #include "fluid/FluidEffect.hpp"
+#include "tests/io/MemoryState.hpp"
 
 namespace bedshear {
 namespace {
 
-class MemoryState final : public StateWriter, public StateReader {
- public:
-  void put(const std::string& n, const std::vector<double>& d) override { real_[n] = d; }
-  void put(const std::string& n, const std::vector<std::int64_t>& d) override { int_[n] = d; }
-  std::vector<double> get_real(const std::string& n) const override { return real_.at(n); }
-  std::vector<std::int64_t> get_int(const std::string& n) const override { return int_.at(n); }
-  bool has(const std::string& n) const override { return real_.count(n) || int_.count(n); }
-
- private:
-  std::map<std::string, std::vector<double>> real_;
-  std::map<std::string, std::vector<std::int64_t>> int_;
-};
+using test::MemoryState;
 
 System paper_system() {
   System sys;

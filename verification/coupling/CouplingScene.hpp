@@ -1,22 +1,15 @@
 #pragma once
-// Small helpers for the coupling cases: effects built from their schema defaults plus overrides,
-// in the order given, as a scene file would list them.
+// Small helpers for the coupling cases (effects are built with sim/MakeEffect.hpp).
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "common/Params.hpp"
+#include "sim/MakeEffect.hpp"
 #include "sim/TimeLoop.hpp"
 
 namespace bedshear::verify {
-
-template <class E>
-std::unique_ptr<Effect> make_effect(System& sys, const std::map<std::string, Value>& set = {}) {
-  Params p = Params::defaults(E::schema());
-  for (const auto& [k, v] : set) p.set(k, v);
-  return std::make_unique<E>(p, sys);
-}
 
 // A domain periodic in x and y with walls at the bottom and top (the top at rest unless a lid
 // velocity is given).
