@@ -69,10 +69,11 @@ void VansSolver::exchange_terms(const FluidField* ex, double dt) {
   Eigen::Map<const Eigen::VectorXd> beta(ex->beta.data(), C);
   // Faces see the cells through from_centres, the adjoint of the sampling at the centres, so the
   // liquid takes exactly what the grains get; alpha is held at its new value over the step.
-  const Eigen::VectorXd ones = Eigen::VectorXd::Ones(C);
-  const Eigen::VectorXd alpha_f0 =
-      Eigen::VectorXd::Ones(u_.size()) - ops_.from_centres * (ones - alpha0);
-  alpha_f_ = Eigen::VectorXd::Ones(u_.size()) - ops_.from_centres * (ones - alpha);
+  auto faces = [&](const auto& cells) -> Eigen::VectorXd {
+    return Eigen::VectorXd::Ones(u_.size()) - ops_.from_centres * (1.0 - cells.array()).matrix();
+  };
+  const Eigen::VectorXd alpha_f0 = faces(alpha0);
+  alpha_f_ = faces(alpha);
   alpha_c_ = alpha;
   // The unknown is the momentum rho alpha u: when alpha changes between steps the velocity
   // follows it, u alpha_f0 / alpha_f (model A in conservation form).
@@ -99,8 +100,6 @@ void VansSolver::advance(double t, double dt, const FluidField* ex) {
   // With grains, the exchange needs the integrator's exact time average; clear liquid asks for
   // none and takes the end of the step for its views.
   integrator_->advance(t, dt, u_.data(), ex ? u_mean_.data() : nullptr);
-  lid_mean_ = 0;
-  for (const auto& q : integrator_->quadrature()) lid_mean_ += q.w * lid_(q.t);
   const Eigen::VectorXd u_integrated = u_;
 
   // Project onto d(alpha)/dt + div(alpha u) = 0 with the drag-weighted operator.
@@ -114,10 +113,16 @@ void VansSolver::advance(double t, double dt, const FluidField* ex) {
   incompatibility_ *= s;
   u_ -= s * w.cwiseProduct(ops_.G * phi);
   p_ += phi;
-  // The drag-weighted projection applies drag to its own correction too: over the step the
-  // liquid took beta (u_exchange - u_p) dt exactly, with u_exchange = mean + (u - u_integrated).
-  u_exchange_ = u_mean_ + (u_ - u_integrated);
-  if (!ex) u_mean_ = u_exchange_ = u_, lid_mean_ = lid_(t + dt);
+  if (ex) {
+    // The drag-weighted projection applies drag to its own correction too: over the step the
+    // liquid took beta (u_exchange - u_p) dt exactly, with u_exchange = mean + (u - u_integrated).
+    u_exchange_ = u_mean_ + (u_ - u_integrated);
+    lid_mean_ = 0;
+    for (const auto& q : integrator_->quadrature()) lid_mean_ += q.w * lid_(q.t);
+  } else {
+    u_mean_ = u_exchange_ = u_;
+    lid_mean_ = lid_(t + dt);
+  }
 
   const Eigen::VectorXd residual =
       dalpha_dt_ + (ops_.D * alpha_f_.cwiseProduct(u_)).cwiseQuotient(ops_.cell_volume);
