@@ -1,13 +1,13 @@
 #pragma once
 // What the two contact effects (grain-grain and grain-wall) write: the shared contact-list
-// datasets of a snapshot, and their per-slot history (spring, forces, in-contact flag) with the
-// velocity estimate in a checkpoint, under the effect's own prefix ("contacts/", "walls/").
+// datasets of a snapshot, and their per-slot history (spring, forces, in-contact flag, whether
+// the first evaluation is done) in a checkpoint, under the effect's own prefix ("contacts/",
+// "walls/").
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "dem/StateArrays.hpp"
-#include "dem/VelocityEstimate.hpp"
 
 namespace bedshear {
 
@@ -33,12 +33,12 @@ struct ContactHistory {
   V& ft;
   D& fn;
   B& touch;
-  E& vel;
+  E& started;  // the first evaluation (at the state's own time, no spring step) is done
 };
 using ContactHistoryIn = ContactHistory<const std::vector<Vec3>, const std::vector<double>,
-                                        const std::vector<std::uint8_t>, const VelocityEstimate>;
-using ContactHistoryOut = ContactHistory<std::vector<Vec3>, std::vector<double>,
-                                         std::vector<std::uint8_t>, VelocityEstimate>;
+                                        const std::vector<std::uint8_t>, const bool>;
+using ContactHistoryOut =
+    ContactHistory<std::vector<Vec3>, std::vector<double>, std::vector<std::uint8_t>, bool>;
 
 inline void save_contact_history(StateWriter& w, const std::string& prefix,
                                  const ContactHistoryIn& h) {
@@ -46,9 +46,7 @@ inline void save_contact_history(StateWriter& w, const std::string& prefix,
   w.put(prefix + "ft", flatten(h.ft));
   w.put(prefix + "fn", h.fn);
   w.put(prefix + "touch", to_int64(h.touch));
-  w.put(prefix + "velocity_mode", std::vector<std::int64_t>{h.vel.mode()});
-  w.put(prefix + "v_prev", flatten(h.vel.v_prev()));
-  w.put(prefix + "w_prev", flatten(h.vel.w_prev()));
+  w.put(prefix + "started", std::vector<std::int64_t>{h.started ? 1 : 0});
 }
 
 inline void load_contact_history(const StateReader& r, const std::string& prefix,
@@ -58,8 +56,7 @@ inline void load_contact_history(const StateReader& r, const std::string& prefix
   h.fn = r.get_real(prefix + "fn");
   const auto t = r.get_int(prefix + "touch");
   h.touch.assign(t.begin(), t.end());
-  h.vel.restore(static_cast<int>(r.get_int(prefix + "velocity_mode").at(0)),
-                unflatten(r.get_real(prefix + "v_prev")), unflatten(r.get_real(prefix + "w_prev")));
+  h.started = r.get_int(prefix + "started").at(0) != 0;
 }
 
 }  // namespace bedshear

@@ -54,6 +54,12 @@ void Contacts::build_laws(const System& sys) {
       l.mu_roll = 0.5 * (ma.rolling_friction + mb.rolling_friction);
       l.clip = clip_;
     }
+  coef_.clear();
+  rolling_ = false;
+  for (const PairLaw& l : laws_) {
+    coef_.push_back(coefficients(l));
+    rolling_ = rolling_ || l.mu_roll > 0;
+  }
 }
 
 void Contacts::setup(System& sys) {
@@ -73,9 +79,8 @@ void Contacts::setup(System& sys) {
     }
     list_.reset();
     loaded_ = false;
-    vel_.reset();
   }
-  if (!loaded_) vel_.reset();
+  if (!loaded_) started_ = false;
   loaded_ = false;
 }
 
@@ -140,9 +145,12 @@ void Contacts::add_grain_forces(System& sys) {
   const std::size_t n = g.size();
   if (n < 2) return;  // one grain: no neighbour search is ever built
   if (material_.size() != n) setup(sys);
-  const bool first = vel_.first();
-  vel_.update(g);
-  const double dt = first ? 0.0 : sys.clock.dt;  // the spring does not advance at t = 0
+  // The first evaluation is at the state's own time: v* = v, and the spring does not advance.
+  const bool first = !started_;
+  started_ = true;
+  ve_ = first ? g.velocity.data() : g.velocity_estimate.data();
+  we_ = first ? g.omega.data() : g.omega_estimate.data();
+  const double dt = first ? 0.0 : sys.clock.dt;
   const double h = sys.clock.dt;
 
   if (!list_) {
@@ -151,89 +159,90 @@ void Contacts::add_grain_forces(System& sys) {
   } else if (list_->needs_rebuild(g, sys.domain)) {
     rebuild(sys);
   }
+  if (!batch_) batch_ = std::make_unique<ContactBatch>();
 
-  fc_.assign(n, Vec3{});
-  tc_.assign(n, Vec3{});
+  // Three passes over batches of pairs: pick the pairs that touch, or whose damping window may
+  // (closer than h/2 |v*_i - v*_j|, bounded by the grains' speeds), without a branch; collect
+  // their geometry and velocities; evaluate the law over the batch and add the forces in pair
+  // order.
   const PeriodicImage image(sys.domain);
   const std::int32_t* rs = list_->row_start().data();
   const std::int32_t* nb = list_->nbr().data();
   const Vec3* x = g.position.data();
-  const Vec3* v = g.velocity.data();
-  const Vec3* w = g.omega.data();
-  const Vec3* ve = vel_.velocity().data();
-  const Vec3* we = vel_.omega().data();
   const double* rad = g.radius.data();
-  const double* mass = g.mass.data();
-  const int* mat = material_.data();
-  Vec3* fc = fc_.data();
-  Vec3* tc = tc_.data();
-  Vec3* xi = xi_.data();
-  const bool one_law = n_materials_ == 1;
-
+  reach_.resize(n);
+  const Vec3* ve = ve_;
+  for (std::size_t i = 0; i < n; ++i) reach_[i] = 0.5 * h * std::sqrt(norm2(ve[i]));
+  const double* reach = reach_.data();
+  Candidates& c = candidates_;
+  c.n = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 xi_pos = x[i];
-    const double ri = rad[i];
-    Vec3 fi{}, ti{};
+    const double ri = rad[i], wi = reach[i];
     for (int k = rs[i]; k < rs[i + 1]; ++k) {
       const std::int32_t j = nb[k];
       const Vec3 d = image(xi_pos, x[j]);
-      const double rsum = ri + rad[j];
+      const double rsum = ri + rad[j], far = rsum + (wi + reach[j]);
       const double dist2 = norm2(d);
-      if (dist2 >= rsum * rsum) {
-        if (touch_[k]) {
-          touch_[k] = 0;
-          xi[k] = {};
-        }
-        // About to touch or just apart: the damping window may still overlap the contact.
-        // (Windows are h |v_n| / 2 wide, well below 1 % of the radii at DEM speeds.)
-        if (h > 0 && dist2 < 1.0201 * rsum * rsum) {
-          const PairLaw& law = one_law ? laws_[0] : laws_[mat[i] * n_materials_ + mat[j]];
-          const double dist = std::sqrt(dist2);
-          const Vec3 nrm = (1.0 / dist) * d;
-          const double vn = dot(ve[i] - ve[j], nrm);  // rotation has no normal component
-          const double fn = window_damping(law, rsum - dist, vn, ri * rad[j] / rsum,
-                                           mass[i] * mass[j] / (mass[i] + mass[j]), h);
-          if (fn != 0) {
-            fi += fn * nrm;
-            fc[j] -= fn * nrm;
-          }
-        }
-        continue;
+      if ((touch_[k] != 0) & (dist2 >= rsum * rsum)) {  // just separated: the spring is forgotten
+        touch_[k] = 0;
+        xi_[k] = {};
       }
-      const PairLaw& law = one_law ? laws_[0] : laws_[mat[i] * n_materials_ + mat[j]];
-      const double dist = std::sqrt(dist2);
-      const Vec3 nrm = (1.0 / dist) * d;
-      const double rj = rad[j];
-      const double r_eff = ri * rj / rsum;
-      const double m_eff = mass[i] * mass[j] / (mass[i] + mass[j]);
-      // Lever arms to the middle of the overlap: they sum to the distance, so the pair's
-      // torques conserve angular momentum exactly.
-      const double ov = rsum - dist, li = ri - 0.5 * ov, lj = rj - 0.5 * ov;
-      const Vec3 v_step = contact_velocity(v[i], v[j], w[i], w[j], li, lj, nrm);
-      const Vec3 v_est = contact_velocity(ve[i], ve[j], we[i], we[j], li, lj, nrm);
-      const ContactForce cf =
-          hertz_mindlin(law, ov, nrm, r_eff, m_eff, v_step, v_est, dt, h, xi[k]);
-      const Vec3 f = cf.fn * nrm + cf.ft;
-      const Vec3 c = cross(nrm, cf.ft);
-      fi += f;
-      fc[j] -= f;
-      ti -= li * c;
-      tc[j] -= lj * c;
-      if (law.mu_roll > 0) {
-        const Vec3 tr = rolling_torque(law, r_eff, cf.fn, we[i] - we[j]);
-        ti += tr;
-        tc[j] -= tr;
-      }
-      touch_[k] = 1;
-      fn_[k] = cf.fn;
-      ft_[k] = cf.ft;
+      c.k[c.n] = k;
+      c.i[c.n] = static_cast<std::int32_t>(i);
+      c.j[c.n] = j;
+      c.s[c.n] = d;
+      c.n += dist2 < far * far;
+      if (c.n == ContactBatch::capacity) evaluate_candidates(sys, dt, h);
     }
-    fc[i] += fi;
-    tc[i] += ti;
   }
-  for (std::size_t i = 0; i < n; ++i) {
-    g.force[i] += fc[i];
-    g.torque[i] += tc[i];
+  evaluate_candidates(sys, dt, h);
+}
+
+void Contacts::evaluate_candidates(System& sys, double dt, double h) {
+  GrainSet& g = sys.grains;
+  const Vec3* v = g.velocity.data();
+  const Vec3* w = g.omega.data();
+  const Vec3* ve = ve_;
+  const Vec3* we = we_;
+  const double* rad = g.radius.data();
+  const double* mass = g.mass.data();
+  const int* mat = material_.data();
+  const bool one_law = n_materials_ == 1;
+  Candidates& c = candidates_;
+  ContactBatch& b = *batch_;
+  b.clear();
+  for (int m = 0; m < c.n; ++m) {
+    const std::int32_t i = c.i[m], j = c.j[m];
+    const LawCoefficients* law = &coef_[one_law ? 0 : mat[i] * n_materials_ + mat[j]];
+    b.add_pair(c.k[m], i, j, c.s[m], rad[i], rad[j], mass[i], mass[j], v[i] - v[j], ve[i] - ve[j],
+               w[i], w[j], we[i], we[j], xi_[c.k[m]], law);
+  }
+  c.n = 0;
+  b.evaluate(dt, h);
+
+  Vec3* force = g.force.data();
+  Vec3* torque = g.torque.data();
+  for (int m = 0; m < b.size(); ++m) {
+    const std::int32_t i = b.i(m), j = b.j(m), k = b.slot(m);
+    const Vec3 nrm = b.normal(m), ft = b.ft(m);
+    const double fn = b.fn(m);
+    const Vec3 f = fn * nrm + ft;
+    const Vec3 cr = cross(nrm, ft);
+    force[i] += f;
+    force[j] -= f;
+    torque[i] -= b.lever_i(m) * cr;
+    torque[j] -= b.lever_j(m) * cr;
+    const bool touching = b.touching(m);
+    if (rolling_ && touching) {
+      const Vec3 tr = rolling_torque(b.law(m).mu_roll, b.r_eff(m), fn, we[i] - we[j]);
+      torque[i] += tr;
+      torque[j] -= tr;
+    }
+    xi_[k] = b.xi(m);
+    touch_[k] = touching ? 1 : 0;
+    fn_[k] = fn;
+    ft_[k] = ft;
   }
 }
 
@@ -303,7 +312,7 @@ void Contacts::save(StateWriter& w) const {
     w.put("contacts/list_x_built", flatten(list_->built_positions()));
     w.put("contacts/list_builds", std::vector<std::int64_t>{list_->builds()});
   }
-  save_contact_history(w, "contacts/", {xi_, ft_, fn_, touch_, vel_});
+  save_contact_history(w, "contacts/", {xi_, ft_, fn_, touch_, started_});
 }
 
 void Contacts::load(const StateReader& r) {
@@ -319,7 +328,7 @@ void Contacts::load(const StateReader& r) {
   } else {
     list_.reset();
   }
-  load_contact_history(r, "contacts/", {xi_, ft_, fn_, touch_, vel_});
+  load_contact_history(r, "contacts/", {xi_, ft_, fn_, touch_, started_});
   loaded_ = true;
 }
 

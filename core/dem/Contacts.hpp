@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "common/Params.hpp"
+#include "dem/ContactBatch.hpp"
 #include "dem/HertzMindlin.hpp"
 #include "dem/NeighbourList.hpp"
-#include "dem/VelocityEstimate.hpp"
 #include "sim/Effect.hpp"
 
 namespace bedshear {
@@ -42,6 +42,7 @@ class Contacts final : public Effect {
  private:
   void build_laws(const System& sys);
   void rebuild(const System& sys);
+  void evaluate_candidates(System& sys, double dt, double h);
 
   bool clip_;
   double skin_;
@@ -49,7 +50,9 @@ class Contacts final : public Effect {
 
   int n_materials_ = 0;
   std::vector<PairLaw> laws_;
-  std::vector<int> material_;  // per grain
+  std::vector<LawCoefficients> coef_;  // aligned with laws_
+  bool rolling_ = false;               // some pair has rolling resistance
+  std::vector<int> material_;          // per grain
 
   std::unique_ptr<NeighbourList> list_;
   // Per neighbour-list slot: spring, in-contact flag, last normal force and tangential force.
@@ -57,9 +60,17 @@ class Contacts final : public Effect {
   std::vector<double> fn_;
   std::vector<std::uint8_t> touch_;
   std::vector<std::int64_t> ids_at_build_;
-  // Contact contribution of the evaluation, per grain (summed in pair order, then added).
-  std::vector<Vec3> fc_, tc_;
-  VelocityEstimate vel_;
+  // Pairs picked for the next batch: list slot, grains, separation.
+  struct Candidates {
+    int n = 0;
+    std::int32_t k[ContactBatch::capacity], i[ContactBatch::capacity], j[ContactBatch::capacity];
+    Vec3 s[ContactBatch::capacity];
+  };
+  Candidates candidates_;
+  std::vector<double> reach_;  // per grain: h/2 |v*|, how far its damping window reaches
+  std::unique_ptr<ContactBatch> batch_;
+  bool started_ = false;                      // see ContactHistory::started
+  const Vec3 *ve_ = nullptr, *we_ = nullptr;  // velocities of this evaluation's damping
   bool loaded_ = false;
   // History read from a checkpoint for a list that could not be restored as is, by grain ids.
   std::map<std::pair<std::int64_t, std::int64_t>, Vec3> pending_;

@@ -72,13 +72,15 @@ void Walls::setup(System& sys) {
     l.mu_roll = m.rolling_friction;
     l.clip = clip_;
   }
+  coef_.clear();
+  for (const PairLaw& l : laws_) coef_.push_back(coefficients(l));
   const GrainSet& g = sys.grains;
   material_.resize(g.size());
   for (std::size_t i = 0; i < g.size(); ++i) material_[i] = sys.species[g.species[i]].material;
   const std::size_t slots = g.size() * planes_.size();
   if (loaded_ && (ids_ != g.id || xi_.size() != slots)) loaded_ = false;
   if (!loaded_) {
-    vel_.reset();
+    started_ = false;
     if (xi_.size() != slots) {
       xi_.assign(slots, {});
       ft_.assign(slots, {});
@@ -95,8 +97,10 @@ void Walls::add_grain_forces(System& sys) {
   const std::size_t n = g.size();
   if (n == 0 || planes_.empty()) return;
   if (material_.size() != n || xi_.size() != n * planes_.size()) setup(sys);
-  const bool first = vel_.first();
-  vel_.update(g);
+  const bool first = !started_;  // as in Contacts::add_grain_forces
+  started_ = true;
+  const Vec3* ve = first ? g.velocity.data() : g.velocity_estimate.data();
+  we_ = first ? g.omega.data() : g.omega_estimate.data();
   const double dt = first ? 0.0 : sys.clock.dt;
   const double h = sys.clock.dt;
   // Forces are evaluated at the end of the step being taken (time + dt), except at t = 0.
@@ -104,58 +108,59 @@ void Walls::add_grain_forces(System& sys) {
   const std::size_t nw = planes_.size();
   const double lo[3] = {sys.domain.lo.x, sys.domain.lo.y, sys.domain.lo.z};
   const double hi[3] = {sys.domain.hi.x, sys.domain.hi.y, sys.domain.hi.z};
-  fc_.assign(n, Vec3{});
-  tc_.assign(n, Vec3{});
-  const Vec3* ve = vel_.velocity().data();
-  const Vec3* we = vel_.omega().data();
+  const Vec3* we = we_;
+  if (!batch_) batch_ = std::make_unique<ContactBatch>();
+  ContactBatch& b = *batch_;
+  b.clear();
   for (std::size_t i = 0; i < n; ++i) {
     const double r = g.radius[i];
     const Vec3 x = g.position[i];
     const double* xc = &x.x;
+    // How far the damping window of a contact of this grain reaches (h/2 |v* - v_wall|).
+    const double reach = 0.5 * h * (std::sqrt(norm2(ve[i])) + std::fabs(u_lid));
     for (std::size_t p = 0; p < nw; ++p) {
       const WallPlane& wp = planes_[p];
       const std::size_t s = i * nw + p;
       const double gap = wp.high ? hi[wp.axis] - xc[wp.axis] : xc[wp.axis] - lo[wp.axis];
-      if (gap >= 1.01 * r) {  // the common case: far from this wall
-        if (touch_[s]) {
-          touch_[s] = 0;
-          xi_[s] = {};
-        }
-        continue;
+      if ((touch_[s] != 0) & (gap >= r)) {  // just separated: the spring is forgotten
+        touch_[s] = 0;
+        xi_[s] = {};
       }
+      if (gap >= r + reach) continue;  // the common case: far from this wall
       Vec3 nrm{};
       nrm[wp.axis] = wp.high ? -1.0 : 1.0;
       const Vec3 vw = wp.lid ? Vec3{u_lid, 0, 0} : Vec3{};
-      const PairLaw& law = laws_[material_[i]];
-      if (gap >= r) {
-        if (touch_[s]) {
-          touch_[s] = 0;
-          xi_[s] = {};
-        }
-        // About to touch or just apart: the damping window may still overlap the contact.
-        if (h > 0) {
-          const double fn = window_damping(law, r - gap, dot(ve[i] - vw, nrm), r, g.mass[i], h);
-          if (fn != 0) fc_[i] += fn * nrm;
-        }
-        continue;
-      }
       const double lever = 0.5 * (r + gap);  // to the middle of the overlap
       const Vec3 v_step = contact_velocity(g.velocity[i], vw, g.omega[i], {}, lever, 0, nrm);
       const Vec3 v_est = contact_velocity(ve[i], vw, we[i], {}, lever, 0, nrm);
-      const ContactForce cf =
-          hertz_mindlin(law, r - gap, nrm, r, g.mass[i], v_step, v_est, dt, h, xi_[s]);
-      fc_[i] += cf.fn * nrm + cf.ft;
-      tc_[i] -= lever * cross(nrm, cf.ft);
-      if (law.mu_roll > 0) tc_[i] += rolling_torque(law, r, cf.fn, we[i]);
-      touch_[s] = 1;
-      fn_[s] = cf.fn;
-      ft_[s] = cf.ft;
+      b.add_contact(static_cast<std::int32_t>(s), static_cast<std::int32_t>(i), nrm, r - gap, lever,
+                    v_step, v_est, r, g.mass[i], xi_[s], &coef_[material_[i]]);
+      if (b.full()) flush(sys, dt, h);
     }
   }
-  for (std::size_t i = 0; i < n; ++i) {
-    g.force[i] += fc_[i];
-    g.torque[i] += tc_[i];
+  flush(sys, dt, h);
+}
+
+void Walls::flush(System& sys, double dt, double h) {
+  ContactBatch& b = *batch_;
+  b.evaluate(dt, h);
+  GrainSet& g = sys.grains;
+  const Vec3* we = we_;
+  for (int m = 0; m < b.size(); ++m) {
+    const std::int32_t i = b.i(m), s = b.slot(m);
+    const Vec3 nrm = b.normal(m), ft = b.ft(m);
+    const double fn = b.fn(m);
+    g.force[i] += fn * nrm + ft;
+    g.torque[i] -= b.lever_i(m) * cross(nrm, ft);
+    const bool touching = b.touching(m);
+    if (touching && b.law(m).mu_roll > 0)
+      g.torque[i] += rolling_torque(b.law(m).mu_roll, b.r_eff(m), fn, we[i]);
+    xi_[s] = b.xi(m);
+    touch_[s] = touching ? 1 : 0;
+    fn_[s] = fn;
+    ft_[s] = ft;
   }
+  b.clear();
 }
 
 StepLimit Walls::step_limit(const System& sys) const {
@@ -207,12 +212,12 @@ void Walls::publish(const System& sys, std::vector<Dataset>& out) const {
 
 void Walls::save(StateWriter& w) const {
   w.put("walls/ids", ids_);
-  save_contact_history(w, "walls/", {xi_, ft_, fn_, touch_, vel_});
+  save_contact_history(w, "walls/", {xi_, ft_, fn_, touch_, started_});
 }
 
 void Walls::load(const StateReader& r) {
   ids_ = r.get_int("walls/ids");
-  load_contact_history(r, "walls/", {xi_, ft_, fn_, touch_, vel_});
+  load_contact_history(r, "walls/", {xi_, ft_, fn_, touch_, started_});
   loaded_ = true;
 }
 

@@ -9,12 +9,13 @@
 // Restitution, friction and rolling friction are the grain material's. Wall index (for the
 // contact list, j = -1 - index): axes in order x, y, z, low side before high side.
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "common/Params.hpp"
+#include "dem/ContactBatch.hpp"
 #include "dem/HertzMindlin.hpp"
-#include "dem/VelocityEstimate.hpp"
 #include "sim/Effect.hpp"
 
 namespace bedshear {
@@ -50,15 +51,19 @@ class Walls final : public Effect {
   double max_impact_speed_;
   std::vector<WallPlane> planes_;
   std::vector<PairLaw> laws_;  // per grain material
+  std::vector<LawCoefficients> coef_;
   std::vector<int> material_;  // per grain
   // Per (grain, plane): spring, in-contact flag, last forces (normal signed along the normal).
   std::vector<Vec3> xi_, ft_;
   std::vector<double> fn_;
   std::vector<std::uint8_t> touch_;
-  std::vector<Vec3> fc_, tc_;
+  std::unique_ptr<ContactBatch> batch_;
   std::vector<std::int64_t> ids_;
-  VelocityEstimate vel_;
+  bool started_ = false;      // see ContactHistory::started
+  const Vec3* we_ = nullptr;  // spins of this evaluation's damping
   bool loaded_ = false;
+
+  void flush(System& sys, double dt, double h);  // evaluates the batch and adds its forces
 };
 
 }  // namespace bedshear

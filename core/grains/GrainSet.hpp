@@ -9,17 +9,21 @@
 namespace bedshear {
 
 struct GrainSet {
-  std::vector<std::int64_t> id;   // stable identity: contact history and tracking follow it
-  std::vector<Vec3> position;     // m
-  std::vector<Vec3> velocity;     // m/s
-  std::vector<Vec3> omega;        // rad/s
-  std::vector<Vec3> force;        // N, total force of the current step
-  std::vector<Vec3> torque;       // N m
-  std::vector<double> radius;     // m
-  std::vector<double> mass;       // kg
-  std::vector<double> inertia;    // kg m^2, 2/5 m r^2
-  std::vector<double> added_mass; // kg, set by effects that treat inertia implicitly (virtual mass)
-  std::vector<int> species;       // index into System::species
+  std::vector<std::int64_t> id;  // stable identity: contact history and tracking follow it
+  std::vector<Vec3> position;    // m
+  std::vector<Vec3> velocity;    // m/s
+  std::vector<Vec3> omega;       // rad/s
+  // Full-step estimates of v and omega at the force evaluation, for velocity-dependent forces
+  // (the integrator sets them, see sim/Integrator.hpp); not part of the state.
+  std::vector<Vec3> velocity_estimate, omega_estimate;
+  std::vector<Vec3> force;      // N, total force of the current step
+  std::vector<Vec3> torque;     // N m
+  std::vector<double> radius;   // m
+  std::vector<double> mass;     // kg
+  std::vector<double> inertia;  // kg m^2, 2/5 m r^2
+  std::vector<double>
+      added_mass;            // kg, set by effects that treat inertia implicitly (virtual mass)
+  std::vector<int> species;  // index into System::species
   std::vector<std::uint8_t> fixed;  // 1: held in place (frozen beds, probes)
 
   std::size_t size() const { return position.size(); }

@@ -14,9 +14,9 @@ namespace bedshear {
 struct CouplingState;
 
 struct Clock {
-  double time = 0;        // s
-  long long step = 0;     // DEM steps taken
-  double dt = 1e-6;       // DEM step, s
+  double time = 0;            // s
+  long long step = 0;         // DEM steps taken
+  double dt = 1e-6;           // DEM step, s
   int coupling_interval = 1;  // DEM steps per fluid step
   double fluid_dt() const { return dt * coupling_interval; }
 };
@@ -26,8 +26,8 @@ struct System {
   std::vector<Material> materials;
   std::vector<Species> species;
   GrainSet grains;
-  Vec3 gravity{};                      // set by the gravity effect; zero without it
-  std::unique_ptr<FluidField> fluid;   // created by the fluid effect; null without it
+  Vec3 gravity{};                     // set by the gravity effect; zero without it
+  std::unique_ptr<FluidField> fluid;  // created by the fluid effect; null without it
   Clock clock;
   // State the coupling effects share (kernel weights), see coupling/CouplingState.hpp; null
   // without coupling effects. Declared, not defined, here: sim knows nothing of the coupling.

@@ -36,6 +36,8 @@ void Simulation::compute_grain_forces() {
 
 void Simulation::initialise() {
   for (auto& e : effects_) e->setup(sys_);
+  sys_.grains.velocity_estimate = sys_.grains.velocity;  // the state's own time: v* = v(0)
+  sys_.grains.omega_estimate = sys_.grains.omega;
   if (sys_.fluid) {
     for (auto& e : effects_) e->before_fluid(sys_);
     for (auto& e : effects_) e->after_fluid(sys_);
@@ -69,7 +71,8 @@ void Simulation::step() {
   }
 }
 
-void Simulation::run(double end_time, long long max_steps, const std::vector<Observer*>& observers) {
+void Simulation::run(double end_time, long long max_steps,
+                     const std::vector<Observer*>& observers) {
   if (!initialised_) initialise();
   for (auto* o : observers) o->start(sys_, effects_);
   long long n = 0;

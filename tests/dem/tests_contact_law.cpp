@@ -2,7 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
+#include <vector>
 
+#include "dem/ContactBatch.hpp"
 #include "dem/HertzMindlin.hpp"
 #include "dem/RayleighTime.hpp"
 #include "dem/RestitutionDamping.hpp"
@@ -64,6 +67,96 @@ TEST(HertzMindlin, StepAveragedDampingMatchesSampledInsideAContact) {
   const double dp = d0 + 0.5 * 1e-6 * 0.05;
   EXPECT_NEAR(c.fn - 4.0 / 3.0 * 2.45e8 * std::sqrt(1e-3) * std::pow(d0, 1.5),
               0.8 * C * std::pow(dp, 1.25) / 1e-6, 1e-9);
+}
+
+TEST(HertzMindlin, WindowSeriesEqualsTheExactMeanInsideAContact) {
+  // The series used where the window is short against the overlap (|x| = h|vn|/(2d) < 0.01)
+  // against the exact mean 4/5 C [d+^(5/4) - d-^(5/4)] / h in long double.
+  const PairLaw law{2.45e8, 1e8, 0.7, 0.5, 0.0, false};
+  const LawCoefficients c = coefficients(law);
+  const double d = 3e-6, h = 1e-6, r_eff = 1e-3, m_eff = 1e-5;
+  const double g_n = c.cn * std::sqrt(std::sqrt(r_eff * d) * m_eff);
+  const long double C = c.cn * std::sqrt(std::sqrt(1e-3L) * 1e-5L);
+  for (double x : {1e-4, 1e-3, 5e-3, 0.0099}) {  // (smaller: the reference cancels)
+    const double vn = -2 * x * d / h;
+    const long double dp = d - 0.5L * h * vn, dm = d + 0.5L * h * vn;
+    const long double exact = 0.8L * C * (std::pow(dp, 1.25L) - std::pow(dm, 1.25L)) / h;
+    const double f = normal_damping(c, d, vn, g_n, r_eff, m_eff, h);
+    EXPECT_NEAR(f, static_cast<double>(exact), 1e-14 * std::fabs(static_cast<double>(exact))) << x;
+  }
+}
+
+TEST(HertzMindlin, TurnedSpringKeepsItsLengthInTheTangentPlane) {
+  const Vec3 n{0, 0.6, 0.8};
+  const Vec3 base{1e-7, 2e-7, -1.5e-7};
+  for (double tilt : {0.0, 1e-8, 1e-4, 0.009, 0.3, 2.0}) {  // series and exact branches
+    const Vec3 xi = base - dot(base, n) * n + tilt * 1e-7 * n;
+    const Vec3 t = tangent_spring(xi, n);
+    const Vec3 p = xi - dot(xi, n) * n;
+    const Vec3 want = (norm(xi) / norm(p)) * p;
+    EXPECT_NEAR(norm(t - want), 0.0, 4e-16 * norm(want)) << tilt;
+    EXPECT_NEAR(dot(t, n), 0.0, 1e-22) << tilt;
+  }
+  EXPECT_EQ(tangent_spring({0, 0, 0}, n), (Vec3{0, 0, 0}));
+}
+
+TEST(ContactBatch, GivesTheBitsOfSingleContacts) {
+  // Contacts of every kind (approaching, receding, at the start of contact, sticking, sliding, a
+  // frame turned far, only the damping window), kept and clipped, as grain pairs and as resolved
+  // contacts: the batch equals hertz_mindlin() / window_damping() bit for bit.
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  auto vec = [&](double s) { return Vec3{s * u(rng), s * u(rng), s * u(rng)}; };
+  const double dt = 1e-6, h = 1e-6;
+  for (bool clip : {false, true})
+    for (bool pairs : {true, false}) {
+      const LawCoefficients law = coefficients(PairLaw{2.45e8, 1e8, 1.2, 0.5, 0.0, clip});
+      ContactBatch batch;
+      std::vector<ContactForce> want;
+      std::vector<Vec3> want_xi;
+      for (int m = 0; m < ContactBatch::capacity; ++m) {
+        const double ri = 1e-3 * (1 + 0.2 * u(rng)), rj = 1e-3 * (1 + 0.2 * u(rng));
+        const double mi = 1e-5 * (1 + 0.2 * u(rng)), mj = 1e-5 * (1 + 0.2 * u(rng));
+        // m % 5: start of a contact; m % 11: apart, within the damping window.
+        const double d =
+            m % 11 == 0 ? -2e-8 : (m % 5 == 0 ? 1e-9 * (1 + u(rng)) : 1e-6 * (2 + u(rng)));
+        const double vscale = m % 3 == 0 ? 0.5 : 1e-3;  // m % 3: sliding
+        Vec3 sep = vec(1);
+        sep = ((ri + rj - d) / norm(sep)) * sep;
+        if (m % 11 == 0) sep = (ri + rj - d) * (Vec3{0, 0, 1});
+        const Vec3 dv = vec(vscale) + (m % 11 == 0 ? Vec3{0, 0, -0.1} : Vec3{});
+        const Vec3 dve = dv + vec(1e-4), wi = vec(10), wj = vec(10);
+        const Vec3 wie = wi + vec(0.1), wje = wj + vec(0.1);
+        const Vec3 xi = m % 7 == 0 ? vec(1e-6) : vec(1e-8);  // m % 7: spring off the plane
+        const double dist = std::sqrt(norm2(sep));
+        const Vec3 nrm = (1.0 / dist) * sep;
+        const double ov = ri + rj - dist, li = ri - 0.5 * ov, lj = rj - 0.5 * ov;
+        const double r_eff = ri * rj / (ri + rj), m_eff = mi * mj / (mi + mj);
+        const Vec3 vs = contact_velocity(dv, {}, wi, wj, li, lj, nrm);
+        const Vec3 vest = contact_velocity(dve, {}, wie, wje, li, lj, nrm);
+        if (pairs)
+          batch.add_pair(m, 0, 1, sep, ri, rj, mi, mj, dv, dve, wi, wj, wie, wje, xi, &law);
+        else
+          batch.add_contact(m, 0, nrm, ov, li, vs, vest, r_eff, m_eff, xi, &law);
+        Vec3 x = xi;
+        if (ov > 0) {
+          want.push_back(hertz_mindlin(law, ov, nrm, r_eff, m_eff, vs, vest, dt, h, x));
+        } else {
+          want.push_back({window_damping(law, ov, dot(vest, nrm), r_eff, m_eff, h), {}});
+          x = {};
+        }
+        want_xi.push_back(x);
+      }
+      batch.evaluate(dt, h);
+      int windows = 0;
+      for (int m = 0; m < batch.size(); ++m) {
+        ASSERT_EQ(batch.fn(m), want[m].fn) << m;
+        ASSERT_EQ(batch.ft(m), want[m].ft) << m;
+        ASSERT_EQ(batch.xi(m), want_xi[m]) << m;
+        windows += !batch.touching(m) && batch.fn(m) != 0;
+      }
+      EXPECT_GT(windows, 0);  // the window-only pairs did get their damping
+    }
 }
 
 TEST(HertzMindlin, RollingTorqueOpposesRelativeRotation) {

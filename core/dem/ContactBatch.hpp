@@ -1,0 +1,122 @@
+#pragma once
+// Many Hertz-Mindlin contacts evaluated at once, one array per quantity, for speed.
+//
+// One at a time, a contact is a chain of dependent square roots and divisions behind an
+// unpredictable branch (touching or not), and the core waits. Here the caller first collects
+// the contacts of many neighbour pairs (geometry and contact-point velocities); evaluate() then
+// runs the law over all of them in loops without branches, whose iterations are independent (the
+// compiler vectorises them and the core overlaps them). The few contacts the loops cannot finish
+// exactly (start and end of a contact, a frame that turned far, sliding, a window-only pair) are
+// flagged and redone by hertz_mindlin() itself. The arithmetic is that of hertz_mindlin(),
+// operation for operation, so a contact gets the same bits either way (tested).
+#include <cstdint>
+
+#include "common/Vec3.hpp"
+#include "dem/HertzMindlin.hpp"
+
+namespace bedshear {
+
+class ContactBatch {
+ public:
+  static constexpr int capacity = 64;  // every array of a batch stays in L1
+
+  bool full() const { return n_ == capacity; }
+  int size() const { return n_; }
+  void clear() { n_ = 0; }
+
+  // Contact m = size() of grains i and j: the caller's label `slot` (returned with the results),
+  // separation s = x_i - x_j (minimum image), radii, masses, velocity differences v_i - v_j
+  // (mid-step and full-step estimate), the spins (same two), the spring and the pair's law.
+  // Pairs further apart than the sum of the radii only see the damping window.
+  void add_pair(std::int32_t slot, std::int32_t i, std::int32_t j, const Vec3& s, double ri,
+                double rj, double mi, double mj, const Vec3& dv, const Vec3& dv_est, const Vec3& wi,
+                const Vec3& wj, const Vec3& wi_est, const Vec3& wj_est, const Vec3& xi,
+                const LawCoefficients* law) {
+    const int m = n_++;
+    pairs_ = true;
+    slot_[m] = slot;
+    i_[m] = i;
+    j_[m] = j;
+    put(n_v_, m, s);
+    ri_[m] = ri;
+    rj_[m] = rj;
+    r_eff_[m] = mi;  // the geometry pass turns the masses into m* and the radii into R*
+    m_eff_[m] = mj;
+    put(vs_, m, dv);
+    put(ve_, m, dv_est);
+    put(wi_, m, wi);
+    put(wj_, m, wj);
+    put(wie_, m, wi_est);
+    put(wje_, m, wj_est);
+    put(xi_, m, xi);
+    law_[m] = law;
+  }
+
+  // A contact whose geometry the caller knows (walls): unit normal towards i, overlap d (<= 0:
+  // only the damping window), lever arms, contact-point velocities of i relative to the other
+  // body (mid-step and estimate), R*, m*. A batch holds pairs or contacts, not both.
+  void add_contact(std::int32_t slot, std::int32_t i, const Vec3& n, double d, double li,
+                   const Vec3& v_step, const Vec3& v_est, double r_eff, double m_eff,
+                   const Vec3& xi, const LawCoefficients* law) {
+    const int m = n_++;
+    pairs_ = false;
+    slot_[m] = slot;
+    i_[m] = i;
+    j_[m] = -1;
+    put(n_v_, m, n);
+    d_[m] = d;
+    li_[m] = li;
+    lj_[m] = 0;
+    put(vs_, m, v_step);
+    put(ve_, m, v_est);
+    r_eff_[m] = r_eff;
+    m_eff_[m] = m_eff;
+    put(xi_, m, xi);
+    law_[m] = law;
+  }
+
+  // The law over the batch: spring step dt, damping window h > 0.
+  void evaluate(double dt, double h);
+
+  std::int32_t slot(int m) const { return slot_[m]; }
+  std::int32_t i(int m) const { return i_[m]; }
+  std::int32_t j(int m) const { return j_[m]; }
+  Vec3 normal(int m) const { return get(n_v_, m); }
+  double lever_i(int m) const { return li_[m]; }
+  double lever_j(int m) const { return lj_[m]; }
+  double r_eff(int m) const { return r_eff_[m]; }
+  const LawCoefficients& law(int m) const { return *law_[m]; }
+  bool touching(int m) const { return d_[m] > 0; }
+  // Results: normal force (signed, > 0 repulsive), tangential force on i, updated spring.
+  double fn(int m) const { return fn_[m]; }
+  Vec3 ft(int m) const { return get(ft_, m); }
+  Vec3 xi(int m) const { return get(xo_, m); }
+
+ private:
+  struct Col3 {
+    alignas(64) double x[capacity], y[capacity], z[capacity];
+  };
+  static void put(Col3& c, int m, const Vec3& v) {
+    c.x[m] = v.x;
+    c.y[m] = v.y;
+    c.z[m] = v.z;
+  }
+  static Vec3 get(const Col3& c, int m) { return {c.x[m], c.y[m], c.z[m]}; }
+
+  int n_ = 0;
+  bool pairs_ = true;  // entries are grain pairs still to be resolved into contacts
+  std::int32_t slot_[capacity], i_[capacity], j_[capacity];
+  const LawCoefficients* law_[capacity];
+  // Inputs; the geometry pass turns the separation into the normal, the velocity differences into
+  // contact-point velocities, and finds the overlap, the lever arms, R* and m*.
+  Col3 n_v_, vs_, ve_, wi_, wj_, wie_, wje_, xi_;
+  alignas(64) double ri_[capacity], rj_[capacity], d_[capacity], li_[capacity], lj_[capacity],
+      r_eff_[capacity], m_eff_[capacity];
+  // Law constants gathered per contact, flags of the contacts to redo, outputs.
+  // floor_: 0 when the normal force is clipped, -inf when kept.
+  alignas(64) double kn_[capacity], kt_[capacity], cn_[capacity], ct_[capacity], mu_[capacity],
+      floor_[capacity], redo_[capacity], fn_[capacity];
+  Col3 ft_, xo_;
+};
+
+}  // namespace bedshear
