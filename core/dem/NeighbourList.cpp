@@ -89,7 +89,7 @@ void NeighbourList::build(const GrainSet& g, const Domain& d) {
     for (int s = 0; s < ns; ++s)
       for (int k = cell_start_[stencil[s]]; k < cell_start_[stencil[s] + 1]; ++k) {
         const std::int32_t j = cell_items_[k];
-        if (j <= static_cast<std::int32_t>(i)) continue;
+        if (j >= static_cast<std::int32_t>(i)) continue;
         const double rc = ri + g.radius[j];
         if (norm2(image(xi, g.position[j])) < rc * rc) nbr_.push_back(j);
       }

@@ -1,9 +1,11 @@
 #pragma once
-// Half Verlet neighbour list built from a cell list: pairs (i, j), j > i, whose gap is below the
-// skin when built. Cost is linear in the number of grains; it is rebuilt only when some grain has
-// moved more than half the skin since the last build (then no contact can have been missed).
-// Rows are stored CSR-like (row i: nbr[row_start[i] .. row_start[i+1])) and sorted by j, so
-// per-pair data (contact history) can live in arrays aligned with `nbr`.
+// Half Verlet neighbour list built from a cell list: pairs (i, j), j < i, whose gap is below the
+// skin when built. A row's partners come before it, so a loop over the rows finds their data
+// still in cache from their own rows (with j > i it would fetch them ahead). Cost is linear in the
+// number of grains; it is rebuilt only when some grain has moved more than half the skin since the
+// last build (then no contact can have been missed). Rows are stored CSR-like (row i:
+// nbr[row_start[i] .. row_start[i+1])) and sorted by j, so per-pair data (contact history) can live
+// in arrays aligned with `nbr`.
 #include <cstdint>
 #include <vector>
 

@@ -17,19 +17,6 @@ double LidSchedule::velocity(double time) const {
   return u.back();
 }
 
-Vec3 Domain::wrap(Vec3 x) const {
-  for (int a = 0; a < 3; ++a) {
-    if (!periodic[a]) continue;
-    const double L = hi[a] - lo[a];
-    double& c = x[a];
-    if (c < lo[a] || c >= hi[a]) {
-      c -= L * std::floor((c - lo[a]) / L);
-      if (c >= hi[a]) c -= L;  // guards the round-off case c == hi
-    }
-  }
-  return x;
-}
-
 Vec3 Domain::separation(const Vec3& a, const Vec3& b) const {
   Vec3 d = a - b;
   for (int k = 0; k < 3; ++k) {

@@ -1,6 +1,7 @@
 #pragma once
 // The box: x streamwise, y spanwise, z vertical. Periodic sides have no wall; the others are
 // planes. The lid (top wall, z = hi.z) moves in +x with a prescribed velocity schedule.
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -25,8 +26,20 @@ struct Domain {
   LidSchedule lid_schedule;
 
   Vec3 size() const { return hi - lo; }
-  // Wraps a position into the box along periodic axes.
-  Vec3 wrap(Vec3 x) const;
+  // Wraps a position into the box along periodic axes (inline: the integrator calls it once per
+  // grain and step).
+  Vec3 wrap(Vec3 x) const {
+    for (int a = 0; a < 3; ++a) {
+      if (!periodic[a]) continue;
+      const double L = hi[a] - lo[a];
+      double& c = x[a];
+      if (c < lo[a] || c >= hi[a]) {
+        c -= L * std::floor((c - lo[a]) / L);
+        if (c >= hi[a]) c -= L;  // guards the round-off case c == hi
+      }
+    }
+    return x;
+  }
   // Shortest separation a - b under the periodic axes (minimum image).
   Vec3 separation(const Vec3& a, const Vec3& b) const;
 };

@@ -36,7 +36,7 @@ TEST(NeighbourList, EqualsBruteForceWithPeriodicImages) {
   const PeriodicImage image(d);
   std::set<std::pair<int, int>> expect, got;
   for (std::size_t i = 0; i < g.size(); ++i)
-    for (std::size_t j = i + 1; j < g.size(); ++j)
+    for (std::size_t j = 0; j < i; ++j)
       if (norm(image(g.position[i], g.position[j])) < g.radius[i] + g.radius[j] + skin)
         expect.insert({static_cast<int>(i), static_cast<int>(j)});
   const auto& rs = list.row_start();
