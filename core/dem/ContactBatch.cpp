@@ -14,14 +14,18 @@ namespace bedshear {
 __attribute__((target_clones("avx512f", "avx2", "default"))) void ContactBatch::evaluate(double dt,
                                                                                          double h) {
   const int n = n_;
-  for (int m = 0; m < n; ++m) {
-    const LawCoefficients& c = *law_[m];
-    kn_[m] = c.kn;
-    kt_[m] = c.kt;
-    cn_[m] = c.cn;
-    ct_[m] = c.ct;
-    mu_[m] = c.mu;
-    floor_[m] = c.clip ? 0.0 : -std::numeric_limits<double>::infinity();
+  // The law's constants, per contact; with one law for all, filled once for every slot.
+  if (!uniform_ || filled_ != uniform_) {
+    for (int m = 0; m < (uniform_ ? capacity : n); ++m) {
+      const LawCoefficients& c = uniform_ ? *uniform_ : *law_[m];
+      kn_[m] = c.kn;
+      kt_[m] = c.kt;
+      cn_[m] = c.cn;
+      ct_[m] = c.ct;
+      mu_[m] = c.mu;
+      floor_[m] = c.clip ? 0.0 : -std::numeric_limits<double>::infinity();
+    }
+    filled_ = uniform_;
   }
   // Geometry and kinematics of grain pairs, as contact_velocity() writes them.
   for (int m = 0; m < (pairs_ ? n : 0); ++m) {
@@ -91,7 +95,7 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void ContactBatch::
   }
   for (int m = 0; m < n; ++m) {
     if (redo_[m] == 0) continue;
-    const LawCoefficients& c = *law_[m];
+    const LawCoefficients& c = law(m);
     const Vec3 nrm = get(n_v_, m), ve = get(ve_, m);
     if (d_[m] <= 0) {
       fn_[m] = window_damping(c, d_[m], dot(ve, nrm), r_eff_[m], m_eff_[m], h);

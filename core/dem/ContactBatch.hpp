@@ -24,20 +24,28 @@ class ContactBatch {
   int size() const { return n_; }
   void clear() { n_ = 0; }
 
-  // Contact m = size() of grains i and j: the caller's label `slot` (returned with the results),
-  // separation s = x_i - x_j (minimum image), radii, masses, velocity differences v_i - v_j
-  // (mid-step and full-step estimate), the spins (same two), the spring and the pair's law.
-  // Pairs further apart than the sum of the radii only see the damping window.
-  void add_pair(std::int32_t slot, std::int32_t i, std::int32_t j, const Vec3& s, double ri,
-                double rj, double mi, double mj, const Vec3& dv, const Vec3& dv_est, const Vec3& wi,
-                const Vec3& wj, const Vec3& wi_est, const Vec3& wj_est, const Vec3& xi,
-                const LawCoefficients* law) {
-    const int m = n_++;
-    pairs_ = true;
+  // The law of every contact to come, or null: each contact names its own. One law for all
+  // saves gathering its constants contact by contact.
+  void set_law(const LawCoefficients* law) { uniform_ = law; }
+
+  // A pair of grains i and j in two steps. offer_pair() writes the caller's label `slot` and the
+  // separation s = x_i - x_j (minimum image) at the end of the batch, and grows it only if
+  // `keep` (a neighbour loop offers every pair without a branch); set_pair() completes pair m:
+  // radii, masses, velocity differences v_i - v_j (mid-step and full-step estimate), the spins
+  // (same two), the spring and (without set_law) the pair's law. Pairs further apart than the
+  // sum of the radii only see the damping window.
+  void offer_pair(std::int32_t slot, std::int32_t i, std::int32_t j, const Vec3& s, bool keep) {
+    const int m = n_;
     slot_[m] = slot;
     i_[m] = i;
     j_[m] = j;
     put(n_v_, m, s);
+    n_ += keep;
+    pairs_ = true;
+  }
+  void set_pair(int m, double ri, double rj, double mi, double mj, const Vec3& dv,
+                const Vec3& dv_est, const Vec3& wi, const Vec3& wj, const Vec3& wi_est,
+                const Vec3& wj_est, const Vec3& xi, const LawCoefficients* law = nullptr) {
     ri_[m] = ri;
     rj_[m] = rj;
     r_eff_[m] = mi;  // the geometry pass turns the masses into m* and the radii into R*
@@ -51,6 +59,16 @@ class ContactBatch {
     put(xi_, m, xi);
     law_[m] = law;
   }
+  void add_pair(std::int32_t slot, std::int32_t i, std::int32_t j, const Vec3& s, double ri,
+                double rj, double mi, double mj, const Vec3& dv, const Vec3& dv_est, const Vec3& wi,
+                const Vec3& wj, const Vec3& wi_est, const Vec3& wj_est, const Vec3& xi,
+                const LawCoefficients* law = nullptr) {
+    offer_pair(slot, i, j, s, true);
+    set_pair(n_ - 1, ri, rj, mi, mj, dv, dv_est, wi, wj, wi_est, wj_est, xi, law);
+  }
+  std::int32_t i(int m) const { return i_[m]; }
+  std::int32_t j(int m) const { return j_[m]; }
+  std::int32_t slot(int m) const { return slot_[m]; }
 
   // A contact whose geometry the caller knows (walls): unit normal towards i, overlap d (<= 0:
   // only the damping window), lever arms, contact-point velocities of i relative to the other
@@ -78,14 +96,11 @@ class ContactBatch {
   // The law over the batch: spring step dt, damping window h > 0.
   void evaluate(double dt, double h);
 
-  std::int32_t slot(int m) const { return slot_[m]; }
-  std::int32_t i(int m) const { return i_[m]; }
-  std::int32_t j(int m) const { return j_[m]; }
   Vec3 normal(int m) const { return get(n_v_, m); }
   double lever_i(int m) const { return li_[m]; }
   double lever_j(int m) const { return lj_[m]; }
   double r_eff(int m) const { return r_eff_[m]; }
-  const LawCoefficients& law(int m) const { return *law_[m]; }
+  const LawCoefficients& law(int m) const { return uniform_ ? *uniform_ : *law_[m]; }
   bool touching(int m) const { return d_[m] > 0; }
   // Results: normal force (signed, > 0 repulsive), tangential force on i, updated spring.
   double fn(int m) const { return fn_[m]; }
@@ -105,6 +120,8 @@ class ContactBatch {
 
   int n_ = 0;
   bool pairs_ = true;  // entries are grain pairs still to be resolved into contacts
+  const LawCoefficients* uniform_ = nullptr;  // see set_law()
+  const LawCoefficients* filled_ = nullptr;   // the law whose constants fill kn_ ... floor_
   std::int32_t slot_[capacity], i_[capacity], j_[capacity];
   const LawCoefficients* law_[capacity];
   // Inputs; the geometry pass turns the separation into the normal, the velocity differences into

@@ -55,6 +55,7 @@ void Contacts::build_laws(const System& sys) {
       l.clip = clip_;
     }
   coef_.clear();
+  batch_.reset();  // it may hold the constants of the old laws
   rolling_ = false;
   for (const PairLaw& l : laws_) {
     coef_.push_back(coefficients(l));
@@ -174,8 +175,9 @@ void Contacts::add_grain_forces(System& sys) {
   const Vec3* ve = ve_;
   for (std::size_t i = 0; i < n; ++i) reach_[i] = 0.5 * h * std::sqrt(norm2(ve[i]));
   const double* reach = reach_.data();
-  Candidates& c = candidates_;
-  c.n = 0;
+  ContactBatch& b = *batch_;
+  b.clear();
+  b.set_law(n_materials_ == 1 ? &coef_[0] : nullptr);
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 xi_pos = x[i];
     const double ri = rad[i], wi = reach[i];
@@ -188,18 +190,14 @@ void Contacts::add_grain_forces(System& sys) {
         touch_[k] = 0;
         xi_[k] = {};
       }
-      c.k[c.n] = k;
-      c.i[c.n] = static_cast<std::int32_t>(i);
-      c.j[c.n] = j;
-      c.s[c.n] = d;
-      c.n += dist2 < far * far;
-      if (c.n == ContactBatch::capacity) evaluate_candidates(sys, dt, h);
+      b.offer_pair(k, static_cast<std::int32_t>(i), j, d, dist2 < far * far);
+      if (b.full()) evaluate_batch(sys, dt, h);
     }
   }
-  evaluate_candidates(sys, dt, h);
+  evaluate_batch(sys, dt, h);
 }
 
-void Contacts::evaluate_candidates(System& sys, double dt, double h) {
+void Contacts::evaluate_batch(System& sys, double dt, double h) {
   GrainSet& g = sys.grains;
   const Vec3* v = g.velocity.data();
   const Vec3* w = g.omega.data();
@@ -208,17 +206,13 @@ void Contacts::evaluate_candidates(System& sys, double dt, double h) {
   const double* rad = g.radius.data();
   const double* mass = g.mass.data();
   const int* mat = material_.data();
-  const bool one_law = n_materials_ == 1;
-  Candidates& c = candidates_;
   ContactBatch& b = *batch_;
-  b.clear();
-  for (int m = 0; m < c.n; ++m) {
-    const std::int32_t i = c.i[m], j = c.j[m];
-    const LawCoefficients* law = &coef_[one_law ? 0 : mat[i] * n_materials_ + mat[j]];
-    b.add_pair(c.k[m], i, j, c.s[m], rad[i], rad[j], mass[i], mass[j], v[i] - v[j], ve[i] - ve[j],
-               w[i], w[j], we[i], we[j], xi_[c.k[m]], law);
+  for (int m = 0; m < b.size(); ++m) {
+    const std::int32_t i = b.i(m), j = b.j(m);
+    b.set_pair(m, rad[i], rad[j], mass[i], mass[j], v[i] - v[j], ve[i] - ve[j], w[i], w[j], we[i],
+               we[j], xi_[b.slot(m)],
+               n_materials_ == 1 ? nullptr : &coef_[mat[i] * n_materials_ + mat[j]]);
   }
-  c.n = 0;
   b.evaluate(dt, h);
 
   Vec3* force = g.force.data();
@@ -244,6 +238,7 @@ void Contacts::evaluate_candidates(System& sys, double dt, double h) {
     fn_[k] = fn;
     ft_[k] = ft;
   }
+  b.clear();
 }
 
 StepLimit Contacts::step_limit(const System& sys) const {

@@ -42,7 +42,7 @@ class Contacts final : public Effect {
  private:
   void build_laws(const System& sys);
   void rebuild(const System& sys);
-  void evaluate_candidates(System& sys, double dt, double h);
+  void evaluate_batch(System& sys, double dt, double h);  // and adds its forces
 
   bool clip_;
   double skin_;
@@ -60,15 +60,8 @@ class Contacts final : public Effect {
   std::vector<double> fn_;
   std::vector<std::uint8_t> touch_;
   std::vector<std::int64_t> ids_at_build_;
-  // Pairs picked for the next batch: list slot, grains, separation.
-  struct Candidates {
-    int n = 0;
-    std::int32_t k[ContactBatch::capacity], i[ContactBatch::capacity], j[ContactBatch::capacity];
-    Vec3 s[ContactBatch::capacity];
-  };
-  Candidates candidates_;
-  std::vector<double> reach_;  // per grain: h/2 |v*|, how far its damping window reaches
   std::unique_ptr<ContactBatch> batch_;
+  std::vector<double> reach_;  // per grain: h/2 |v*|, how far its damping window reaches
   bool started_ = false;                      // see ContactHistory::started
   const Vec3 *ve_ = nullptr, *we_ = nullptr;  // velocities of this evaluation's damping
   bool loaded_ = false;

@@ -74,6 +74,7 @@ void Walls::setup(System& sys) {
   }
   coef_.clear();
   for (const PairLaw& l : laws_) coef_.push_back(coefficients(l));
+  batch_.reset();  // it may hold the constants of the old laws
   const GrainSet& g = sys.grains;
   material_.resize(g.size());
   for (std::size_t i = 0; i < g.size(); ++i) material_[i] = sys.species[g.species[i]].material;
@@ -112,6 +113,7 @@ void Walls::add_grain_forces(System& sys) {
   if (!batch_) batch_ = std::make_unique<ContactBatch>();
   ContactBatch& b = *batch_;
   b.clear();
+  b.set_law(coef_.size() == 1 ? &coef_[0] : nullptr);
   for (std::size_t i = 0; i < n; ++i) {
     const double r = g.radius[i];
     const Vec3 x = g.position[i];
