@@ -13,7 +13,7 @@ namespace bedshear {
 // a division be computed in lanes whose result is not used). Needs h > 0 (the window mean).
 __attribute__((target_clones("avx512f", "avx2", "default"))) void ContactBatch::evaluate(double dt,
                                                                                          double h) {
-  const int n = n_;
+  const int n = size();
   // The law's constants, per contact; with one law for all, filled once for every slot.
   if (!uniform_ || filled_ != uniform_) {
     for (int m = 0; m < (uniform_ ? capacity : n); ++m) {

@@ -21,7 +21,7 @@ class ContactBatch {
   static constexpr int capacity = 64;  // every array of a batch stays in L1
 
   bool full() const { return n_ == capacity; }
-  int size() const { return n_; }
+  int size() const { return static_cast<int>(n_); }
   void clear() { n_ = 0; }
 
   // The law of every contact to come, or null: each contact names its own. One law for all
@@ -35,7 +35,7 @@ class ContactBatch {
   // (same two), the spring and (without set_law) the pair's law. Pairs further apart than the
   // sum of the radii only see the damping window.
   void offer_pair(std::int32_t slot, std::int32_t i, std::int32_t j, const Vec3& s, bool keep) {
-    const int m = n_;
+    const long m = n_;
     slot_[m] = slot;
     i_[m] = i;
     j_[m] = j;
@@ -64,25 +64,30 @@ class ContactBatch {
                 const Vec3& wj, const Vec3& wi_est, const Vec3& wj_est, const Vec3& xi,
                 const LawCoefficients* law = nullptr) {
     offer_pair(slot, i, j, s, true);
-    set_pair(n_ - 1, ri, rj, mi, mj, dv, dv_est, wi, wj, wi_est, wj_est, xi, law);
+    set_pair(size() - 1, ri, rj, mi, mj, dv, dv_est, wi, wj, wi_est, wj_est, xi, law);
   }
   std::int32_t i(int m) const { return i_[m]; }
   std::int32_t j(int m) const { return j_[m]; }
   std::int32_t slot(int m) const { return slot_[m]; }
 
-  // A contact whose geometry the caller knows (walls): unit normal towards i, overlap d (<= 0:
-  // only the damping window), lever arms, contact-point velocities of i relative to the other
-  // body (mid-step and estimate), R*, m*. A batch holds pairs or contacts, not both.
-  void add_contact(std::int32_t slot, std::int32_t i, const Vec3& n, double d, double li,
-                   const Vec3& v_step, const Vec3& v_est, double r_eff, double m_eff,
-                   const Vec3& xi, const LawCoefficients* law) {
-    const int m = n_++;
-    pairs_ = false;
+  // A contact whose geometry the caller knows (walls), in two steps as pairs: offer_contact()
+  // writes the label and the overlap d (<= 0: only the damping window); set_contact() completes
+  // contact m: grain i, unit normal towards i, lever arm, contact-point velocities of i relative
+  // to the other body (mid-step and estimate), R*, m*, the spring and (without set_law) the law.
+  // A batch holds pairs or contacts, not both.
+  void offer_contact(std::int32_t slot, double d, bool keep) {
+    const long m = n_;
     slot_[m] = slot;
+    d_[m] = d;
+    n_ += keep;
+    pairs_ = false;
+  }
+  void set_contact(int m, std::int32_t i, const Vec3& n, double li, const Vec3& v_step,
+                   const Vec3& v_est, double r_eff, double m_eff, const Vec3& xi,
+                   const LawCoefficients* law = nullptr) {
     i_[m] = i;
     j_[m] = -1;
     put(n_v_, m, n);
-    d_[m] = d;
     li_[m] = li;
     lj_[m] = 0;
     put(vs_, m, v_step);
@@ -92,6 +97,13 @@ class ContactBatch {
     put(xi_, m, xi);
     law_[m] = law;
   }
+  void add_contact(std::int32_t slot, std::int32_t i, const Vec3& n, double d, double li,
+                   const Vec3& v_step, const Vec3& v_est, double r_eff, double m_eff,
+                   const Vec3& xi, const LawCoefficients* law = nullptr) {
+    offer_contact(slot, d, true);
+    set_contact(size() - 1, i, n, li, v_step, v_est, r_eff, m_eff, xi, law);
+  }
+  double overlap(int m) const { return d_[m]; }
 
   // The law over the batch: spring step dt, damping window h > 0.
   void evaluate(double dt, double h);
@@ -111,14 +123,15 @@ class ContactBatch {
   struct Col3 {
     alignas(64) double x[capacity], y[capacity], z[capacity];
   };
-  static void put(Col3& c, int m, const Vec3& v) {
+  static void put(Col3& c, long m, const Vec3& v) {
     c.x[m] = v.x;
     c.y[m] = v.y;
     c.z[m] = v.z;
   }
-  static Vec3 get(const Col3& c, int m) { return {c.x[m], c.y[m], c.z[m]}; }
+  static Vec3 get(const Col3& c, long m) { return {c.x[m], c.y[m], c.z[m]}; }
 
-  int n_ = 0;
+  // long, not int: the int32 label stores cannot alias the count, which stays in a register.
+  long n_ = 0;
   bool pairs_ = true;  // entries are grain pairs still to be resolved into contacts
   const LawCoefficients* uniform_ = nullptr;  // see set_law()
   const LawCoefficients* filled_ = nullptr;   // the law whose constants fill kn_ ... floor_

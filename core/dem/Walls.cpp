@@ -100,8 +100,9 @@ void Walls::add_grain_forces(System& sys) {
   if (material_.size() != n || xi_.size() != n * planes_.size()) setup(sys);
   const bool first = !started_;  // as in Contacts::add_grain_forces
   started_ = true;
-  const Vec3* ve = first ? g.velocity.data() : g.velocity_estimate.data();
+  ve_ = first ? g.velocity.data() : g.velocity_estimate.data();
   we_ = first ? g.omega.data() : g.omega_estimate.data();
+  const Vec3* ve = ve_;
   const double dt = first ? 0.0 : sys.clock.dt;
   const double h = sys.clock.dt;
   // Forces are evaluated at the end of the step being taken (time + dt), except at t = 0.
@@ -109,34 +110,29 @@ void Walls::add_grain_forces(System& sys) {
   const std::size_t nw = planes_.size();
   const double lo[3] = {sys.domain.lo.x, sys.domain.lo.y, sys.domain.lo.z};
   const double hi[3] = {sys.domain.hi.x, sys.domain.hi.y, sys.domain.hi.z};
-  const Vec3* we = we_;
   if (!batch_) batch_ = std::make_unique<ContactBatch>();
   ContactBatch& b = *batch_;
   b.clear();
   b.set_law(coef_.size() == 1 ? &coef_[0] : nullptr);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double r = g.radius[i];
-    const Vec3 x = g.position[i];
-    const double* xc = &x.x;
-    // How far the damping window of a contact of this grain reaches (h/2 |v* - v_wall|).
-    const double reach = 0.5 * h * (std::sqrt(norm2(ve[i])) + std::fabs(u_lid));
-    for (std::size_t p = 0; p < nw; ++p) {
-      const WallPlane& wp = planes_[p];
+  // How far the damping window of a contact of each grain reaches (h/2 |v* - v_wall|).
+  reach_.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+    reach_[i] = 0.5 * h * (std::sqrt(norm2(ve[i])) + std::fabs(u_lid));
+  u_lid_ = u_lid;
+  // Plane by plane, every grain offered without a branch; only those that touch the plane, or
+  // whose window may, are kept.
+  for (std::size_t p = 0; p < nw; ++p) {
+    const WallPlane& wp = planes_[p];
+    const double sign = wp.high ? -1.0 : 1.0, origin = wp.high ? hi[wp.axis] : lo[wp.axis];
+    for (std::size_t i = 0; i < n; ++i) {
+      const double r = g.radius[i];
+      const double gap = sign * ((&g.position[i].x)[wp.axis] - origin);
       const std::size_t s = i * nw + p;
-      const double gap = wp.high ? hi[wp.axis] - xc[wp.axis] : xc[wp.axis] - lo[wp.axis];
       if ((touch_[s] != 0) & (gap >= r)) {  // just separated: the spring is forgotten
         touch_[s] = 0;
         xi_[s] = {};
       }
-      if (gap >= r + reach) continue;  // the common case: far from this wall
-      Vec3 nrm{};
-      nrm[wp.axis] = wp.high ? -1.0 : 1.0;
-      const Vec3 vw = wp.lid ? Vec3{u_lid, 0, 0} : Vec3{};
-      const double lever = 0.5 * (r + gap);  // to the middle of the overlap
-      const Vec3 v_step = contact_velocity(g.velocity[i], vw, g.omega[i], {}, lever, 0, nrm);
-      const Vec3 v_est = contact_velocity(ve[i], vw, we[i], {}, lever, 0, nrm);
-      b.add_contact(static_cast<std::int32_t>(s), static_cast<std::int32_t>(i), nrm, r - gap, lever,
-                    v_step, v_est, r, g.mass[i], xi_[s], &coef_[material_[i]]);
+      b.offer_contact(static_cast<std::int32_t>(s), r - gap, gap < r + reach_[i]);
       if (b.full()) flush(sys, dt, h);
     }
   }
@@ -145,8 +141,22 @@ void Walls::add_grain_forces(System& sys) {
 
 void Walls::flush(System& sys, double dt, double h) {
   ContactBatch& b = *batch_;
-  b.evaluate(dt, h);
   GrainSet& g = sys.grains;
+  const std::size_t nw = planes_.size();
+  for (int m = 0; m < b.size(); ++m) {
+    const std::size_t s = static_cast<std::size_t>(b.slot(m));
+    const std::int32_t i = static_cast<std::int32_t>(s / nw);
+    const WallPlane& wp = planes_[s % nw];
+    Vec3 nrm{};
+    nrm[wp.axis] = wp.high ? -1.0 : 1.0;
+    const Vec3 vw = wp.lid ? Vec3{u_lid_, 0, 0} : Vec3{};
+    const double lever = g.radius[i] - 0.5 * b.overlap(m);  // to the middle of the overlap
+    const Vec3 v_step = contact_velocity(g.velocity[i], vw, g.omega[i], {}, lever, 0, nrm);
+    const Vec3 v_est = contact_velocity(ve_[i], vw, we_[i], {}, lever, 0, nrm);
+    b.set_contact(m, i, nrm, lever, v_step, v_est, g.radius[i], g.mass[i], xi_[s],
+                  coef_.size() == 1 ? nullptr : &coef_[material_[i]]);
+  }
+  b.evaluate(dt, h);
   const Vec3* we = we_;
   for (int m = 0; m < b.size(); ++m) {
     const std::int32_t i = b.i(m), s = b.slot(m);

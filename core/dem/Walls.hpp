@@ -59,8 +59,10 @@ class Walls final : public Effect {
   std::vector<std::uint8_t> touch_;
   std::unique_ptr<ContactBatch> batch_;
   std::vector<std::int64_t> ids_;
-  bool started_ = false;      // see ContactHistory::started
-  const Vec3* we_ = nullptr;  // spins of this evaluation's damping
+  bool started_ = false;                      // see ContactHistory::started
+  const Vec3 *ve_ = nullptr, *we_ = nullptr;  // velocities of this evaluation's damping
+  double u_lid_ = 0;                          // lid speed of this evaluation
+  std::vector<double> reach_;                 // per grain, see add_grain_forces
   bool loaded_ = false;
 
   void flush(System& sys, double dt, double h);  // evaluates the batch and adds its forces
