@@ -10,7 +10,9 @@ namespace bedshear {
 // module is built without floating-point contraction: the batch and the single contact give the
 // same bits. Conditions are selects, not branches, so that the loop vectorises (the module is
 // built with -fno-math-errno and -fno-trapping-math, which let sqrt be a vector instruction and
-// a division be computed in lanes whose result is not used). Needs h > 0 (the window mean).
+// a division be computed in lanes whose result is not used). It is compiled for AVX-512, AVX2
+// and the baseline, and the loader picks the widest the machine has: without contraction, all
+// three give the same bits. Needs h > 0 (the window mean).
 __attribute__((target_clones("avx512f", "avx2", "default"))) void ContactBatch::evaluate(double dt,
                                                                                          double h) {
   const int n = size();
