@@ -95,8 +95,14 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void ContactBatch::
     xo_.y[m] = py;
     xo_.z[m] = pz;
   }
+  // The contacts to redo, listed without a branch (a branch per contact would mispredict).
+  int nr = 0;
   for (int m = 0; m < n; ++m) {
-    if (redo_[m] == 0) continue;
+    redo_list_[nr] = m;
+    nr += redo_[m] != 0;
+  }
+  for (int r = 0; r < nr; ++r) {
+    const int m = redo_list_[r];
     const LawCoefficients& c = law(m);
     const Vec3 nrm = get(n_v_, m), ve = get(ve_, m);
     if (d_[m] <= 0) {

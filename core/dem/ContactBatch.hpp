@@ -135,7 +135,7 @@ class ContactBatch {
   bool pairs_ = true;  // entries are grain pairs still to be resolved into contacts
   const LawCoefficients* uniform_ = nullptr;  // see set_law()
   const LawCoefficients* filled_ = nullptr;   // the law whose constants fill kn_ ... floor_
-  std::int32_t slot_[capacity], i_[capacity], j_[capacity];
+  std::int32_t slot_[capacity], i_[capacity], j_[capacity], redo_list_[capacity];
   const LawCoefficients* law_[capacity];
   // Inputs; the geometry pass turns the separation into the normal, the velocity differences into
   // contact-point velocities, and finds the overlap, the lever arms, R* and m*.

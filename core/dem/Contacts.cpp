@@ -104,6 +104,7 @@ void Contacts::rebuild(const System& sys) {
           pending_[{ids_at_build_[i], ids_at_build_[old_nb[k]]}] = old_xi[k];
   }
   list_->build(g, sys.domain);
+  row_of_.clear();
   const auto& rs = list_->row_start();
   const auto& nb = list_->nbr();
   const std::size_t m = nb.size();
@@ -178,21 +179,28 @@ void Contacts::add_grain_forces(System& sys) {
   ContactBatch& b = *batch_;
   b.clear();
   b.set_law(n_materials_ == 1 ? &coef_[0] : nullptr);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 xi_pos = x[i];
-    const double ri = rad[i], wi = reach[i];
-    for (int k = rs[i]; k < rs[i + 1]; ++k) {
-      const std::int32_t j = nb[k];
-      const Vec3 d = image(xi_pos, x[j]);
-      const double rsum = ri + rad[j], far = rsum + (wi + reach[j]);
-      const double dist2 = norm2(d);
-      if ((touch_[k] != 0) & (dist2 >= rsum * rsum)) {  // just separated: the spring is forgotten
-        touch_[k] = 0;
-        xi_[k] = {};
-      }
-      b.offer_pair(k, static_cast<std::int32_t>(i), j, d, dist2 < far * far);
-      if (b.full()) evaluate_batch(sys, dt, h);
+  // One flat loop over the pairs (the row of each from row_of_): a loop per row would end at an
+  // unpredictable point for every grain.
+  if (row_of_.size() != list_->pairs()) {
+    row_of_.resize(list_->pairs());
+    for (std::size_t i = 0; i < n; ++i)
+      for (int k = rs[i]; k < rs[i + 1]; ++k) row_of_[k] = static_cast<std::int32_t>(i);
+  }
+  const std::int32_t* row = row_of_.data();
+  const std::size_t pairs = list_->pairs();
+  for (std::size_t k = 0; k < pairs; ++k) {
+    const std::int32_t i = row[k], j = nb[k];
+    const Vec3 d = image(x[i], x[j]);
+    const double rsum = rad[i] + rad[j], far = rsum + (reach[i] + reach[j]);
+    const double dist2 = norm2(d);
+    // Just separated: the spring is forgotten. One test of a combined state: the flag alone is
+    // unpredictable and the distance arrives late, so two branches would mispredict often.
+    if (2 * touch_[k] + (dist2 >= rsum * rsum ? 1 : 0) == 3) {
+      touch_[k] = 0;
+      xi_[k] = {};
     }
+    b.offer_pair(static_cast<std::int32_t>(k), i, j, d, dist2 < far * far);
+    if (b.full()) evaluate_batch(sys, dt, h);
   }
   evaluate_batch(sys, dt, h);
 }
@@ -324,6 +332,7 @@ void Contacts::load(const StateReader& r) {
     list_.reset();
   }
   load_contact_history(r, "contacts/", {xi_, ft_, fn_, touch_, started_});
+  row_of_.clear();
   loaded_ = true;
 }
 

@@ -61,8 +61,9 @@ class Contacts final : public Effect {
   std::vector<std::uint8_t> touch_;
   std::vector<std::int64_t> ids_at_build_;
   std::unique_ptr<ContactBatch> batch_;
-  std::vector<double> reach_;  // per grain: h/2 |v*|, how far its damping window reaches
-  bool started_ = false;       // see ContactHistory::started
+  std::vector<std::int32_t> row_of_;  // per list slot: its row (grain i)
+  std::vector<double> reach_;         // per grain: h/2 |v*|, how far its damping window reaches
+  bool started_ = false;              // see ContactHistory::started
   const Vec3 *ve_ = nullptr, *we_ = nullptr;  // velocities of this evaluation's damping
   bool loaded_ = false;
   // History read from a checkpoint for a list that could not be restored as is, by grain ids.

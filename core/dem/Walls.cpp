@@ -128,7 +128,7 @@ void Walls::add_grain_forces(System& sys) {
       const double r = g.radius[i];
       const double gap = sign * ((&g.position[i].x)[wp.axis] - origin);
       const std::size_t s = i * nw + p;
-      if ((touch_[s] != 0) & (gap >= r)) {  // just separated: the spring is forgotten
+      if (2 * touch_[s] + (gap >= r ? 1 : 0) == 3) {  // just separated (see Contacts)
         touch_[s] = 0;
         xi_[s] = {};
       }
