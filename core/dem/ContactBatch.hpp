@@ -71,21 +71,21 @@ class ContactBatch {
   std::int32_t slot(int m) const { return slot_[m]; }
 
   // A contact whose geometry the caller knows (walls), in two steps as pairs: offer_contact()
-  // writes the label and the overlap d (<= 0: only the damping window); set_contact() completes
-  // contact m: grain i, unit normal towards i, lever arm, contact-point velocities of i relative
+  // writes the label, grain i and the overlap d (<= 0: only the damping window); set_contact()
+  // completes contact m: unit normal towards i, lever arm, contact-point velocities of i relative
   // to the other body (mid-step and estimate), R*, m*, the spring and (without set_law) the law.
   // A batch holds pairs or contacts, not both.
-  void offer_contact(std::int32_t slot, double d, bool keep) {
+  void offer_contact(std::int32_t slot, std::int32_t i, double d, bool keep) {
     const long m = n_;
     slot_[m] = slot;
+    i_[m] = i;
     d_[m] = d;
     n_ += keep;
     pairs_ = false;
   }
-  void set_contact(int m, std::int32_t i, const Vec3& n, double li, const Vec3& v_step,
-                   const Vec3& v_est, double r_eff, double m_eff, const Vec3& xi,
+  void set_contact(int m, const Vec3& n, double li, const Vec3& v_step, const Vec3& v_est,
+                   double r_eff, double m_eff, const Vec3& xi,
                    const LawCoefficients* law = nullptr) {
-    i_[m] = i;
     j_[m] = -1;
     put(n_v_, m, n);
     li_[m] = li;
@@ -100,8 +100,8 @@ class ContactBatch {
   void add_contact(std::int32_t slot, std::int32_t i, const Vec3& n, double d, double li,
                    const Vec3& v_step, const Vec3& v_est, double r_eff, double m_eff,
                    const Vec3& xi, const LawCoefficients* law = nullptr) {
-    offer_contact(slot, d, true);
-    set_contact(size() - 1, i, n, li, v_step, v_est, r_eff, m_eff, xi, law);
+    offer_contact(slot, i, d, true);
+    set_contact(size() - 1, n, li, v_step, v_est, r_eff, m_eff, xi, law);
   }
   double overlap(int m) const { return d_[m]; }
 

@@ -132,7 +132,8 @@ void Walls::add_grain_forces(System& sys) {
         touch_[s] = 0;
         xi_[s] = {};
       }
-      b.offer_contact(static_cast<std::int32_t>(s), r - gap, gap < r + reach_[i]);
+      b.offer_contact(static_cast<std::int32_t>(s), static_cast<std::int32_t>(i), r - gap,
+                      gap < r + reach_[i]);
       if (b.full()) flush(sys, dt, h);
     }
   }
@@ -145,15 +146,15 @@ void Walls::flush(System& sys, double dt, double h) {
   const std::size_t nw = planes_.size();
   for (int m = 0; m < b.size(); ++m) {
     const std::size_t s = static_cast<std::size_t>(b.slot(m));
-    const std::int32_t i = static_cast<std::int32_t>(s / nw);
-    const WallPlane& wp = planes_[s % nw];
+    const std::int32_t i = b.i(m);
+    const WallPlane& wp = planes_[s - static_cast<std::size_t>(i) * nw];
     Vec3 nrm{};
     nrm[wp.axis] = wp.high ? -1.0 : 1.0;
     const Vec3 vw = wp.lid ? Vec3{u_lid_, 0, 0} : Vec3{};
     const double lever = g.radius[i] - 0.5 * b.overlap(m);  // to the middle of the overlap
     const Vec3 v_step = contact_velocity(g.velocity[i], vw, g.omega[i], {}, lever, 0, nrm);
     const Vec3 v_est = contact_velocity(ve_[i], vw, we_[i], {}, lever, 0, nrm);
-    b.set_contact(m, i, nrm, lever, v_step, v_est, g.radius[i], g.mass[i], xi_[s],
+    b.set_contact(m, nrm, lever, v_step, v_est, g.radius[i], g.mass[i], xi_[s],
                   coef_.size() == 1 ? nullptr : &coef_[material_[i]]);
   }
   b.evaluate(dt, h);
