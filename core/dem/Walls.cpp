@@ -28,6 +28,11 @@ SectionSchema Walls::schema() {
            real("max_impact_speed", "m/s",
                 "largest impact speed on a wall expected; sets the refused time-step bound")
                .def(1.0)
+               .above(0),
+           real("skin", "m",
+                "grains closer than this to a wall (beyond contact) are listed as near it; the "
+                "lists are rebuilt when a grain has moved half of it")
+               .def(2e-4)
                .above(0)},
           {}};
 }
@@ -36,7 +41,8 @@ Walls::Walls(const Params& p, System& sys)
     : rigid_(p.text("convention") == "rigid"),
       clip_(p.text("tensile") == "clipped"),
       wall_material_(p.text("material")),
-      max_impact_speed_(p.real("max_impact_speed")) {
+      max_impact_speed_(p.real("max_impact_speed")),
+      skin_(p.real("skin")) {
   if (!wall_material_.empty() && index_of(sys.materials, wall_material_) < 0)
     throw InputError("walls.material", "no material named '" + wall_material_ + "'",
                      "name one of the scene's materials or leave it empty");
@@ -91,6 +97,7 @@ void Walls::setup(System& sys) {
   }
   ids_ = g.id;
   loaded_ = false;
+  near_.clear();  // listed again at the next evaluation
 }
 
 void Walls::add_grain_forces(System& sys) {
@@ -116,15 +123,24 @@ void Walls::add_grain_forces(System& sys) {
   b.set_law(coef_.size() == 1 ? &coef_[0] : nullptr);
   // How far the damping window of a contact of each grain reaches (h/2 |v* - v_wall|).
   reach_.resize(n);
-  for (std::size_t i = 0; i < n; ++i)
+  double reach_max = 0;
+  for (std::size_t i = 0; i < n; ++i) {
     reach_[i] = 0.5 * h * (std::sqrt(norm2(ve[i])) + std::fabs(u_lid));
+    reach_max = std::max(reach_max, reach_[i]);
+  }
   u_lid_ = u_lid;
-  // Plane by plane, every grain offered without a branch; only those that touch the plane, or
-  // whose window may, are kept.
+  if (near_.size() != nw || moved_half_skin(g)) list_near(sys);
+  // Plane by plane, every grain near it offered without a branch; only those that touch the
+  // plane, or whose window may, are kept. A grain not listed is more than half the skin away,
+  // so it cannot, unless a window is longer than that: then every grain is offered.
+  const bool everyone = reach_max >= 0.5 * skin_;
   for (std::size_t p = 0; p < nw; ++p) {
     const WallPlane& wp = planes_[p];
     const double sign = wp.high ? -1.0 : 1.0, origin = wp.high ? hi[wp.axis] : lo[wp.axis];
-    for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t count = everyone ? n : near_[p].size();
+    const std::int32_t* listed = near_[p].data();
+    for (std::size_t q = 0; q < count; ++q) {
+      const std::size_t i = everyone ? q : static_cast<std::size_t>(listed[q]);
       const double r = g.radius[i];
       const double gap = sign * ((&g.position[i].x)[wp.axis] - origin);
       const std::size_t s = i * nw + p;
@@ -138,6 +154,41 @@ void Walls::add_grain_forces(System& sys) {
     }
   }
   flush(sys, dt, h);
+}
+
+bool Walls::moved_half_skin(const GrainSet& g) const {
+  if (x_built_.size() != g.size()) return true;
+  const double lim = 0.25 * skin_ * skin_;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    double d2 = 0;  // along the walls' axes only: a periodic wrap is not a move
+    for (const WallPlane& wp : planes_) {
+      const double d = (&g.position[i].x)[wp.axis] - (&x_built_[i].x)[wp.axis];
+      d2 += wp.high ? 0.0 : d * d;  // each axis once (its low plane)
+    }
+    if (d2 > lim) return true;
+  }
+  return false;
+}
+
+void Walls::list_near(const System& sys) {
+  const GrainSet& g = sys.grains;
+  const std::size_t nw = planes_.size();
+  near_.assign(nw, {});
+  for (std::size_t p = 0; p < nw; ++p) {
+    const WallPlane& wp = planes_[p];
+    const double origin = wp.high ? sys.domain.hi[wp.axis] : sys.domain.lo[wp.axis];
+    const double sign = wp.high ? -1.0 : 1.0;
+    for (std::size_t i = 0; i < g.size(); ++i) {
+      const double gap = sign * ((&g.position[i].x)[wp.axis] - origin);
+      if (gap < g.radius[i] + skin_) {
+        near_[p].push_back(static_cast<std::int32_t>(i));
+      } else if (touch_[i * nw + p]) {  // apart by more than the skin: forget the spring
+        touch_[i * nw + p] = 0;
+        xi_[i * nw + p] = {};
+      }
+    }
+  }
+  x_built_ = g.position;
 }
 
 void Walls::flush(System& sys, double dt, double h) {

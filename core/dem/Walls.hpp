@@ -49,6 +49,10 @@ class Walls final : public Effect {
   bool clip_;
   std::string wall_material_;
   double max_impact_speed_;
+  double skin_;
+  // Per plane, the grains within the skin of it when listed; positions then.
+  std::vector<std::vector<std::int32_t>> near_;
+  std::vector<Vec3> x_built_;
   std::vector<WallPlane> planes_;
   std::vector<PairLaw> laws_;  // per grain material
   std::vector<LawCoefficients> coef_;
@@ -65,7 +69,9 @@ class Walls final : public Effect {
   std::vector<double> reach_;                 // per grain, see add_grain_forces
   bool loaded_ = false;
 
-  void flush(System& sys, double dt, double h);  // evaluates the batch and adds its forces
+  void flush(System& sys, double dt, double h);   // evaluates the batch and adds its forces
+  bool moved_half_skin(const GrainSet& g) const;  // since the lists were made
+  void list_near(const System& sys);
 };
 
 }  // namespace bedshear
