@@ -3,10 +3,12 @@
 // datasets of a snapshot, and their per-slot history (spring, forces, in-contact flag, whether
 // the first evaluation is done) in a checkpoint, under the effect's own prefix ("contacts/",
 // "walls/").
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "dem/ContactBatch.hpp"
 #include "dem/StateArrays.hpp"
 
 namespace bedshear {
@@ -26,37 +28,55 @@ inline ContactListDatasets contact_list_datasets(std::vector<Dataset>& out) {
           &dataset(out, "contacts/force_tangential", "N", 3, "tangential force on grain i")};
 }
 
-// The history of one contact effect: read-only to save it, writable to load it.
-template <class V, class D, class B, class E>
-struct ContactHistory {
-  V& xi;
-  V& ft;
-  D& fn;
-  B& touch;
-  E& started;  // the first evaluation (at the state's own time, no spring step) is done
-};
-using ContactHistoryIn = ContactHistory<const std::vector<Vec3>, const std::vector<double>,
-                                        const std::vector<std::uint8_t>, const bool>;
-using ContactHistoryOut =
-    ContactHistory<std::vector<Vec3>, std::vector<double>, std::vector<std::uint8_t>, bool>;
+// The history of one contact effect, per slot (a neighbour-list pair, or a grain and a wall).
+struct ContactSlots {
+  std::vector<Vec3> xi;             // tangential spring
+  std::vector<Vec3> ft;             // last tangential force on grain i
+  std::vector<double> fn;           // last normal force (signed, > 0 repulsive)
+  std::vector<std::uint8_t> touch;  // 1: in contact at the last evaluation
 
-inline void save_contact_history(StateWriter& w, const std::string& prefix,
-                                 const ContactHistoryIn& h) {
+  void assign(std::size_t n) {
+    xi.assign(n, {});
+    ft.assign(n, {});
+    fn.assign(n, 0.0);
+    touch.assign(n, 0);
+  }
+  std::size_t size() const { return touch.size(); }
+  // The pair has separated: its spring is forgotten.
+  void forget(std::size_t k) {
+    touch[k] = 0;
+    xi[k] = {};
+  }
+  // Contact m of an evaluated batch, for slot k.
+  void record(std::size_t k, const ContactBatch& b, int m) {
+    xi[k] = b.xi(m);
+    touch[k] = b.touching(m) ? 1 : 0;
+    fn[k] = b.fn(m);
+    ft[k] = b.ft(m);
+  }
+  std::size_t count() const {
+    return static_cast<std::size_t>(std::count(touch.begin(), touch.end(), std::uint8_t{1}));
+  }
+};
+
+// `started`: the first evaluation (at the state's own time, no spring step) is done.
+inline void save_contact_history(StateWriter& w, const std::string& prefix, const ContactSlots& h,
+                                 bool started) {
   w.put(prefix + "xi", flatten(h.xi));
   w.put(prefix + "ft", flatten(h.ft));
   w.put(prefix + "fn", h.fn);
   w.put(prefix + "touch", to_int64(h.touch));
-  w.put(prefix + "started", std::vector<std::int64_t>{h.started ? 1 : 0});
+  w.put(prefix + "started", std::vector<std::int64_t>{started ? 1 : 0});
 }
 
-inline void load_contact_history(const StateReader& r, const std::string& prefix,
-                                 const ContactHistoryOut& h) {
+inline void load_contact_history(const StateReader& r, const std::string& prefix, ContactSlots& h,
+                                 bool& started) {
   h.xi = unflatten(r.get_real(prefix + "xi"));
   h.ft = unflatten(r.get_real(prefix + "ft"));
   h.fn = r.get_real(prefix + "fn");
   const auto t = r.get_int(prefix + "touch");
   h.touch.assign(t.begin(), t.end());
-  h.started = r.get_int(prefix + "started").at(0) != 0;
+  started = r.get_int(prefix + "started").at(0) != 0;
 }
 
 }  // namespace bedshear

@@ -76,7 +76,7 @@ void Contacts::setup(System& sys) {
       const auto& nb = list_->nbr();
       for (std::size_t i = 0; i + 1 < rs.size(); ++i)
         for (int k = rs[i]; k < rs[i + 1]; ++k)
-          if (touch_[k]) pending_[{ids_at_build_[i], ids_at_build_[nb[k]]}] = xi_[k];
+          if (slots_.touch[k]) pending_[{ids_at_build_[i], ids_at_build_[nb[k]]}] = slots_.xi[k];
     }
     list_.reset();
     loaded_ = false;
@@ -94,7 +94,7 @@ void Contacts::rebuild(const System& sys) {
   if (have_old) {
     old_rs = list_->row_start();
     old_nb = list_->nbr();
-    old_xi.swap(xi_);
+    old_xi.swap(slots_.xi);
   }
   const bool same_grains = have_old && ids_at_build_ == g.id;
   if (have_old && !same_grains) {
@@ -108,10 +108,7 @@ void Contacts::rebuild(const System& sys) {
   const auto& rs = list_->row_start();
   const auto& nb = list_->nbr();
   const std::size_t m = nb.size();
-  xi_.assign(m, {});
-  ft_.assign(m, {});
-  fn_.assign(m, 0.0);
-  touch_.assign(m, 0);
+  slots_.assign(m);
   if (same_grains) {
     // Rows are sorted by j: merge old and new rows.
     for (std::size_t i = 0; i < n; ++i) {
@@ -120,8 +117,8 @@ void Contacts::rebuild(const System& sys) {
       for (int k = rs[i]; k < rs[i + 1] && a < a_end; ++k) {
         while (a < a_end && old_nb[a] < nb[k]) ++a;
         if (a < a_end && old_nb[a] == nb[k]) {
-          xi_[k] = old_xi[a];
-          touch_[k] = 1;  // so that the spring is reset if the pair has just separated
+          slots_.xi[k] = old_xi[a];
+          slots_.touch[k] = 1;  // so that the spring is reset if the pair has just separated
         }
       }
     }
@@ -130,11 +127,11 @@ void Contacts::rebuild(const System& sys) {
       for (int k = rs[i]; k < rs[i + 1]; ++k) {
         const std::int64_t a = g.id[i], b = g.id[nb[k]];
         if (auto it = pending_.find({a, b}); it != pending_.end()) {
-          xi_[k] = it->second;
-          touch_[k] = 1;
+          slots_.xi[k] = it->second;
+          slots_.touch[k] = 1;
         } else if (auto jt = pending_.find({b, a}); jt != pending_.end()) {
-          xi_[k] = -jt->second;
-          touch_[k] = 1;
+          slots_.xi[k] = -jt->second;
+          slots_.touch[k] = 1;
         }
       }
     pending_.clear();
@@ -195,10 +192,7 @@ void Contacts::add_grain_forces(System& sys) {
     const double dist2 = norm2(d);
     // Just separated: the spring is forgotten. One test of a combined state: the flag alone is
     // unpredictable and the distance arrives late, so two branches would mispredict often.
-    if (2 * touch_[k] + (dist2 >= rsum * rsum ? 1 : 0) == 3) {
-      touch_[k] = 0;
-      xi_[k] = {};
-    }
+    if (2 * slots_.touch[k] + (dist2 >= rsum * rsum ? 1 : 0) == 3) slots_.forget(k);
     b.offer_pair(static_cast<std::int32_t>(k), i, j, d, dist2 < far * far);
     if (b.full()) evaluate_batch(sys, dt, h);
   }
@@ -218,7 +212,7 @@ void Contacts::evaluate_batch(System& sys, double dt, double h) {
   for (int m = 0; m < b.size(); ++m) {
     const std::int32_t i = b.i(m), j = b.j(m);
     b.set_pair(m, rad[i], rad[j], mass[i], mass[j], v[i] - v[j], ve[i] - ve[j], w[i], w[j], we[i],
-               we[j], xi_[b.slot(m)],
+               we[j], slots_.xi[b.slot(m)],
                n_materials_ == 1 ? nullptr : &coef_[mat[i] * n_materials_ + mat[j]]);
   }
   b.evaluate(dt, h);
@@ -241,10 +235,7 @@ void Contacts::evaluate_batch(System& sys, double dt, double h) {
       torque[i] += tr;
       torque[j] -= tr;
     }
-    xi_[k] = b.xi(m);
-    touch_[k] = touching ? 1 : 0;
-    fn_[k] = fn;
-    ft_[k] = ft;
+    slots_.record(k, b, m);
   }
   b.clear();
 }
@@ -272,7 +263,7 @@ StepLimit Contacts::step_limit(const System& sys) const {
 }
 
 std::size_t Contacts::contact_count() const {
-  return static_cast<std::size_t>(std::count(touch_.begin(), touch_.end(), std::uint8_t{1}));
+  return slots_.count();
 }
 
 void Contacts::probe(const System& sys, std::map<std::string, double>& out) const {
@@ -292,7 +283,7 @@ void Contacts::publish(const System& sys, std::vector<Dataset>& out) const {
   const auto& nb = list_->nbr();
   for (std::size_t i = 0; i + 1 < rs.size() && i < g.size(); ++i)
     for (int k = rs[i]; k < rs[i + 1]; ++k) {
-      if (!touch_[k]) continue;
+      if (!slots_.touch[k]) continue;
       const std::int32_t j = nb[k];
       const Vec3 d = image(g.position[i], g.position[j]);
       const double dist = norm(d);
@@ -301,8 +292,8 @@ void Contacts::publish(const System& sys, std::vector<Dataset>& out) const {
       append_row(*ds.i, static_cast<double>(g.id[i]));
       append_row(*ds.j, static_cast<double>(g.id[j]));
       append_row(*ds.point, sys.domain.wrap(g.position[i] - (g.radius[i] - 0.5 * overlap) * nrm));
-      append_row(*ds.normal, fn_[k] * nrm);
-      append_row(*ds.tangential, ft_[k]);
+      append_row(*ds.normal, slots_.fn[k] * nrm);
+      append_row(*ds.tangential, slots_.ft[k]);
     }
 }
 
@@ -315,7 +306,7 @@ void Contacts::save(StateWriter& w) const {
     w.put("contacts/list_x_built", flatten(list_->built_positions()));
     w.put("contacts/list_builds", std::vector<std::int64_t>{list_->builds()});
   }
-  save_contact_history(w, "contacts/", {xi_, ft_, fn_, touch_, started_});
+  save_contact_history(w, "contacts/", slots_, started_);
 }
 
 void Contacts::load(const StateReader& r) {
@@ -331,7 +322,7 @@ void Contacts::load(const StateReader& r) {
   } else {
     list_.reset();
   }
-  load_contact_history(r, "contacts/", {xi_, ft_, fn_, touch_, started_});
+  load_contact_history(r, "contacts/", slots_, started_);
   row_of_.clear();
   loaded_ = true;
 }

@@ -12,6 +12,7 @@
 
 #include "common/Params.hpp"
 #include "dem/ContactBatch.hpp"
+#include "dem/ContactRecords.hpp"
 #include "dem/HertzMindlin.hpp"
 #include "dem/NeighbourList.hpp"
 #include "sim/Effect.hpp"
@@ -55,10 +56,7 @@ class Contacts final : public Effect {
   std::vector<int> material_;          // per grain
 
   std::unique_ptr<NeighbourList> list_;
-  // Per neighbour-list slot: spring, in-contact flag, last normal force and tangential force.
-  std::vector<Vec3> xi_, ft_;
-  std::vector<double> fn_;
-  std::vector<std::uint8_t> touch_;
+  ContactSlots slots_;  // per neighbour-list slot
   std::vector<std::int64_t> ids_at_build_;
   std::unique_ptr<ContactBatch> batch_;
   std::vector<std::int32_t> row_of_;  // per list slot: its row (grain i)

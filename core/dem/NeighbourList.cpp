@@ -100,14 +100,18 @@ void NeighbourList::build(const GrainSet& g, const Domain& d) {
   ++builds_;
 }
 
-bool NeighbourList::needs_rebuild(const GrainSet& g, const Domain& d) const {
-  const std::size_t n = g.size();
-  if (x_built_.size() != n) return true;
+bool moved_more_than(const std::vector<Vec3>& x, const std::vector<Vec3>& x_then, const Domain& d,
+                     double dist) {
+  if (x.size() != x_then.size()) return true;
   const PeriodicImage image(d);
-  const double lim = 0.25 * skin_ * skin_;
-  for (std::size_t i = 0; i < n; ++i)
-    if (norm2(image(g.position[i], x_built_[i])) > lim) return true;
+  const double lim = dist * dist;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (norm2(image(x[i], x_then[i])) > lim) return true;
   return false;
+}
+
+bool NeighbourList::needs_rebuild(const GrainSet& g, const Domain& d) const {
+  return moved_more_than(g.position, x_built_, d, 0.5 * skin_);
 }
 
 void NeighbourList::restore(std::vector<std::int32_t> row_start, std::vector<std::int32_t> nbr,

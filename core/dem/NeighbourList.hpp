@@ -35,6 +35,11 @@ struct PeriodicImage {
   }
 };
 
+// True when the grain counts differ or some grain is further than `dist` (minimum image: a
+// periodic wrap is not a move) from where it was: the rebuild test of Verlet lists.
+bool moved_more_than(const std::vector<Vec3>& x, const std::vector<Vec3>& x_then, const Domain& d,
+                     double dist);
+
 class NeighbourList {
  public:
   explicit NeighbourList(double skin) : skin_(skin) {}

@@ -8,6 +8,7 @@
 
 #include "common/Error.hpp"
 #include "dem/ContactRecords.hpp"
+#include "dem/NeighbourList.hpp"
 #include "dem/RayleighTime.hpp"
 #include "dem/RestitutionDamping.hpp"
 
@@ -85,15 +86,10 @@ void Walls::setup(System& sys) {
   material_.resize(g.size());
   for (std::size_t i = 0; i < g.size(); ++i) material_[i] = sys.species[g.species[i]].material;
   const std::size_t slots = g.size() * planes_.size();
-  if (loaded_ && (ids_ != g.id || xi_.size() != slots)) loaded_ = false;
+  if (loaded_ && (ids_ != g.id || slots_.size() != slots)) loaded_ = false;
   if (!loaded_) {
     started_ = false;
-    if (xi_.size() != slots) {
-      xi_.assign(slots, {});
-      ft_.assign(slots, {});
-      fn_.assign(slots, 0.0);
-      touch_.assign(slots, 0);
-    }
+    if (slots_.size() != slots) slots_.assign(slots);
   }
   ids_ = g.id;
   loaded_ = false;
@@ -104,7 +100,7 @@ void Walls::add_grain_forces(System& sys) {
   GrainSet& g = sys.grains;
   const std::size_t n = g.size();
   if (n == 0 || planes_.empty()) return;
-  if (material_.size() != n || xi_.size() != n * planes_.size()) setup(sys);
+  if (material_.size() != n || slots_.size() != n * planes_.size()) setup(sys);
   const bool first = !started_;  // as in Contacts::add_grain_forces
   started_ = true;
   ve_ = first ? g.velocity.data() : g.velocity_estimate.data();
@@ -115,8 +111,6 @@ void Walls::add_grain_forces(System& sys) {
   // Forces are evaluated at the end of the step being taken (time + dt), except at t = 0.
   const double u_lid = sys.domain.lid_schedule.velocity(sys.clock.time + dt);
   const std::size_t nw = planes_.size();
-  const double lo[3] = {sys.domain.lo.x, sys.domain.lo.y, sys.domain.lo.z};
-  const double hi[3] = {sys.domain.hi.x, sys.domain.hi.y, sys.domain.hi.z};
   if (!batch_) batch_ = std::make_unique<ContactBatch>();
   ContactBatch& b = *batch_;
   b.clear();
@@ -129,25 +123,24 @@ void Walls::add_grain_forces(System& sys) {
     reach_max = std::max(reach_max, reach_[i]);
   }
   u_lid_ = u_lid;
-  if (near_.size() != nw || moved_half_skin(g)) list_near(sys);
+  if (near_.size() != nw || moved_more_than(g.position, x_built_, sys.domain, 0.5 * skin_))
+    list_near(sys);
   // Plane by plane, every grain near it offered without a branch; only those that touch the
   // plane, or whose window may, are kept. A grain not listed is more than half the skin away,
   // so it cannot, unless a window is longer than that: then every grain is offered.
   const bool everyone = reach_max >= 0.5 * skin_;
   for (std::size_t p = 0; p < nw; ++p) {
     const WallPlane& wp = planes_[p];
-    const double sign = wp.high ? -1.0 : 1.0, origin = wp.high ? hi[wp.axis] : lo[wp.axis];
+    const int axis = wp.axis;  // WallPlane::gap, with the plane's constants kept in registers
+    const double sign = wp.sign(), origin = wp.origin(sys.domain);
     const std::size_t count = everyone ? n : near_[p].size();
     const std::int32_t* listed = near_[p].data();
     for (std::size_t q = 0; q < count; ++q) {
       const std::size_t i = everyone ? q : static_cast<std::size_t>(listed[q]);
       const double r = g.radius[i];
-      const double gap = sign * ((&g.position[i].x)[wp.axis] - origin);
+      const double gap = sign * ((&g.position[i].x)[axis] - origin);
       const std::size_t s = i * nw + p;
-      if (2 * touch_[s] + (gap >= r ? 1 : 0) == 3) {  // just separated (see Contacts)
-        touch_[s] = 0;
-        xi_[s] = {};
-      }
+      if (2 * slots_.touch[s] + (gap >= r ? 1 : 0) == 3) slots_.forget(s);  // see Contacts
       b.offer_contact(static_cast<std::int32_t>(s), static_cast<std::int32_t>(i), r - gap,
                       gap < r + reach_[i]);
       if (b.full()) flush(sys, dt, h);
@@ -156,35 +149,16 @@ void Walls::add_grain_forces(System& sys) {
   flush(sys, dt, h);
 }
 
-bool Walls::moved_half_skin(const GrainSet& g) const {
-  if (x_built_.size() != g.size()) return true;
-  const double lim = 0.25 * skin_ * skin_;
-  for (std::size_t i = 0; i < g.size(); ++i) {
-    double d2 = 0;  // along the walls' axes only: a periodic wrap is not a move
-    for (const WallPlane& wp : planes_) {
-      const double d = (&g.position[i].x)[wp.axis] - (&x_built_[i].x)[wp.axis];
-      d2 += wp.high ? 0.0 : d * d;  // each axis once (its low plane)
-    }
-    if (d2 > lim) return true;
-  }
-  return false;
-}
-
 void Walls::list_near(const System& sys) {
   const GrainSet& g = sys.grains;
   const std::size_t nw = planes_.size();
   near_.assign(nw, {});
   for (std::size_t p = 0; p < nw; ++p) {
-    const WallPlane& wp = planes_[p];
-    const double origin = wp.high ? sys.domain.hi[wp.axis] : sys.domain.lo[wp.axis];
-    const double sign = wp.high ? -1.0 : 1.0;
     for (std::size_t i = 0; i < g.size(); ++i) {
-      const double gap = sign * ((&g.position[i].x)[wp.axis] - origin);
-      if (gap < g.radius[i] + skin_) {
+      if (planes_[p].gap(g.position[i], sys.domain) < g.radius[i] + skin_) {
         near_[p].push_back(static_cast<std::int32_t>(i));
-      } else if (touch_[i * nw + p]) {  // apart by more than the skin: forget the spring
-        touch_[i * nw + p] = 0;
-        xi_[i * nw + p] = {};
+      } else if (slots_.touch[i * nw + p]) {  // apart by more than the skin
+        slots_.forget(i * nw + p);
       }
     }
   }
@@ -199,13 +173,12 @@ void Walls::flush(System& sys, double dt, double h) {
     const std::size_t s = static_cast<std::size_t>(b.slot(m));
     const std::int32_t i = b.i(m);
     const WallPlane& wp = planes_[s - static_cast<std::size_t>(i) * nw];
-    Vec3 nrm{};
-    nrm[wp.axis] = wp.high ? -1.0 : 1.0;
+    const Vec3 nrm = wp.normal();
     const Vec3 vw = wp.lid ? Vec3{u_lid_, 0, 0} : Vec3{};
     const double lever = g.radius[i] - 0.5 * b.overlap(m);  // to the middle of the overlap
     const Vec3 v_step = contact_velocity(g.velocity[i], vw, g.omega[i], {}, lever, 0, nrm);
     const Vec3 v_est = contact_velocity(ve_[i], vw, we_[i], {}, lever, 0, nrm);
-    b.set_contact(m, nrm, lever, v_step, v_est, g.radius[i], g.mass[i], xi_[s],
+    b.set_contact(m, nrm, lever, v_step, v_est, g.radius[i], g.mass[i], slots_.xi[s],
                   coef_.size() == 1 ? nullptr : &coef_[material_[i]]);
   }
   b.evaluate(dt, h);
@@ -219,10 +192,7 @@ void Walls::flush(System& sys, double dt, double h) {
     const bool touching = b.touching(m);
     if (touching && b.law(m).mu_roll > 0)
       g.torque[i] += rolling_torque(b.law(m).mu_roll, b.r_eff(m), fn, we[i]);
-    xi_[s] = b.xi(m);
-    touch_[s] = touching ? 1 : 0;
-    fn_[s] = fn;
-    ft_[s] = ft;
+    slots_.record(static_cast<std::size_t>(s), b, m);
   }
   b.clear();
 }
@@ -246,7 +216,7 @@ StepLimit Walls::step_limit(const System& sys) const {
 }
 
 std::size_t Walls::contact_count() const {
-  return static_cast<std::size_t>(std::count(touch_.begin(), touch_.end(), std::uint8_t{1}));
+  return slots_.count();
 }
 
 void Walls::probe(const System&, std::map<std::string, double>& out) const {
@@ -257,31 +227,29 @@ void Walls::publish(const System& sys, std::vector<Dataset>& out) const {
   const ContactListDatasets ds = contact_list_datasets(out);
   const GrainSet& g = sys.grains;
   const std::size_t nw = planes_.size();
-  for (std::size_t s = 0; s < touch_.size(); ++s) {
-    if (!touch_[s]) continue;
+  for (std::size_t s = 0; s < slots_.size(); ++s) {
+    if (!slots_.touch[s]) continue;
     const std::size_t i = s / nw, p = s % nw;
     if (i >= g.size()) break;
     const WallPlane& wp = planes_[p];
-    Vec3 nrm{};
-    nrm[wp.axis] = wp.high ? -1.0 : 1.0;
-    const double gap = wp.high ? sys.domain.hi[wp.axis] - g.position[i][wp.axis]
-                               : g.position[i][wp.axis] - sys.domain.lo[wp.axis];
+    const Vec3 nrm = wp.normal();
+    const double gap = wp.gap(g.position[i], sys.domain);
     append_row(*ds.i, static_cast<double>(g.id[i]));
     append_row(*ds.j, -1.0 - static_cast<double>(p));
     append_row(*ds.point, g.position[i] - 0.5 * (g.radius[i] + gap) * nrm);
-    append_row(*ds.normal, fn_[s] * nrm);
-    append_row(*ds.tangential, ft_[s]);
+    append_row(*ds.normal, slots_.fn[s] * nrm);
+    append_row(*ds.tangential, slots_.ft[s]);
   }
 }
 
 void Walls::save(StateWriter& w) const {
   w.put("walls/ids", ids_);
-  save_contact_history(w, "walls/", {xi_, ft_, fn_, touch_, started_});
+  save_contact_history(w, "walls/", slots_, started_);
 }
 
 void Walls::load(const StateReader& r) {
   ids_ = r.get_int("walls/ids");
-  load_contact_history(r, "walls/", {xi_, ft_, fn_, touch_, started_});
+  load_contact_history(r, "walls/", slots_, started_);
   loaded_ = true;
 }
 

@@ -15,7 +15,9 @@
 
 #include "common/Params.hpp"
 #include "dem/ContactBatch.hpp"
+#include "dem/ContactRecords.hpp"
 #include "dem/HertzMindlin.hpp"
+#include "sim/Domain.hpp"
 #include "sim/Effect.hpp"
 
 namespace bedshear {
@@ -24,6 +26,16 @@ struct WallPlane {
   int axis = 2;
   bool high = false;  // the plane at hi[axis] (normal -e_axis), else at lo[axis] (normal +e_axis)
   bool lid = false;   // moves in +x with the lid schedule
+
+  // Distance of x from the plane, > 0 inside the box: sign * (x[axis] - origin).
+  double sign() const { return high ? -1.0 : 1.0; }
+  double origin(const Domain& d) const { return high ? d.hi[axis] : d.lo[axis]; }
+  double gap(const Vec3& x, const Domain& d) const { return sign() * ((&x.x)[axis] - origin(d)); }
+  Vec3 normal() const {  // into the box
+    Vec3 n{};
+    n[axis] = sign();
+    return n;
+  }
 };
 
 class Walls final : public Effect {
@@ -57,10 +69,7 @@ class Walls final : public Effect {
   std::vector<PairLaw> laws_;  // per grain material
   std::vector<LawCoefficients> coef_;
   std::vector<int> material_;  // per grain
-  // Per (grain, plane): spring, in-contact flag, last forces (normal signed along the normal).
-  std::vector<Vec3> xi_, ft_;
-  std::vector<double> fn_;
-  std::vector<std::uint8_t> touch_;
+  ContactSlots slots_;         // per (grain, plane): slot i * planes + plane
   std::unique_ptr<ContactBatch> batch_;
   std::vector<std::int64_t> ids_;
   bool started_ = false;                      // see ContactHistory::started
@@ -69,8 +78,7 @@ class Walls final : public Effect {
   std::vector<double> reach_;                 // per grain, see add_grain_forces
   bool loaded_ = false;
 
-  void flush(System& sys, double dt, double h);   // evaluates the batch and adds its forces
-  bool moved_half_skin(const GrainSet& g) const;  // since the lists were made
+  void flush(System& sys, double dt, double h);  // evaluates the batch and adds its forces
   void list_near(const System& sys);
 };
 
