@@ -95,10 +95,6 @@ inline double window_damping(const LawCoefficients& c, double d, double vn, doub
   const double f = normal_damping(c, d, vn, 0.0, r_eff, m_eff, h);
   return c.clip && f < 0 ? 0.0 : f;
 }
-inline double window_damping(const PairLaw& law, double d, double vn, double r_eff, double m_eff,
-                             double h) {
-  return window_damping(coefficients(law), d, vn, r_eff, m_eff, h);
-}
 
 // |xi| / |p| for the spring xi turned into the plane normal to n, p = xi - (xi.n) n:
 // |p|^2 = |xi|^2 (1 - e), e = (xi.n)^2 / |xi|^2. The frame turns by about sqrt(e) radians in a
@@ -158,11 +154,6 @@ inline ContactForce hertz_mindlin(const LawCoefficients& c, double d, const Vec3
   }
   return {fn, ft};
 }
-inline ContactForce hertz_mindlin(const PairLaw& law, double d, const Vec3& n, double r_eff,
-                                  double m_eff, const Vec3& v_step, const Vec3& v_est, double dt,
-                                  double h, Vec3& xi) {
-  return hertz_mindlin(coefficients(law), d, n, r_eff, m_eff, v_step, v_est, dt, h, xi);
-}
 
 // Relative velocity of the contact point of i with respect to j (n points from j to i).
 inline Vec3 contact_velocity(const Vec3& vi, const Vec3& vj, const Vec3& wi, const Vec3& wj,
@@ -176,9 +167,6 @@ inline Vec3 rolling_torque(double mu_roll, double r_eff, double fn, const Vec3& 
   const double w = norm(w_rel);
   if (mu_roll <= 0 || w <= 0) return {};
   return (-mu_roll * r_eff * std::fabs(fn) / w) * w_rel;
-}
-inline Vec3 rolling_torque(const PairLaw& law, double r_eff, double fn, const Vec3& w_rel) {
-  return rolling_torque(law.mu_roll, r_eff, fn, w_rel);
 }
 
 }  // namespace bedshear

@@ -44,7 +44,8 @@ TEST(HertzMindlin, ElasticForceAndCoulombCap) {
   Vec3 xi{};
   const double d = 1e-6, R = 1e-3;
   // Large tangential speed: the spring would exceed mu F_n at once.
-  const ContactForce f = hertz_mindlin(law, d, n, R, 1e-5, {1, 0, 0}, {1, 0, 0}, 1e-6, 1e-6, xi);
+  const ContactForce f =
+      hertz_mindlin(coefficients(law), d, n, R, 1e-5, {1, 0, 0}, {1, 0, 0}, 1e-6, 1e-6, xi);
   EXPECT_NEAR(f.fn, 4.0 / 3.0 * 2.45e8 * std::sqrt(R) * std::pow(d, 1.5), 1e-12);
   EXPECT_NEAR(norm(f.ft), 0.5 * f.fn, 1e-12 * f.fn);
   EXPECT_LT(f.ft.x, 0.0);
@@ -56,13 +57,13 @@ TEST(HertzMindlin, StepAveragedDampingMatchesSampledInsideAContact) {
   const Vec3 n{0, 0, 1}, v{0, 0, -0.05};  // approaching
   Vec3 xi1{}, xi2{};
   const double d = 2e-6, h = 1e-8;
-  const ContactForce a = hertz_mindlin(law, d, n, 1e-3, 1e-5, v, v, 0, h, xi1);
-  const ContactForce b = hertz_mindlin(law, d, n, 1e-3, 1e-5, v, v, 0, 0, xi2);
+  const ContactForce a = hertz_mindlin(coefficients(law), d, n, 1e-3, 1e-5, v, v, 0, h, xi1);
+  const ContactForce b = hertz_mindlin(coefficients(law), d, n, 1e-3, 1e-5, v, v, 0, 0, xi2);
   EXPECT_NEAR(a.fn, b.fn, 1e-6 * b.fn);
   // At the onset (overlap smaller than the step's travel) the mean is the exact impulse.
   Vec3 xi3{};
   const double d0 = 0.2 * 0.05 * 1e-6;
-  const ContactForce c = hertz_mindlin(law, d0, n, 1e-3, 1e-5, v, v, 0, 1e-6, xi3);
+  const ContactForce c = hertz_mindlin(coefficients(law), d0, n, 1e-3, 1e-5, v, v, 0, 1e-6, xi3);
   const double C = std::sqrt(2 * 2.45e8 * std::sqrt(1e-3) * 1e-5);
   const double dp = d0 + 0.5 * 1e-6 * 0.05;
   EXPECT_NEAR(c.fn - 4.0 / 3.0 * 2.45e8 * std::sqrt(1e-3) * std::pow(d0, 1.5),
@@ -161,7 +162,7 @@ TEST(ContactBatch, GivesTheBitsOfSingleContacts) {
 
 TEST(HertzMindlin, RollingTorqueOpposesRelativeRotation) {
   PairLaw law{2.45e8, 1e8, 0.0, 0.5, 0.1, false};
-  const Vec3 t = rolling_torque(law, 1e-3, 2.0, {0, 3, 0});
+  const Vec3 t = rolling_torque(law.mu_roll, 1e-3, 2.0, {0, 3, 0});
   EXPECT_NEAR(t.y, -0.1 * 1e-3 * 2.0, 1e-15);
   EXPECT_EQ(t.x, 0.0);
 }
