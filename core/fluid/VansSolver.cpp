@@ -33,9 +33,8 @@ VansSolver::VansSolver(const Grid& grid, const VansProperties& props, LidVelocit
   const auto N = static_cast<Eigen::Index>(ops_.lay.size);
   u_ = Eigen::VectorXd::Zero(N);
   p_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(ops_.lay.cells()));
-  alpha_f_ = u_mean_ = u_exchange_ = Eigen::VectorXd::Ones(N);
-  u_mean_.setZero();
-  u_exchange_.setZero();
+  alpha_f_ = Eigen::VectorXd::Ones(N);
+  u_mean_ = u_exchange_ = Eigen::VectorXd::Zero(N);
   alpha_c_ = Eigen::VectorXd::Ones(p_.size());
   convection_.set_alpha(alpha_f_, alpha_c_);
   drag_ = source_ = Eigen::VectorXd::Zero(N);
@@ -238,11 +237,10 @@ VansSolver::State VansSolver::state() const {
 
 void VansSolver::set_state(const State& s) {
   const auto N = static_cast<std::size_t>(u_.size()), C = static_cast<std::size_t>(p_.size());
+  bool fits = s.p.size() == C && s.alpha_cells.size() == C;
   for (const auto* v : {&s.u, &s.u_start, &s.u_mean, &s.u_exchange, &s.alpha_faces})
-    if (v->size() != N)
-      throw InputError("checkpoint", "the fluid state does not match the grid of this scene",
-                       "restart with the same fluid.cells and domain");
-  if (s.p.size() != C || s.alpha_cells.size() != C)
+    fits = fits && v->size() == N;
+  if (!fits)
     throw InputError("checkpoint", "the fluid state does not match the grid of this scene",
                      "restart with the same fluid.cells and domain");
   auto map = [](const std::vector<double>& v) {
