@@ -118,6 +118,22 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void ContactBatch::
     put(ft_, m, f.ft);
     put(xo_, m, xi);
   }
+  // What the caller adds to the grains, as it would write it: F = fn n + ft, T = -l (n x ft).
+  for (int m = 0; m < n; ++m) {
+    const double nx = n_v_.x[m], ny = n_v_.y[m], nz = n_v_.z[m], fn = fn_[m];
+    const double tx = ft_.x[m], ty = ft_.y[m], tz = ft_.z[m];
+    f_.x[m] = fn * nx + tx;
+    f_.y[m] = fn * ny + ty;
+    f_.z[m] = fn * nz + tz;
+    const double cx = ny * tz - nz * ty, cy = nz * tx - nx * tz, cz = nx * ty - ny * tx;
+    const double li = li_[m], lj = lj_[m];
+    ti_.x[m] = -(li * cx);
+    ti_.y[m] = -(li * cy);
+    ti_.z[m] = -(li * cz);
+    tj_.x[m] = -(lj * cx);
+    tj_.y[m] = -(lj * cy);
+    tj_.z[m] = -(lj * cz);
+  }
 }
 
 }  // namespace bedshear

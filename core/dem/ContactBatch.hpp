@@ -41,11 +41,11 @@ class ContactBatch {
     j_[m] = j;
     put(n_v_, m, s);
     n_ += keep;
-    pairs_ = true;
   }
   void set_pair(int m, double ri, double rj, double mi, double mj, const Vec3& dv,
                 const Vec3& dv_est, const Vec3& wi, const Vec3& wj, const Vec3& wi_est,
                 const Vec3& wj_est, const Vec3& xi, const LawCoefficients* law = nullptr) {
+    pairs_ = true;
     ri_[m] = ri;
     rj_[m] = rj;
     r_eff_[m] = mi;  // the geometry pass turns the masses into m* and the radii into R*
@@ -81,11 +81,11 @@ class ContactBatch {
     i_[m] = i;
     d_[m] = d;
     n_ += keep;
-    pairs_ = false;
   }
   void set_contact(int m, const Vec3& n, double li, const Vec3& v_step, const Vec3& v_est,
                    double r_eff, double m_eff, const Vec3& xi,
                    const LawCoefficients* law = nullptr) {
+    pairs_ = false;
     j_[m] = -1;
     put(n_v_, m, n);
     li_[m] = li;
@@ -114,10 +114,15 @@ class ContactBatch {
   double r_eff(int m) const { return r_eff_[m]; }
   const LawCoefficients& law(int m) const { return uniform_ ? *uniform_ : *law_[m]; }
   bool touching(int m) const { return d_[m] > 0; }
-  // Results: normal force (signed, > 0 repulsive), tangential force on i, updated spring.
+  // Results: normal force (signed, > 0 repulsive), tangential force on i, updated spring; the
+  // total force on i (fn n + ft) and the torques of the tangential force on i and on j (for a
+  // wall contact, only the one on i).
   double fn(int m) const { return fn_[m]; }
   Vec3 ft(int m) const { return get(ft_, m); }
   Vec3 xi(int m) const { return get(xo_, m); }
+  Vec3 force(int m) const { return get(f_, m); }
+  Vec3 torque_i(int m) const { return get(ti_, m); }
+  Vec3 torque_j(int m) const { return get(tj_, m); }
 
  private:
   struct Col3 {
@@ -146,7 +151,7 @@ class ContactBatch {
   // floor_: 0 when the normal force is clipped, -inf when kept.
   alignas(64) double kn_[capacity], kt_[capacity], cn_[capacity], ct_[capacity], mu_[capacity],
       floor_[capacity], redo_[capacity], fn_[capacity];
-  Col3 ft_, xo_;
+  Col3 ft_, xo_, f_, ti_, tj_;
 };
 
 }  // namespace bedshear

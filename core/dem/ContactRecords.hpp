@@ -30,10 +30,12 @@ inline ContactListDatasets contact_list_datasets(std::vector<Dataset>& out) {
 
 // The history of one contact effect, per slot (a neighbour-list pair, or a grain and a wall).
 struct ContactSlots {
-  std::vector<Vec3> xi;             // tangential spring
-  std::vector<Vec3> ft;             // last tangential force on grain i
-  std::vector<double> fn;           // last normal force (signed, > 0 repulsive)
-  std::vector<std::uint8_t> touch;  // 1: in contact at the last evaluation
+  std::vector<Vec3> xi;    // tangential spring
+  std::vector<Vec3> ft;    // last tangential force on grain i
+  std::vector<double> fn;  // last normal force (signed, > 0 repulsive)
+  // 1: in contact at the last evaluation. Not a char type: a char store may alias anything,
+  // and the contact loops' counters and pointers would be reloaded after each.
+  std::vector<std::int32_t> touch;
 
   void assign(std::size_t n) {
     xi.assign(n, {});
@@ -55,7 +57,7 @@ struct ContactSlots {
     ft[k] = b.ft(m);
   }
   std::size_t count() const {
-    return static_cast<std::size_t>(std::count(touch.begin(), touch.end(), std::uint8_t{1}));
+    return static_cast<std::size_t>(std::count(touch.begin(), touch.end(), std::int32_t{1}));
   }
 };
 

@@ -185,15 +185,21 @@ void Contacts::add_grain_forces(System& sys) {
   }
   const std::int32_t* row = row_of_.data();
   const std::size_t pairs = list_->pairs();
-  for (std::size_t k = 0; k < pairs; ++k) {
-    const std::int32_t i = row[k], j = nb[k];
-    const Vec3 d = image(x[i], x[j]);
-    const double rsum = rad[i] + rad[j], far = rsum + (reach[i] + reach[j]);
-    const double dist2 = norm2(d);
-    // Just separated: the spring is forgotten. One test of a combined state: the flag alone is
-    // unpredictable and the distance arrives late, so two branches would mispredict often.
-    if (2 * slots_.touch[k] + (dist2 >= rsum * rsum ? 1 : 0) == 3) slots_.forget(k);
-    b.offer_pair(static_cast<std::int32_t>(k), i, j, d, dist2 < far * far);
+  // The inner loop offers no more pairs than the batch has room for, so that it has no call and
+  // the batch's count stays in a register.
+  for (std::size_t k = 0; k < pairs;) {
+    const std::size_t end =
+        std::min(pairs, k + static_cast<std::size_t>(ContactBatch::capacity - b.size()));
+    for (; k < end; ++k) {
+      const std::int32_t i = row[k], j = nb[k];
+      const Vec3 d = image(x[i], x[j]);
+      const double rsum = rad[i] + rad[j], far = rsum + (reach[i] + reach[j]);
+      const double dist2 = norm2(d);
+      // Just separated: the spring is forgotten. One test of a combined state: the flag alone is
+      // unpredictable and the distance arrives late, so two branches would mispredict often.
+      if (2 * slots_.touch[k] + (dist2 >= rsum * rsum ? 1 : 0) == 3) slots_.forget(k);
+      b.offer_pair(static_cast<std::int32_t>(k), i, j, d, dist2 < far * far);
+    }
     if (b.full()) evaluate_batch(sys, dt, h);
   }
   evaluate_batch(sys, dt, h);
@@ -221,17 +227,13 @@ void Contacts::evaluate_batch(System& sys, double dt, double h) {
   Vec3* torque = g.torque.data();
   for (int m = 0; m < b.size(); ++m) {
     const std::int32_t i = b.i(m), j = b.j(m), k = b.slot(m);
-    const Vec3 nrm = b.normal(m), ft = b.ft(m);
-    const double fn = b.fn(m);
-    const Vec3 f = fn * nrm + ft;
-    const Vec3 cr = cross(nrm, ft);
+    const Vec3 f = b.force(m);
     force[i] += f;
     force[j] -= f;
-    torque[i] -= b.lever_i(m) * cr;
-    torque[j] -= b.lever_j(m) * cr;
-    const bool touching = b.touching(m);
-    if (rolling_ && touching) {
-      const Vec3 tr = rolling_torque(b.law(m).mu_roll, b.r_eff(m), fn, we[i] - we[j]);
+    torque[i] += b.torque_i(m);
+    torque[j] += b.torque_j(m);
+    if (rolling_ && b.touching(m)) {
+      const Vec3 tr = rolling_torque(b.law(m).mu_roll, b.r_eff(m), b.fn(m), we[i] - we[j]);
       torque[i] += tr;
       torque[j] -= tr;
     }

@@ -7,14 +7,6 @@
 
 namespace bedshear {
 
-PeriodicImage::PeriodicImage(const Domain& d) {
-  for (int a = 0; a < 3; ++a)
-    if (d.periodic[a]) {
-      L[a] = d.hi[a] - d.lo[a];
-      half[a] = 0.5 * L[a];
-    }
-}
-
 void NeighbourList::build(const GrainSet& g, const Domain& d) {
   const std::size_t n = g.size();
   const PeriodicImage image(d);
@@ -105,9 +97,11 @@ bool moved_more_than(const std::vector<Vec3>& x, const std::vector<Vec3>& x_then
   if (x.size() != x_then.size()) return true;
   const PeriodicImage image(d);
   const double lim = dist * dist;
-  for (std::size_t i = 0; i < x.size(); ++i)
-    if (norm2(image(x[i], x_then[i])) > lim) return true;
-  return false;
+  // Counted over every grain, without an early exit: a loop with no branch is faster than one
+  // that can stop, since in almost every step no grain has moved that far.
+  std::size_t far = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) far += norm2(image(x[i], x_then[i])) > lim;
+  return far > 0;
 }
 
 bool NeighbourList::needs_rebuild(const GrainSet& g, const Domain& d) const {

@@ -18,7 +18,14 @@ namespace bedshear {
 // correction by L suffices (a branch, cheaper than rounding, which is a library call here).
 struct PeriodicImage {
   double L[3] = {0, 0, 0}, half[3] = {0, 0, 0};  // 0 along non-periodic axes
-  explicit PeriodicImage(const Domain& d);
+  // Inline, so that in a loop the constants stay in registers.
+  explicit PeriodicImage(const Domain& d) {
+    for (int a = 0; a < 3; ++a)
+      if (d.periodic[a]) {
+        L[a] = d.hi[a] - d.lo[a];
+        half[a] = 0.5 * L[a];
+      }
+  }
   PeriodicImage() = default;
   static void fold(double& s, double L, double half) {
     if (s > half)

@@ -185,13 +185,10 @@ void Walls::flush(System& sys, double dt, double h) {
   const Vec3* we = we_;
   for (int m = 0; m < b.size(); ++m) {
     const std::int32_t i = b.i(m), s = b.slot(m);
-    const Vec3 nrm = b.normal(m), ft = b.ft(m);
-    const double fn = b.fn(m);
-    g.force[i] += fn * nrm + ft;
-    g.torque[i] -= b.lever_i(m) * cross(nrm, ft);
-    const bool touching = b.touching(m);
-    if (touching && b.law(m).mu_roll > 0)
-      g.torque[i] += rolling_torque(b.law(m).mu_roll, b.r_eff(m), fn, we[i]);
+    g.force[i] += b.force(m);
+    g.torque[i] += b.torque_i(m);
+    if (b.touching(m) && b.law(m).mu_roll > 0)
+      g.torque[i] += rolling_torque(b.law(m).mu_roll, b.r_eff(m), b.fn(m), we[i]);
     slots_.record(static_cast<std::size_t>(s), b, m);
   }
   b.clear();

@@ -7,8 +7,8 @@
 //   advance_fluid  -> the liquid solver
 //   after_fluid    -> e.g. sample the new fluid fields at the grains
 // then `coupling_interval` DEM steps, each:
-//   integrator first half (kick + drift), wrap periodic positions
-//   add_grain_forces on every effect (forces were zeroed)
+//   integrator first half (kick + drift), wrap periodic positions, zero the forces
+//   add_grain_forces on every effect
 //   integrator second half (kick)
 // Scenes without grains or without a fluid skip the phases that have nothing to act on.
 #include <limits>

@@ -30,7 +30,6 @@ StepLimit Simulation::step_limit() const {
 }
 
 void Simulation::compute_grain_forces() {
-  sys_.grains.clear_forces();
   for (auto& e : effects_) e->add_grain_forces(sys_);
 }
 
@@ -42,6 +41,7 @@ void Simulation::initialise() {
     for (auto& e : effects_) e->before_fluid(sys_);
     for (auto& e : effects_) e->after_fluid(sys_);
   }
+  sys_.grains.clear_forces();  // in a step, the first half of the integrator clears them
   compute_grain_forces();
   initialised_ = true;
 }

@@ -43,7 +43,7 @@ class Simulation {
   StepLimit step_limit() const;
 
  private:
-  void compute_grain_forces();
+  void compute_grain_forces();  // adds every effect's forces to cleared ones
   System sys_;
   std::vector<std::unique_ptr<Effect>> effects_;
   bool initialised_ = false;
