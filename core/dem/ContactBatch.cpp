@@ -83,17 +83,22 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void ContactBatch::
     const double fx = -st * px - gt * (ex - vn * nx);
     const double fy = -st * py - gt * (ey - vn * ny);
     const double fz = -st * pz - gt * (ez - vn * nz);
+    // Coulomb: a sliding contact has its force capped and its spring set to carry it alone.
     const double cap = mu_[m] * std::fabs(fn);
     const double ft2 = fx * fx + fy * fy + fz * fz;
-    const bool redo = !series | !spring_series_applies(e) | (ft2 > cap * cap);
+    const bool slide = ft2 > cap * cap;
+    const double scale = cap / std::sqrt(ft2), back = -1.0 / st;
+    const double gx = slide ? fx * scale : fx, gy = slide ? fy * scale : fy,
+                 gz = slide ? fz * scale : fz;
+    const bool redo = !series | !spring_series_applies(e);
     redo_[m] = redo ? 1.0 : 0.0;
     fn_[m] = fn;
-    ft_.x[m] = fx;
-    ft_.y[m] = fy;
-    ft_.z[m] = fz;
-    xo_.x[m] = px;
-    xo_.y[m] = py;
-    xo_.z[m] = pz;
+    ft_.x[m] = gx;
+    ft_.y[m] = gy;
+    ft_.z[m] = gz;
+    xo_.x[m] = slide ? back * gx : px;
+    xo_.y[m] = slide ? back * gy : py;
+    xo_.z[m] = slide ? back * gz : pz;
   }
   // The contacts to redo, listed without a branch (a branch per contact would mispredict).
   int nr = 0;

@@ -6,8 +6,8 @@
 // the contacts of many neighbour pairs (geometry and contact-point velocities); evaluate() then
 // runs the law over all of them in loops without branches, whose iterations are independent (the
 // compiler vectorises them and the core overlaps them). The few contacts the loops cannot finish
-// exactly (start and end of a contact, a frame that turned far, sliding, a window-only pair) are
-// flagged and redone by hertz_mindlin() itself. The arithmetic is that of hertz_mindlin(),
+// exactly (start and end of a contact, a frame that turned far, a window-only pair) are flagged
+// and redone by hertz_mindlin() itself. The arithmetic is that of hertz_mindlin(),
 // operation for operation, so a contact gets the same bits either way (tested).
 #include <cstdint>
 
