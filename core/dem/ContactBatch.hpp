@@ -31,9 +31,10 @@ class ContactBatch {
   // A pair of grains i and j in two steps. offer_pair() writes the caller's label `slot` and the
   // separation s = x_i - x_j (minimum image) at the end of the batch, and grows it only if
   // `keep` (a neighbour loop offers every pair without a branch); set_pair() completes pair m:
-  // radii, masses, velocity differences v_i - v_j (mid-step and full-step estimate), the spins
-  // (same two), the spring and (without set_law) the pair's law. Pairs further apart than the
-  // sum of the radii only see the damping window.
+  // radii, R* and m* (constants of the pair, which its caller keeps), velocity differences
+  // v_i - v_j (mid-step and full-step estimate), the spins (same two), the spring and (without
+  // set_law) the pair's law. Pairs further apart than the sum of the radii only see the damping
+  // window.
   void offer_pair(std::int32_t slot, std::int32_t i, std::int32_t j, const Vec3& s, bool keep) {
     const long m = n_;
     slot_[m] = slot;
@@ -42,14 +43,14 @@ class ContactBatch {
     put(n_v_, m, s);
     n_ += keep;
   }
-  void set_pair(int m, double ri, double rj, double mi, double mj, const Vec3& dv,
+  void set_pair(int m, double ri, double rj, double r_eff, double m_eff, const Vec3& dv,
                 const Vec3& dv_est, const Vec3& wi, const Vec3& wj, const Vec3& wi_est,
                 const Vec3& wj_est, const Vec3& xi, const LawCoefficients* law = nullptr) {
     pairs_ = true;
     ri_[m] = ri;
     rj_[m] = rj;
-    r_eff_[m] = mi;  // the geometry pass turns the masses into m* and the radii into R*
-    m_eff_[m] = mj;
+    r_eff_[m] = r_eff;
+    m_eff_[m] = m_eff;
     put(vs_, m, dv);
     put(ve_, m, dv_est);
     put(wi_, m, wi);
@@ -60,11 +61,11 @@ class ContactBatch {
     law_[m] = law;
   }
   void add_pair(std::int32_t slot, std::int32_t i, std::int32_t j, const Vec3& s, double ri,
-                double rj, double mi, double mj, const Vec3& dv, const Vec3& dv_est, const Vec3& wi,
-                const Vec3& wj, const Vec3& wi_est, const Vec3& wj_est, const Vec3& xi,
-                const LawCoefficients* law = nullptr) {
+                double rj, double r_eff, double m_eff, const Vec3& dv, const Vec3& dv_est,
+                const Vec3& wi, const Vec3& wj, const Vec3& wi_est, const Vec3& wj_est,
+                const Vec3& xi, const LawCoefficients* law = nullptr) {
     offer_pair(slot, i, j, s, true);
-    set_pair(size() - 1, ri, rj, mi, mj, dv, dv_est, wi, wj, wi_est, wj_est, xi, law);
+    set_pair(size() - 1, ri, rj, r_eff, m_eff, dv, dv_est, wi, wj, wi_est, wj_est, xi, law);
   }
   std::int32_t i(int m) const { return i_[m]; }
   std::int32_t j(int m) const { return j_[m]; }
@@ -134,20 +135,35 @@ class ContactBatch {
     c.z[m] = v.z;
   }
   static Vec3 get(const Col3& c, long m) { return {c.x[m], c.y[m], c.z[m]}; }
+  template <bool Pairs, bool Uniform>
+  void sweep(double dt, double h);
+  // What the caller adds to the grains: F = fn n + ft on i and the torques -l (n x ft).
+  void put_loads(long m, double fn, double nx, double ny, double nz, double tx, double ty,
+                 double tz, double li, double lj) {
+    f_.x[m] = fn * nx + tx;
+    f_.y[m] = fn * ny + ty;
+    f_.z[m] = fn * nz + tz;
+    const double cx = ny * tz - nz * ty, cy = nz * tx - nx * tz, cz = nx * ty - ny * tx;
+    ti_.x[m] = -(li * cx);
+    ti_.y[m] = -(li * cy);
+    ti_.z[m] = -(li * cz);
+    tj_.x[m] = -(lj * cx);
+    tj_.y[m] = -(lj * cy);
+    tj_.z[m] = -(lj * cz);
+  }
 
   // long, not int: the int32 label stores cannot alias the count, which stays in a register.
   long n_ = 0;
   bool pairs_ = true;  // entries are grain pairs still to be resolved into contacts
   const LawCoefficients* uniform_ = nullptr;  // see set_law()
-  const LawCoefficients* filled_ = nullptr;   // the law whose constants fill kn_ ... floor_
   std::int32_t slot_[capacity], i_[capacity], j_[capacity], redo_list_[capacity];
   const LawCoefficients* law_[capacity];
   // Inputs; the geometry pass turns the separation into the normal, the velocity differences into
-  // contact-point velocities, and finds the overlap, the lever arms, R* and m*.
+  // contact-point velocities, and finds the overlap and the lever arms.
   Col3 n_v_, vs_, ve_, wi_, wj_, wie_, wje_, xi_;
   alignas(64) double ri_[capacity], rj_[capacity], d_[capacity], li_[capacity], lj_[capacity],
       r_eff_[capacity], m_eff_[capacity];
-  // Law constants gathered per contact, flags of the contacts to redo, outputs.
+  // Law constants gathered per contact (without set_law), flags of the contacts to redo, outputs.
   // floor_: 0 when the normal force is clipped, -inf when kept.
   alignas(64) double kn_[capacity], kt_[capacity], cn_[capacity], ct_[capacity], mu_[capacity],
       floor_[capacity], redo_[capacity], fn_[capacity];

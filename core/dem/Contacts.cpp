@@ -180,8 +180,16 @@ void Contacts::add_grain_forces(System& sys) {
   // unpredictable point for every grain.
   if (row_of_.size() != list_->pairs()) {
     row_of_.resize(list_->pairs());
+    pair_r_eff_.resize(list_->pairs());
+    pair_m_eff_.resize(list_->pairs());
+    const double* mass = g.mass.data();
     for (std::size_t i = 0; i < n; ++i)
-      for (int k = rs[i]; k < rs[i + 1]; ++k) row_of_[k] = static_cast<std::int32_t>(i);
+      for (int k = rs[i]; k < rs[i + 1]; ++k) {
+        const std::int32_t j = nb[k];
+        row_of_[k] = static_cast<std::int32_t>(i);
+        pair_r_eff_[k] = rad[i] * rad[j] / (rad[i] + rad[j]);
+        pair_m_eff_[k] = mass[i] * mass[j] / (mass[i] + mass[j]);
+      }
   }
   const std::int32_t* row = row_of_.data();
   const std::size_t pairs = list_->pairs();
@@ -212,13 +220,12 @@ void Contacts::evaluate_batch(System& sys, double dt, double h) {
   const Vec3* ve = ve_;
   const Vec3* we = we_;
   const double* rad = g.radius.data();
-  const double* mass = g.mass.data();
   const int* mat = material_.data();
   ContactBatch& b = *batch_;
   for (int m = 0; m < b.size(); ++m) {
-    const std::int32_t i = b.i(m), j = b.j(m);
-    b.set_pair(m, rad[i], rad[j], mass[i], mass[j], v[i] - v[j], ve[i] - ve[j], w[i], w[j], we[i],
-               we[j], slots_.xi[b.slot(m)],
+    const std::int32_t i = b.i(m), j = b.j(m), k = b.slot(m);
+    b.set_pair(m, rad[i], rad[j], pair_r_eff_[k], pair_m_eff_[k], v[i] - v[j], ve[i] - ve[j], w[i],
+               w[j], we[i], we[j], slots_.xi[k],
                n_materials_ == 1 ? nullptr : &coef_[mat[i] * n_materials_ + mat[j]]);
   }
   b.evaluate(dt, h);

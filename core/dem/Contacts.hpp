@@ -59,9 +59,12 @@ class Contacts final : public Effect {
   ContactSlots slots_;  // per neighbour-list slot
   std::vector<std::int64_t> ids_at_build_;
   std::unique_ptr<ContactBatch> batch_;
-  std::vector<std::int32_t> row_of_;  // per list slot: its row (grain i)
-  std::vector<double> reach_;         // per grain: h/2 |v*|, how far its damping window reaches
-  bool started_ = false;              // see ContactHistory::started
+  // Per list slot: its row (grain i), and the pair's R* and m* (with row_of_, filled when the
+  // list is new).
+  std::vector<std::int32_t> row_of_;
+  std::vector<double> pair_r_eff_, pair_m_eff_;
+  std::vector<double> reach_;  // per grain: h/2 |v*|, how far its damping window reaches
+  bool started_ = false;       // see ContactHistory::started
   const Vec3 *ve_ = nullptr, *we_ = nullptr;  // velocities of this evaluation's damping
   bool loaded_ = false;
   // History read from a checkpoint for a list that could not be restored as is, by grain ids.

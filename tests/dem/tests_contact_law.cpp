@@ -136,7 +136,7 @@ TEST(ContactBatch, GivesTheBitsOfSingleContacts) {
         const Vec3 vs = contact_velocity(dv, {}, wi, wj, li, lj, nrm);
         const Vec3 vest = contact_velocity(dve, {}, wie, wje, li, lj, nrm);
         if (pairs)
-          batch.add_pair(m, 0, 1, sep, ri, rj, mi, mj, dv, dve, wi, wj, wie, wje, xi, &law);
+          batch.add_pair(m, 0, 1, sep, ri, rj, r_eff, m_eff, dv, dve, wi, wj, wie, wje, xi, &law);
         else
           batch.add_contact(m, 0, nrm, ov, li, vs, vest, r_eff, m_eff, xi, &law);
         Vec3 x = xi;
