@@ -115,13 +115,11 @@ void Walls::add_grain_forces(System& sys) {
   ContactBatch& b = *batch_;
   b.clear();
   b.set_law(coef_.size() == 1 ? &coef_[0] : nullptr);
-  // How far the damping window of a contact of each grain reaches (h/2 |v* - v_wall|).
-  reach_.resize(n);
-  double reach_max = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    reach_[i] = 0.5 * h * (std::sqrt(norm2(ve[i])) + std::fabs(u_lid));
-    reach_max = std::max(reach_max, reach_[i]);
-  }
+  // How far the damping window of a contact of a grain reaches: h/2 (|v*| + |v_wall|), bounded
+  // here over all grains, and computed below for each grain offered.
+  double speed2_max = 0;
+  for (std::size_t i = 0; i < n; ++i) speed2_max = std::max(speed2_max, norm2(ve[i]));
+  const double reach_max = 0.5 * h * (std::sqrt(speed2_max) + std::fabs(u_lid));
   u_lid_ = u_lid;
   if (near_.size() != nw || moved_more_than(g.position, x_built_, sys.domain, 0.5 * skin_))
     list_near(sys);
@@ -141,8 +139,9 @@ void Walls::add_grain_forces(System& sys) {
       const double gap = sign * ((&g.position[i].x)[axis] - origin);
       const std::size_t s = i * nw + p;
       if (2 * slots_.touch[s] + (gap >= r ? 1 : 0) == 3) slots_.forget(s);  // see Contacts
+      const double reach = 0.5 * h * (std::sqrt(norm2(ve[i])) + std::fabs(u_lid));
       b.offer_contact(static_cast<std::int32_t>(s), static_cast<std::int32_t>(i), r - gap,
-                      gap < r + reach_[i]);
+                      gap < r + reach);
       if (b.full()) flush(sys, dt, h);
     }
   }

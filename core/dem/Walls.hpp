@@ -75,7 +75,6 @@ class Walls final : public Effect {
   bool started_ = false;                      // see ContactHistory::started
   const Vec3 *ve_ = nullptr, *we_ = nullptr;  // velocities of this evaluation's damping
   double u_lid_ = 0;                          // lid speed of this evaluation
-  std::vector<double> reach_;                 // per grain, see add_grain_forces
   bool loaded_ = false;
 
   void flush(System& sys, double dt, double h);  // evaluates the batch and adds its forces
