@@ -158,8 +158,8 @@ class ContactBatch {
   const LawCoefficients* uniform_ = nullptr;  // see set_law()
   std::int32_t slot_[capacity], i_[capacity], j_[capacity], redo_list_[capacity];
   const LawCoefficients* law_[capacity];
-  // Inputs; the geometry pass turns the separation into the normal, the velocity differences into
-  // contact-point velocities, and finds the overlap and the lever arms.
+  // Inputs; for grain pairs the sweep turns the separation into the normal and the velocity
+  // differences into contact-point velocities, and finds the overlap and the lever arms.
   Col3 n_v_, vs_, ve_, wi_, wj_, wie_, wje_, xi_;
   alignas(64) double ri_[capacity], rj_[capacity], d_[capacity], li_[capacity], lj_[capacity],
       r_eff_[capacity], m_eff_[capacity];

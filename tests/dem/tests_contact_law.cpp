@@ -104,60 +104,64 @@ TEST(HertzMindlin, TurnedSpringKeepsItsLengthInTheTangentPlane) {
 TEST(ContactBatch, GivesTheBitsOfSingleContacts) {
   // Contacts of every kind (approaching, receding, at the start of contact, sticking, sliding, a
   // frame turned far, only the damping window), kept and clipped, as grain pairs and as resolved
-  // contacts: the batch equals hertz_mindlin() / window_damping() bit for bit.
+  // contacts, with one law for the batch or one per contact: the batch equals hertz_mindlin() /
+  // window_damping() bit for bit.
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-1, 1);
   auto vec = [&](double s) { return Vec3{s * u(rng), s * u(rng), s * u(rng)}; };
   const double dt = 1e-6, h = 1e-6;
   for (bool clip : {false, true})
-    for (bool pairs : {true, false}) {
-      const LawCoefficients law = coefficients(PairLaw{2.45e8, 1e8, 1.2, 0.5, 0.0, clip});
-      ContactBatch batch;
-      std::vector<ContactForce> want;
-      std::vector<Vec3> want_xi;
-      for (int m = 0; m < ContactBatch::capacity; ++m) {
-        const double ri = 1e-3 * (1 + 0.2 * u(rng)), rj = 1e-3 * (1 + 0.2 * u(rng));
-        const double mi = 1e-5 * (1 + 0.2 * u(rng)), mj = 1e-5 * (1 + 0.2 * u(rng));
-        // m % 5: start of a contact; m % 11: apart, within the damping window.
-        const double d =
-            m % 11 == 0 ? -2e-8 : (m % 5 == 0 ? 1e-9 * (1 + u(rng)) : 1e-6 * (2 + u(rng)));
-        const double vscale = m % 3 == 0 ? 0.5 : 1e-3;  // m % 3: sliding
-        Vec3 sep = vec(1);
-        sep = ((ri + rj - d) / norm(sep)) * sep;
-        if (m % 11 == 0) sep = (ri + rj - d) * (Vec3{0, 0, 1});
-        const Vec3 dv = vec(vscale) + (m % 11 == 0 ? Vec3{0, 0, -0.1} : Vec3{});
-        const Vec3 dve = dv + vec(1e-4), wi = vec(10), wj = vec(10);
-        const Vec3 wie = wi + vec(0.1), wje = wj + vec(0.1);
-        const Vec3 xi = m % 7 == 0 ? vec(1e-6) : vec(1e-8);  // m % 7: spring off the plane
-        const double dist = std::sqrt(norm2(sep));
-        const Vec3 nrm = (1.0 / dist) * sep;
-        const double ov = ri + rj - dist, li = ri - 0.5 * ov, lj = rj - 0.5 * ov;
-        const double r_eff = ri * rj / (ri + rj), m_eff = mi * mj / (mi + mj);
-        const Vec3 vs = contact_velocity(dv, {}, wi, wj, li, lj, nrm);
-        const Vec3 vest = contact_velocity(dve, {}, wie, wje, li, lj, nrm);
-        if (pairs)
-          batch.add_pair(m, 0, 1, sep, ri, rj, r_eff, m_eff, dv, dve, wi, wj, wie, wje, xi, &law);
-        else
-          batch.add_contact(m, 0, nrm, ov, li, vs, vest, r_eff, m_eff, xi, &law);
-        Vec3 x = xi;
-        if (ov > 0) {
-          want.push_back(hertz_mindlin(law, ov, nrm, r_eff, m_eff, vs, vest, dt, h, x));
-        } else {
-          want.push_back({window_damping(law, ov, dot(vest, nrm), r_eff, m_eff, h), {}});
-          x = {};
+    for (bool pairs : {true, false})
+      for (bool uniform : {false, true}) {  // one law set for the batch, or one per contact
+        const LawCoefficients law = coefficients(PairLaw{2.45e8, 1e8, 1.2, 0.5, 0.0, clip});
+        const LawCoefficients* own = uniform ? nullptr : &law;
+        ContactBatch batch;
+        batch.set_law(uniform ? &law : nullptr);
+        std::vector<ContactForce> want;
+        std::vector<Vec3> want_xi;
+        for (int m = 0; m < ContactBatch::capacity; ++m) {
+          const double ri = 1e-3 * (1 + 0.2 * u(rng)), rj = 1e-3 * (1 + 0.2 * u(rng));
+          const double mi = 1e-5 * (1 + 0.2 * u(rng)), mj = 1e-5 * (1 + 0.2 * u(rng));
+          // m % 5: start of a contact; m % 11: apart, within the damping window.
+          const double d =
+              m % 11 == 0 ? -2e-8 : (m % 5 == 0 ? 1e-9 * (1 + u(rng)) : 1e-6 * (2 + u(rng)));
+          const double vscale = m % 3 == 0 ? 0.5 : 1e-3;  // m % 3: sliding
+          Vec3 sep = vec(1);
+          sep = ((ri + rj - d) / norm(sep)) * sep;
+          if (m % 11 == 0) sep = (ri + rj - d) * (Vec3{0, 0, 1});
+          const Vec3 dv = vec(vscale) + (m % 11 == 0 ? Vec3{0, 0, -0.1} : Vec3{});
+          const Vec3 dve = dv + vec(1e-4), wi = vec(10), wj = vec(10);
+          const Vec3 wie = wi + vec(0.1), wje = wj + vec(0.1);
+          const Vec3 xi = m % 7 == 0 ? vec(1e-6) : vec(1e-8);  // m % 7: spring off the plane
+          const double dist = std::sqrt(norm2(sep));
+          const Vec3 nrm = (1.0 / dist) * sep;
+          const double ov = ri + rj - dist, li = ri - 0.5 * ov, lj = rj - 0.5 * ov;
+          const double r_eff = ri * rj / (ri + rj), m_eff = mi * mj / (mi + mj);
+          const Vec3 vs = contact_velocity(dv, {}, wi, wj, li, lj, nrm);
+          const Vec3 vest = contact_velocity(dve, {}, wie, wje, li, lj, nrm);
+          if (pairs)
+            batch.add_pair(m, 0, 1, sep, ri, rj, r_eff, m_eff, dv, dve, wi, wj, wie, wje, xi, own);
+          else
+            batch.add_contact(m, 0, nrm, ov, li, vs, vest, r_eff, m_eff, xi, own);
+          Vec3 x = xi;
+          if (ov > 0) {
+            want.push_back(hertz_mindlin(law, ov, nrm, r_eff, m_eff, vs, vest, dt, h, x));
+          } else {
+            want.push_back({window_damping(law, ov, dot(vest, nrm), r_eff, m_eff, h), {}});
+            x = {};
+          }
+          want_xi.push_back(x);
         }
-        want_xi.push_back(x);
+        batch.evaluate(dt, h);
+        int windows = 0;
+        for (int m = 0; m < batch.size(); ++m) {
+          ASSERT_EQ(batch.fn(m), want[m].fn) << m;
+          ASSERT_EQ(batch.ft(m), want[m].ft) << m;
+          ASSERT_EQ(batch.xi(m), want_xi[m]) << m;
+          windows += !batch.touching(m) && batch.fn(m) != 0;
+        }
+        EXPECT_GT(windows, 0);  // the window-only pairs did get their damping
       }
-      batch.evaluate(dt, h);
-      int windows = 0;
-      for (int m = 0; m < batch.size(); ++m) {
-        ASSERT_EQ(batch.fn(m), want[m].fn) << m;
-        ASSERT_EQ(batch.ft(m), want[m].ft) << m;
-        ASSERT_EQ(batch.xi(m), want_xi[m]) << m;
-        windows += !batch.touching(m) && batch.fn(m) != 0;
-      }
-      EXPECT_GT(windows, 0);  // the window-only pairs did get their damping
-    }
 }
 
 TEST(HertzMindlin, RollingTorqueOpposesRelativeRotation) {
