@@ -194,21 +194,34 @@ void Contacts::add_grain_forces(System& sys) {
   const std::int32_t* row = row_of_.data();
   const std::size_t pairs = list_->pairs();
   // The inner loop offers no more pairs than the batch has room for, so that it has no call and
-  // the batch's count stays in a register.
-  for (std::size_t k = 0; k < pairs;) {
-    const std::size_t end =
-        std::min(pairs, k + static_cast<std::size_t>(ContactBatch::capacity - b.size()));
-    for (; k < end; ++k) {
-      const std::int32_t i = row[k], j = nb[k];
-      const Vec3 d = image(x[i], x[j]);
-      const double rsum = rad[i] + rad[j], far = rsum + (reach[i] + reach[j]);
-      const double dist2 = norm2(d);
-      // Just separated: the spring is forgotten. One test of a combined state: the flag alone is
-      // unpredictable and the distance arrives late, so two branches would mispredict often.
-      if (2 * slots_.touch[k] + (dist2 >= rsum * rsum ? 1 : 0) == 3) slots_.forget(k);
-      b.offer_pair(static_cast<std::int32_t>(k), i, j, d, dist2 < far * far);
+  // the batch's count stays in a register. Periodic along x alone (the usual box) has its own
+  // copy of the loop, with the tests of the other axes gone.
+  auto offer_all = [&](const auto& separation) {
+    for (std::size_t k = 0; k < pairs;) {
+      const std::size_t end =
+          std::min(pairs, k + static_cast<std::size_t>(ContactBatch::capacity - b.size()));
+      for (; k < end; ++k) {
+        const std::int32_t i = row[k], j = nb[k];
+        const Vec3 d = separation(x[i], x[j]);
+        const double rsum = rad[i] + rad[j], far = rsum + (reach[i] + reach[j]);
+        const double dist2 = norm2(d);
+        // Just separated: the spring is forgotten. One test of a combined state: the flag alone
+        // is unpredictable and the distance arrives late, so two branches would mispredict.
+        if (2 * slots_.touch[k] + (dist2 >= rsum * rsum ? 1 : 0) == 3) slots_.forget(k);
+        b.offer_pair(static_cast<std::int32_t>(k), i, j, d, dist2 < far * far);
+      }
+      if (b.full()) evaluate_batch(sys, dt, h);
     }
-    if (b.full()) evaluate_batch(sys, dt, h);
+  };
+  if (image.L[0] > 0 && image.L[1] == 0 && image.L[2] == 0) {
+    const double L = image.L[0], half = image.half[0];
+    offer_all([L, half](const Vec3& a, const Vec3& c) {
+      Vec3 s = a - c;
+      PeriodicImage::fold(s.x, L, half);
+      return s;
+    });
+  } else {
+    offer_all(image);
   }
   evaluate_batch(sys, dt, h);
 }
