@@ -194,8 +194,7 @@ void Contacts::add_grain_forces(System& sys) {
   const std::int32_t* row = row_of_.data();
   const std::size_t pairs = list_->pairs();
   // The inner loop offers no more pairs than the batch has room for, so that it has no call and
-  // the batch's count stays in a register. Periodic along x alone (the usual box) has its own
-  // copy of the loop, with the tests of the other axes gone.
+  // the batch's count stays in a register. A box periodic along x alone has its own copy.
   auto offer_all = [&](const auto& separation) {
     for (std::size_t k = 0; k < pairs;) {
       const std::size_t end =
@@ -213,16 +212,10 @@ void Contacts::add_grain_forces(System& sys) {
       if (b.full()) evaluate_batch(sys, dt, h);
     }
   };
-  if (image.L[0] > 0 && image.L[1] == 0 && image.L[2] == 0) {
-    const double L = image.L[0], half = image.half[0];
-    offer_all([L, half](const Vec3& a, const Vec3& c) {
-      Vec3 s = a - c;
-      PeriodicImage::fold(s.x, L, half);
-      return s;
-    });
-  } else {
+  if (image.x_only())
+    offer_all(PeriodicX(image));
+  else
     offer_all(image);
-  }
   evaluate_batch(sys, dt, h);
 }
 

@@ -40,6 +40,19 @@ struct PeriodicImage {
     if (L[2] > 0) fold(s.z, L[2], half[2]);
     return s;
   }
+  bool x_only() const { return L[0] > 0 && L[1] == 0 && L[2] == 0; }
+};
+
+// The same along x alone, the usual box: a loop over pairs that has a copy with this one skips
+// the tests of the other axes.
+struct PeriodicX {
+  double L, half;
+  explicit PeriodicX(const PeriodicImage& p) : L(p.L[0]), half(p.half[0]) {}
+  Vec3 operator()(const Vec3& a, const Vec3& b) const {
+    Vec3 s = a - b;
+    PeriodicImage::fold(s.x, L, half);
+    return s;
+  }
 };
 
 // True when the grain counts differ or some grain is further than `dist` (minimum image: a
