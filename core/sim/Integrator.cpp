@@ -1,40 +1,58 @@
 #include "sim/Integrator.hpp"
 
+#include <cstdint>
+
 namespace bedshear {
 
 void verlet_first_half(System& sys) {
   GrainSet& g = sys.grains;
   const double dt = sys.clock.dt;
-  g.velocity_estimate.resize(g.size());
-  g.omega_estimate.resize(g.size());
+  const std::size_t n = g.size();
+  g.velocity_estimate.resize(n);
+  g.omega_estimate.resize(n);
+  // Raw pointers, so that the loop does not reload the arrays' addresses after every store.
+  Vec3 *x = g.position.data(), *v = g.velocity.data(), *w = g.omega.data();
+  Vec3 *ve = g.velocity_estimate.data(), *we = g.omega_estimate.data();
+  Vec3 *force = g.force.data(), *torque = g.torque.data();
+  const double *mass = g.mass.data(), *added = g.added_mass.data(), *inertia = g.inertia.data();
+  const std::uint8_t* fixed = g.fixed.data();
+  Domain box;  // the box alone (no lid schedule to copy), a local whose fields stay in registers
+  box.lo = sys.domain.lo;
+  box.hi = sys.domain.hi;
+  for (int a = 0; a < 3; ++a) box.periodic[a] = sys.domain.periodic[a];
   // The force is cleared here, where it is read anyway, rather than in a pass of its own.
-  for (std::size_t i = 0; i < g.size(); ++i) {
-    const Vec3 f = g.force[i], t = g.torque[i];
-    g.force[i] = {};
-    g.torque[i] = {};
-    if (g.fixed[i]) {
-      g.velocity_estimate[i] = g.velocity[i];
-      g.omega_estimate[i] = g.omega[i];
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 f = force[i], t = torque[i];
+    force[i] = {};
+    torque[i] = {};
+    if (fixed[i]) {
+      ve[i] = v[i];
+      we[i] = w[i];
       continue;
     }
-    const Vec3 dv = (0.5 * dt / (g.mass[i] + g.added_mass[i])) * f;
-    const Vec3 dw = (0.5 * dt / g.inertia[i]) * t;
-    g.velocity[i] += dv;
-    g.omega[i] += dw;
-    g.velocity_estimate[i] = g.velocity[i] + dv;
-    g.omega_estimate[i] = g.omega[i] + dw;
-    g.position[i] = sys.domain.wrap(g.position[i] + dt * g.velocity[i]);
+    const Vec3 dv = (0.5 * dt / (mass[i] + added[i])) * f;
+    const Vec3 dw = (0.5 * dt / inertia[i]) * t;
+    v[i] += dv;
+    w[i] += dw;
+    ve[i] = v[i] + dv;
+    we[i] = w[i] + dw;
+    x[i] = box.wrap(x[i] + dt * v[i]);
   }
 }
 
 void verlet_second_half(System& sys) {
   GrainSet& g = sys.grains;
   const double dt = sys.clock.dt;
-  for (std::size_t i = 0; i < g.size(); ++i) {
-    if (g.fixed[i]) continue;
-    const double h = 0.5 * dt / (g.mass[i] + g.added_mass[i]);
-    g.velocity[i] += h * g.force[i];
-    g.omega[i] += (0.5 * dt / g.inertia[i]) * g.torque[i];
+  const std::size_t n = g.size();
+  Vec3 *v = g.velocity.data(), *w = g.omega.data();
+  const Vec3 *force = g.force.data(), *torque = g.torque.data();
+  const double *mass = g.mass.data(), *added = g.added_mass.data(), *inertia = g.inertia.data();
+  const std::uint8_t* fixed = g.fixed.data();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (fixed[i]) continue;
+    const double h = 0.5 * dt / (mass[i] + added[i]);
+    v[i] += h * force[i];
+    w[i] += (0.5 * dt / inertia[i]) * torque[i];
   }
 }
 
