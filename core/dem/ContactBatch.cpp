@@ -6,13 +6,6 @@
 
 namespace bedshear {
 
-// Every expression is written as in hertz_mindlin(), in the same order of operations, and the
-// module is built without floating-point contraction: the batch and the single contact give the
-// same bits. Conditions are selects, not branches, so that the loop vectorises (the module is
-// built with -fno-math-errno and -fno-trapping-math, which let sqrt be a vector instruction and
-// a division be computed in lanes whose result is not used). It is compiled for AVX-512, AVX2
-// and the baseline, and the loader picks the widest the machine has: without contraction, all
-// three give the same bits. Needs h > 0 (the window mean).
 // One pass over the batch: geometry (for grain pairs, as contact_velocity() writes it), the law,
 // and what the caller adds to the grains: F = fn n + ft and T = -l (n x ft) on each body.
 // Inlined into each instruction-set clone of evaluate().
@@ -24,7 +17,8 @@ template <bool Pairs, bool Uniform>
                mu1 = uniform_ ? uniform_->mu : 0,
                floor1 = uniform_ && uniform_->clip ? 0.0 : -std::numeric_limits<double>::infinity();
   for (int m = 0; m < n; ++m) {
-    double nx, ny, nz, d, li, lj, r_eff, m_eff, sx, sy, sz, ex, ey, ez;
+    const double r_eff = r_eff_[m], m_eff = m_eff_[m];
+    double nx, ny, nz, d, li, lj, sx, sy, sz, ex, ey, ez;
     if constexpr (Pairs) {
       const double cx = n_v_.x[m], cy = n_v_.y[m], cz = n_v_.z[m];
       const double ri = ri_[m], rj = rj_[m], rsum = ri + rj;
@@ -46,8 +40,6 @@ template <bool Pairs, bool Uniform>
       ex = ve_.x[m] - (by * nz - bz * ny);
       ey = ve_.y[m] - (bz * nx - bx * nz);
       ez = ve_.z[m] - (bx * ny - by * nx);
-      r_eff = r_eff_[m];
-      m_eff = m_eff_[m];
       // Kept for the contacts to redo and for the accessors.
       n_v_.x[m] = nx;
       n_v_.y[m] = ny;
@@ -68,8 +60,6 @@ template <bool Pairs, bool Uniform>
       d = d_[m];
       li = li_[m];
       lj = lj_[m];
-      r_eff = r_eff_[m];
-      m_eff = m_eff_[m];
       sx = vs_.x[m];
       sy = vs_.y[m];
       sz = vs_.z[m];

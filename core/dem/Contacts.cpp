@@ -165,7 +165,6 @@ void Contacts::add_grain_forces(System& sys) {
   // their geometry and velocities; evaluate the law over the batch and add the forces in pair
   // order.
   const PeriodicImage image(sys.domain);
-  const std::int32_t* rs = list_->row_start().data();
   const std::int32_t* nb = list_->nbr().data();
   const Vec3* x = g.position.data();
   const double* rad = g.radius.data();
@@ -178,19 +177,7 @@ void Contacts::add_grain_forces(System& sys) {
   b.set_law(n_materials_ == 1 ? &coef_[0] : nullptr);
   // One flat loop over the pairs (the row of each from row_of_): a loop per row would end at an
   // unpredictable point for every grain.
-  if (row_of_.size() != list_->pairs()) {
-    row_of_.resize(list_->pairs());
-    pair_r_eff_.resize(list_->pairs());
-    pair_m_eff_.resize(list_->pairs());
-    const double* mass = g.mass.data();
-    for (std::size_t i = 0; i < n; ++i)
-      for (int k = rs[i]; k < rs[i + 1]; ++k) {
-        const std::int32_t j = nb[k];
-        row_of_[k] = static_cast<std::int32_t>(i);
-        pair_r_eff_[k] = rad[i] * rad[j] / (rad[i] + rad[j]);
-        pair_m_eff_[k] = mass[i] * mass[j] / (mass[i] + mass[j]);
-      }
-  }
+  if (row_of_.size() != list_->pairs()) describe_pairs(g);
   const std::int32_t* row = row_of_.data();
   const std::size_t pairs = list_->pairs();
   // The inner loop offers no more pairs than the batch has room for, so that it has no call and
@@ -217,6 +204,22 @@ void Contacts::add_grain_forces(System& sys) {
   else
     offer_all(image);
   evaluate_batch(sys, dt, h);
+}
+
+void Contacts::describe_pairs(const GrainSet& g) {
+  const std::int32_t* rs = list_->row_start().data();
+  const std::int32_t* nb = list_->nbr().data();
+  const std::size_t pairs = list_->pairs();
+  row_of_.resize(pairs);
+  pair_r_eff_.resize(pairs);
+  pair_m_eff_.resize(pairs);
+  for (std::size_t i = 0; i + 1 < list_->row_start().size(); ++i)
+    for (int k = rs[i]; k < rs[i + 1]; ++k) {
+      const std::int32_t j = nb[k];
+      row_of_[k] = static_cast<std::int32_t>(i);
+      pair_r_eff_[k] = g.radius[i] * g.radius[j] / (g.radius[i] + g.radius[j]);
+      pair_m_eff_[k] = g.mass[i] * g.mass[j] / (g.mass[i] + g.mass[j]);
+    }
 }
 
 void Contacts::evaluate_batch(System& sys, double dt, double h) {

@@ -44,6 +44,8 @@ class Contacts final : public Effect {
   void build_laws(const System& sys);
   void rebuild(const System& sys);
   void evaluate_batch(System& sys, double dt, double h);  // and adds its forces
+  // Fills row_of_, pair_r_eff_ and pair_m_eff_ for the list as it is (after a build or a load).
+  void describe_pairs(const GrainSet& g);
 
   bool clip_;
   double skin_;
@@ -59,12 +61,11 @@ class Contacts final : public Effect {
   ContactSlots slots_;  // per neighbour-list slot
   std::vector<std::int64_t> ids_at_build_;
   std::unique_ptr<ContactBatch> batch_;
-  // Per list slot: its row (grain i), and the pair's R* and m* (with row_of_, filled when the
-  // list is new).
+  // Per list slot: its row (grain i), and the pair's R* and m* (see describe_pairs()).
   std::vector<std::int32_t> row_of_;
   std::vector<double> pair_r_eff_, pair_m_eff_;
   std::vector<double> reach_;  // per grain: h/2 |v*|, how far its damping window reaches
-  bool started_ = false;       // see ContactHistory::started
+  bool started_ = false;       // see save_contact_history()
   const Vec3 *ve_ = nullptr, *we_ = nullptr;  // velocities of this evaluation's damping
   bool loaded_ = false;
   // History read from a checkpoint for a list that could not be restored as is, by grain ids.

@@ -72,7 +72,7 @@ class Walls final : public Effect {
   ContactSlots slots_;         // per (grain, plane): slot i * planes + plane
   std::unique_ptr<ContactBatch> batch_;
   std::vector<std::int64_t> ids_;
-  bool started_ = false;                      // see ContactHistory::started
+  bool started_ = false;                      // see save_contact_history()
   const Vec3 *ve_ = nullptr, *we_ = nullptr;  // velocities of this evaluation's damping
   double u_lid_ = 0;                          // lid speed of this evaluation
   bool loaded_ = false;
