@@ -21,24 +21,34 @@ CaseResult settling_sphere(const Options&);
 CaseResult buoyancy(const Options&);
 CaseResult frozen_bed(const Options&);
 CaseResult exchange_momentum(const Options&);
+CaseResult settled_bed_in_liquid(const Options&);
 
 std::vector<CaseEntry> catalogue() {
   return {
       {"gci_celik", "GCI tool on the worked example of Celik et al. (2008)", gci_celik_example},
       {"hertz_normal", "Hertz normal impacts: peak overlap, force, contact time", hertz_normal},
-      {"restitution", "Restitution e_out vs e_in at dt = 1e-6 s, force kept and clipped", restitution},
-      {"hertz_dt_convergence", "Damped Hertz impact: error and cost against the step", hertz_dt_convergence},
-      {"oblique_impact", "Sliding oblique impacts against rigid-body Coulomb theory", oblique_impact},
-      {"settled_bed", "Bidisperse bed settled under gravity: energy, escapes, packing", settled_bed},
+      {"restitution", "Restitution e_out vs e_in at dt = 1e-6 s, force kept and clipped",
+       restitution},
+      {"hertz_dt_convergence", "Damped Hertz impact: error and cost against the step",
+       hertz_dt_convergence},
+      {"oblique_impact", "Sliding oblique impacts against rigid-body Coulomb theory",
+       oblique_impact},
+      {"settled_bed", "Bidisperse bed settled under gravity: energy, escapes, packing",
+       settled_bed},
       {"couette_plane", "Plane Couette flow kept and reached to round-off", couette_plane},
-      {"couette_startup", "Start-up Couette vs series: time error, order and cost", couette_startup},
+      {"couette_startup", "Start-up Couette vs series: time error, order and cost",
+       couette_startup},
       {"duct_box", "Paper's box as a lid-driven duct vs series on four meshes", duct_box},
       {"duct_gci", "GCI of the duct study; the lid force reported as not converging", duct_gci},
-      {"settling_sphere", "One grain settling: Stokes + added mass, drag law, cell size", settling_sphere},
+      {"settling_sphere", "One grain settling: Stokes + added mass, drag law, cell size",
+       settling_sphere},
       {"buoyancy", "Grains resting in still liquid feel rho_f V_p g", buoyancy},
       {"frozen_bed", "Couette over a fixed porous layer: slip velocity, model A, GCI", frozen_bed},
       {"exchange_momentum", "Momentum budget of grains and liquid with the staggered solver",
        exchange_momentum},
+      {"settled_bed_in_liquid",
+       "The paper's step 2, reduced: a settled bed under the sheared liquid",
+       settled_bed_in_liquid},
   };
 }
 

@@ -18,26 +18,131 @@ std::vector<double> solid_volume(const GrainSet& g, const GrainWeights& w, std::
 
 namespace {
 
-// Distinct face neighbours of cell c (periodic sides wrap, walls have none), never c itself.
-void neighbours(const Grid& grid, std::size_t c, std::vector<std::size_t>& out) {
-  out.clear();
-  const int nx = grid.nx, ny = grid.ny;
-  const int i = static_cast<int>(c % static_cast<std::size_t>(nx));
-  const int j = static_cast<int>((c / static_cast<std::size_t>(nx)) % static_cast<std::size_t>(ny));
-  const int k = static_cast<int>(c / (static_cast<std::size_t>(nx) * ny));
-  auto add = [&](int a, int b, int d) {
-    if (grid.periodic_x) a = (a % nx + nx) % nx;
-    if (grid.periodic_y) b = (b % ny + ny) % ny;
-    if (a < 0 || a >= nx || b < 0 || b >= ny || d < 0 || d >= grid.nz) return;
-    const std::size_t n = grid.index(a, b, d);
-    if (n != c && std::find(out.begin(), out.end(), n) == out.end()) out.push_back(n);
+using Row = std::vector<std::pair<std::size_t, double>>;  // (cell, share of its solid)
+
+// The cells at grid distance exactly r from c (|di| + |dj| + |dk| = r; periodic sides wrap,
+// walls end the grid), each listed once.
+class Shells {
+ public:
+  explicit Shells(const Grid& grid) : g_(grid), stamp_(grid.cells(), 0) {}
+  const std::vector<std::size_t>& at(std::size_t c, int r) {
+    out_.clear();
+    ++mark_;
+    const int nx = g_.nx, ny = g_.ny;
+    const int i = static_cast<int>(c % static_cast<std::size_t>(nx));
+    const int j =
+        static_cast<int>((c / static_cast<std::size_t>(nx)) % static_cast<std::size_t>(ny));
+    const int k = static_cast<int>(c / (static_cast<std::size_t>(nx) * ny));
+    auto add = [&](int a, int b, int d) {
+      if (g_.periodic_x) a = (a % nx + nx) % nx;
+      if (g_.periodic_y) b = (b % ny + ny) % ny;
+      if (a < 0 || a >= nx || b < 0 || b >= ny || d < 0 || d >= g_.nz) return;
+      const std::size_t m = g_.index(a, b, d);
+      if (m == c || stamp_[m] == mark_) return;
+      stamp_[m] = mark_;
+      out_.push_back(m);
+    };
+    for (int dk = -r; dk <= r; ++dk) {
+      const int rj = r - std::abs(dk);
+      for (int dj = -rj; dj <= rj; ++dj) {
+        const int di = rj - std::abs(dj);
+        add(i + di, j + dj, k + dk);
+        if (di != 0) add(i - di, j + dj, k + dk);
+      }
+    }
+    return out_;
+  }
+
+ private:
+  const Grid& g_;
+  std::vector<unsigned> stamp_;
+  unsigned mark_ = 0;
+  std::vector<std::size_t> out_;
+};
+
+// Moves the excess of every over-full cell straight into the free room nearest to it: ring by
+// ring of grid distance, each donor asks the cells of its ring for its excess in proportion to
+// their room, and a cell asked for more than it has grants each donor the same fraction. Returns
+// for each donor cell where its solid ends (its own share first).
+std::vector<std::pair<std::size_t, Row>> plan(const Grid& grid, const std::vector<double>& cap,
+                                              const std::vector<double>& solid, double& moved) {
+  const std::size_t n = solid.size();
+  struct Donor {
+    std::size_t cell;
+    double excess;
+    Row to;  // (cell, volume)
   };
-  add(i - 1, j, k);
-  add(i + 1, j, k);
-  add(i, j - 1, k);
-  add(i, j + 1, k);
-  add(i, j, k - 1);
-  add(i, j, k + 1);
+  std::vector<Donor> donors;
+  std::vector<double> room(n, 0.0);
+  for (std::size_t c = 0; c < n; ++c) {
+    if (solid[c] > cap[c] * (1 + 1e-12))
+      donors.push_back({c, solid[c] - cap[c], {}});
+    else
+      room[c] = cap[c] - solid[c];
+  }
+  Shells shells(grid);
+  std::vector<double> asked(n, 0.0);
+  struct Ask {
+    std::size_t donor, cell;
+    double volume;
+  };
+  std::vector<Ask> asks;
+  const int reach = grid.nx + grid.ny + grid.nz;
+  std::vector<std::size_t> open(donors.size());
+  for (std::size_t d = 0; d < donors.size(); ++d) open[d] = d;
+  for (int r = 1; !open.empty(); ++r) {
+    if (r > reach)
+      throw NumericalError("void fraction: no free room left for the excess solid volume");
+    for (;;) {  // a ring until its room is used or its donors are placed
+      asks.clear();
+      for (std::size_t d : open) {
+        const auto& ring = shells.at(donors[d].cell, r);
+        double total = 0;
+        for (std::size_t m : ring) total += room[m];
+        if (!(total > 0)) continue;
+        const double want = std::min(donors[d].excess, total);
+        for (std::size_t m : ring)
+          if (room[m] > 0) {
+            asks.push_back({d, m, want * room[m] / total});
+            asked[m] += asks.back().volume;
+          }
+      }
+      if (asks.empty()) break;
+      for (Ask& a : asks)
+        if (asked[a.cell] > room[a.cell]) a.volume *= room[a.cell] / asked[a.cell];
+      for (const Ask& a : asks) asked[a.cell] = 0;
+      // Each pass places every donor, uses all the room of its ring, or fills a cell of it.
+      for (const Ask& a : asks) {
+        Donor& d = donors[a.donor];
+        const double v = std::min(a.volume, d.excess);
+        d.excess -= v;
+        room[a.cell] -= v;
+        if (room[a.cell] <= 1e-14 * cap[a.cell]) room[a.cell] = 0;
+        d.to.push_back({a.cell, v});
+      }
+      std::erase_if(open,
+                    [&](std::size_t d) { return donors[d].excess <= 1e-13 * cap[donors[d].cell]; });
+    }
+  }
+  std::vector<std::pair<std::size_t, Row>> rows;
+  rows.reserve(donors.size());
+  for (Donor& d : donors) {
+    const double s = solid[d.cell];
+    double out = 0;
+    Row row;
+    std::sort(d.to.begin(), d.to.end());
+    for (const auto& [m, v] : d.to) {
+      if (!row.empty() && row.back().first == m)
+        row.back().second += v / s;
+      else
+        row.push_back({m, v / s});
+      out += v;
+    }
+    row.insert(row.begin(), {d.cell, 1 - out / s});
+    moved += out;
+    rows.emplace_back(d.cell, std::move(row));
+  }
+  return rows;
 }
 
 }  // namespace
@@ -46,6 +151,7 @@ BoundReport bound_void_fraction(const Grid& grid, const GrainSet& g,
                                 const std::vector<double>& cell_volume, double alpha_min,
                                 GrainWeights& w) {
   BoundReport report;
+  report.entries_in = report.entries = w.cell.size();
   const std::size_t n = grid.cells();
   std::vector<double> cap(n);
   double total_cap = 0, total_solid = 0;
@@ -55,80 +161,41 @@ BoundReport bound_void_fraction(const Grid& grid, const GrainSet& g,
     throw NumericalError("void fraction: the grains fill " + std::to_string(total_solid) +
                          " m^3, more than (1 - alpha_min) of the grid (" +
                          std::to_string(total_cap) + " m^3); lower void_fraction.alpha_min");
-  constexpr int max_sweeps = 500;
-  std::vector<std::size_t> nb;
-  std::vector<double> keep(n);                                       // fraction a donor keeps
-  std::vector<std::vector<std::pair<std::size_t, double>>> give(n);  // (neighbour, fraction)
-  std::vector<int> donor_neighbours(n);
-  for (int sweep = 0; sweep < max_sweeps; ++sweep) {
-    const std::vector<double> solid = solid_volume(g, w, n);
-    std::vector<std::size_t> donors;
-    for (std::size_t c = 0; c < n; ++c)
-      if (solid[c] > cap[c] * (1 + 1e-12)) donors.push_back(c);
-    if (donors.empty()) return report;
-    std::fill(donor_neighbours.begin(), donor_neighbours.end(), 0);
-    std::vector<char> is_donor(n, 0);
-    for (std::size_t c : donors) is_donor[c] = 1;
-    for (std::size_t c : donors) {
-      neighbours(grid, c, nb);
-      for (std::size_t m : nb) ++donor_neighbours[m];
-    }
-    std::fill(keep.begin(), keep.end(), 1.0);
-    for (std::size_t c : donors) {
-      give[c].clear();
-      neighbours(grid, c, nb);
-      if (nb.empty())
-        throw NumericalError(
-            "void fraction: an over-full cell has no neighbour to take its excess");
-      const double excess = solid[c] - cap[c];
-      double room = 0;
-      for (std::size_t m : nb)
-        if (!is_donor[m]) room += std::max(0.0, cap[m] - solid[m]) / donor_neighbours[m];
-      std::vector<double> amount(nb.size(), 0.0);
-      if (room >= excess) {
-        for (std::size_t q = 0; q < nb.size(); ++q)
-          if (!is_donor[nb[q]])
-            amount[q] = excess *
-                        (std::max(0.0, cap[nb[q]] - solid[nb[q]]) / donor_neighbours[nb[q]]) / room;
-      } else {
-        const double rest = (excess - room) / static_cast<double>(nb.size());
-        for (std::size_t q = 0; q < nb.size(); ++q) {
-          amount[q] = rest;
-          if (!is_donor[nb[q]])
-            amount[q] += std::max(0.0, cap[nb[q]] - solid[nb[q]]) / donor_neighbours[nb[q]];
-        }
+
+  // 1. Plan on the cell field alone, then 2. map each grain's weights through it once: a
+  // grain's share in an over-full cell moves as the cell's solid does, so every grain's weights
+  // still sum to 1 and define the bounded alpha exactly.
+  const std::vector<std::pair<std::size_t, Row>> rows =
+      plan(grid, cap, solid_volume(g, w, n), report.moved);
+  if (rows.empty()) return report;
+  report.sweeps = 1;
+  std::vector<int> row_of(n, -1);
+  for (std::size_t r = 0; r < rows.size(); ++r) row_of[rows[r].first] = static_cast<int>(r);
+  GrainWeights out;
+  out.cell.reserve(w.cell.size());
+  out.weight.reserve(w.weight.size());
+  std::vector<std::size_t> cells;
+  std::vector<double> ws;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    cells.clear();
+    ws.clear();
+    for (std::size_t e = w.start[i]; e < w.start[i + 1]; ++e) {
+      const int r = row_of[w.cell[e]];
+      if (r < 0) {
+        cells.push_back(w.cell[e]);
+        ws.push_back(w.weight[e]);
+        continue;
       }
-      keep[c] = 1 - excess / solid[c];
-      for (std::size_t q = 0; q < nb.size(); ++q)
-        if (amount[q] > 0) give[c].push_back({nb[q], amount[q] / solid[c]});
-      report.moved += excess;
-    }
-    // Apply the same move to every grain's weights.
-    GrainWeights next;
-    next.cell.reserve(w.cell.size());
-    next.weight.reserve(w.weight.size());
-    std::vector<std::size_t> cells;
-    std::vector<double> ws;
-    for (std::size_t i = 0; i < g.size(); ++i) {
-      cells.clear();
-      ws.clear();
-      for (std::size_t e = w.start[i]; e < w.start[i + 1]; ++e) {
-        const std::size_t c = w.cell[e];
-        cells.push_back(c);
-        ws.push_back(w.weight[e] * keep[c]);
-        if (keep[c] < 1)
-          for (const auto& [m, f] : give[c]) {
-            cells.push_back(m);
-            ws.push_back(w.weight[e] * f);
-          }
+      for (const auto& [m, f] : rows[static_cast<std::size_t>(r)].second) {
+        cells.push_back(m);
+        ws.push_back(w.weight[e] * f);
       }
-      next.append(cells, ws);
     }
-    w = std::move(next);
-    ++report.sweeps;
+    out.append(cells, ws);
   }
-  throw NumericalError("void fraction: the bound alpha >= alpha_min was not reached in " +
-                       std::to_string(max_sweeps) + " sweeps; lower void_fraction.alpha_min");
+  report.entries = out.cell.size();
+  w = std::move(out);
+  return report;
 }
 
 }  // namespace bedshear

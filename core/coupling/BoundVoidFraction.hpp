@@ -2,10 +2,12 @@
 // Keeps the void fraction at or above alpha_min without losing solid volume. CFDEM clamps alpha
 // and drops the excess volume (its `tooMuch`); here the excess of an over-full cell moves to its
 // face neighbours instead: first into their free room (shared fairly between donors), and what
-// does not fit is passed on equally and moves further on the next sweep. The move is applied to
-// each grain's weights (a grain's share in an over-full cell moves in the same proportion), so the
-// drag exchange and the sampling keep using exactly the weights that define alpha, and every
-// grain's weights still sum to 1.
+// does not fit is passed on equally and moves further on the next sweep. The sweeps are planned
+// on the cell field alone (O(cells) each); then each grain's weights are mapped once through
+// where its cells' solid ended (a grain's share in an over-full cell moves in the same
+// proportion), so the drag exchange and the sampling keep using exactly the weights that define
+// alpha, every grain's weights still sum to 1, and the work and memory stay linear in grains and
+// cells whatever the number of sweeps.
 #include <vector>
 
 #include "coupling/GrainWeights.hpp"
@@ -15,8 +17,10 @@
 namespace bedshear {
 
 struct BoundReport {
-  int sweeps = 0;    // sweeps that moved volume
-  double moved = 0;  // solid volume moved, m^3 (summed over sweeps)
+  int sweeps = 0;              // sweeps that moved volume
+  double moved = 0;            // solid volume moved, m^3 (summed over sweeps)
+  std::size_t entries_in = 0;  // (grain, cell) weights of the kernel
+  std::size_t entries = 0;     // after the bound
 };
 
 // Throws NumericalError when the grains hold more than (1 - alpha_min) of the whole grid.

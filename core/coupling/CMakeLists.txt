@@ -13,4 +13,4 @@ add_library(bedshear_coupling
   ViscousForce.cpp
   VirtualMass.cpp)
 add_library(bedshear::coupling ALIAS bedshear_coupling)
-target_link_libraries(bedshear_coupling PUBLIC bedshear::sim PRIVATE bedshear_warnings)
+target_link_libraries(bedshear_coupling PUBLIC bedshear::sim PRIVATE fmt::fmt bedshear_warnings)

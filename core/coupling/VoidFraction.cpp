@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "common/Error.hpp"
 #include "coupling/BoundVoidFraction.hpp"
 #include "coupling/CouplingState.hpp"
@@ -30,12 +32,47 @@ SectionSchema VoidFraction::schema() {
           {"fluid"}};
 }
 
+namespace {
+
+// The divided kernel puts 1/29 of a grain at each satellite point, so alpha jumps whenever a
+// satellite crosses a face, and continuity turns the jump into a liquid jet of about
+// (jump) h / dt_fluid. Measured on a settled bed under the liquid: a jump of 0.04 (the paper's
+// cells) runs; 0.33 (half the paper's cells) drives the liquid to 25-165 m/s at every coupling
+// interval from 100 to 10, so a scene with moving grains is refused (docs/coupling.md).
+constexpr double kMaxSatelliteJump = 0.1;
+
+}  // namespace
+
+void VoidFraction::validate(const System& sys) const {
+  // Fixed grains never cross a face: the divided kernel is safe for them in any cells.
+  const auto& fixed = sys.grains.fixed;
+  if (!divided_ || !sys.fluid || std::all_of(fixed.begin(), fixed.end(), [](int f) { return f; }))
+    return;
+  const Grid& grid = sys.fluid->grid;
+  double cell = grid.volume(0), grain = 0;
+  for (int k = 0; k < grid.nz; ++k) cell = std::min(cell, grid.volume(k));
+  for (std::size_t i = 0; i < sys.grains.size(); ++i) grain = std::max(grain, sys.grains.volume(i));
+  const auto points = static_cast<double>(VoidFractionDivided::unit_offsets().size());
+  const double jump = grain / (points * cell);
+  if (jump > kMaxSatelliteJump)
+    throw InputError(
+        "kernel",
+        fmt::format("'divided' with cells of {:.3g} mm^3 and grains up to {:.3g} mm^3: one "
+                    "satellite crossing a face changes alpha by {:.2g} (above {:g}), which the "
+                    "liquid's continuity turns into jets",
+                    cell * 1e9, grain * 1e9, jump, kMaxSatelliteJump),
+        fmt::format("use kernel = \"gaussian\" (mesh-independent), or cells of at least {:.3g} "
+                    "mm^3",
+                    grain / (points * kMaxSatelliteJump) * 1e9));
+}
+
 VoidFraction::VoidFraction(const Params& p, System& sys) {
   CouplingState& s = coupling_state(sys);
   const std::string& k = p.text("kernel");
-  if (k == "divided")
+  if (k == "divided") {
     s.kernel = std::make_unique<VoidFractionDivided>();
-  else if (k == "gaussian")
+    divided_ = true;
+  } else if (k == "gaussian")
     s.kernel = std::make_unique<VoidFractionKernelGaussian>(p.real("width"));
   else if (k == "centre")
     s.kernel = std::make_unique<VoidFractionCentre>();
@@ -80,9 +117,20 @@ void VoidFraction::before_fluid(System& sys) {
   last_alpha_ = f.alpha;
 }
 
-void VoidFraction::probe(const System&, std::map<std::string, double>& out) const {
+void VoidFraction::probe(const System& sys, std::map<std::string, double>& out) const {
   out["void_fraction/min_alpha"] = min_alpha_;
   out["void_fraction/solid_volume_error"] = solid_error_;
+  if (sys.coupling) {
+    const BoundReport& b = sys.coupling->bound_report;
+    out["void_fraction/bound_sweeps"] = b.sweeps;
+    out["void_fraction/bound_moved"] = b.moved;
+    out["void_fraction/bound_growth"] =
+        b.entries_in > 0 ? static_cast<double>(b.entries) / static_cast<double>(b.entries_in) : 1;
+    const std::size_t n = sys.coupling->weights.grains();
+    out["void_fraction/weights_per_grain"] =
+        n > 0 ? static_cast<double>(sys.coupling->weights.cell.size()) / static_cast<double>(n)
+              : 0.0;
+  }
 }
 
 void VoidFraction::save(StateWriter& w) const {

@@ -14,11 +14,15 @@ class VoidFraction final : public Effect {
   VoidFraction(const Params& p, System& sys);
   std::string_view name() const override { return "void_fraction"; }
   void before_fluid(System& sys) override;
+  // Refuses the divided kernel for moving grains in cells where one satellite crossing a face
+  // changes alpha by more than 0.1 (the liquid answers with jets).
+  void validate(const System& sys) const override;
   void probe(const System& sys, std::map<std::string, double>& out) const override;
   void save(StateWriter& w) const override;
   void load(const StateReader& r) override;
 
  private:
+  bool divided_ = false;
   long long written_step_ = -1;   // DEM step of the alpha last written
   std::vector<double> restored_;  // alpha of the last fluid step, after a restart
   std::vector<double> last_alpha_;

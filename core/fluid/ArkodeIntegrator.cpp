@@ -70,6 +70,7 @@ class Arkode final : public TimeIntegrator {
     check(ARKStepGetCurrentButcherTables(mem_, &bi, &be), "ARKStepGetCurrentButcherTables");
     c_.assign(bi->c, bi->c + bi->stages);
     b_.assign(bi->b, bi->b + bi->stages);
+    for (int i = 0; i < bi->stages; ++i) a_.emplace_back(bi->A[i], bi->A[i] + bi->stages);
     stiffly_accurate_ = true;
     for (int i = 0; i < bi->stages; ++i)
       stiffly_accurate_ = stiffly_accurate_ && bi->A[bi->stages - 1][i] == bi->b[i];
@@ -107,6 +108,7 @@ class Arkode final : public TimeIntegrator {
     N_VScale(1.0, y_, yn_);
     N_VConst(0.0, mean_);
     nodes_.clear();
+    steps_.clear();
     tn_ = t;
     dt_ = dt;
     seen_.assign(c_.size(), false);
@@ -137,6 +139,24 @@ class Arkode final : public TimeIntegrator {
   }
   const IntegratorStats& stats() const override { return stats_; }
   const std::vector<Node>& quadrature() const override { return nodes_; }
+  Response response(double lambda) const override {
+    // Each step solves (I + z A) Y = y 1 + h c (A lower triangular: forward substitution).
+    Response r{0, 0};
+    std::vector<double> Y(c_.size());
+    for (double h : steps_) {
+      const double z = lambda * h;
+      double bY = 0;
+      for (std::size_t i = 0; i < c_.size(); ++i) {
+        double rhs = r.end + h * c_[i];
+        for (std::size_t j = 0; j < i; ++j) rhs -= z * a_[i][j] * Y[j];
+        Y[i] = rhs / (1 + z * a_[i][i]);
+        bY += b_[i] * Y[i];
+      }
+      r.mean += (h / dt_) * bY;
+      r.end += h * (1 - lambda * bY);
+    }
+    return r;
+  }
   double last_step() const override { return h0_; }
   void set_initial_step(double h) override { h0_ = h; }
   const char* method() const override {
@@ -207,6 +227,7 @@ class Arkode final : public TimeIntegrator {
     if (std::none_of(a.seen_.begin(), a.seen_.end(), [](bool b) { return b; }))
       ARKStepGetCurrentStep(a.mem_, &a.h_);
     const double w = a.h_ / a.dt_;
+    a.steps_.push_back(a.h_);
     N_VLinearSum(1.0, a.mean_, w, a.stage_sum_, a.mean_);
     for (std::size_t i = 0; i < a.c_.size(); ++i)
       if (a.b_[i] != 0) a.nodes_.push_back({a.tn_ + a.c_[i] * a.h_, w * a.b_[i]});
@@ -235,8 +256,10 @@ class Arkode final : public TimeIntegrator {
   SplitOde& ode_;
   IntegratorSettings set_;
   EulerTables euler_;
-  std::vector<double> c_, b_;  // implicit nodes and weights
-  std::vector<bool> seen_;     // stages of the current attempt
+  std::vector<double> c_, b_;           // implicit nodes and weights
+  std::vector<std::vector<double>> a_;  // implicit stage matrix
+  std::vector<double> steps_;           // accepted steps of the last advance
+  std::vector<bool> seen_;              // stages of the current attempt
   bool stiffly_accurate_ = false;
   bool deduce_ = false;  // ARKODE's default
   N_Vector yn_ = nullptr, stage_sum_ = nullptr, mean_ = nullptr;

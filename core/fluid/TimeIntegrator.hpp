@@ -62,6 +62,14 @@ class TimeIntegrator {
     double t, w;
   };
   virtual const std::vector<Node>& quadrature() const = 0;
+  // What the last advance did to a unit constant force against a linear decay: for
+  // dy/dt = -lambda y + 1 from y = 0, the method's own y at the end and its time average (as in
+  // `mean`), in s. Exact for any lambda >= 0, so a pressure correction can be scaled by exactly
+  // the response the integrator gives a force held over the step (VansSolver's projection).
+  struct Response {
+    double end, mean;
+  };
+  virtual Response response(double lambda) const = 0;
   virtual const IntegratorStats& stats() const = 0;
   // Last internal step (adaptive mode): the first trial step of the next advance.
   virtual double last_step() const = 0;

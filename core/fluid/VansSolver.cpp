@@ -101,9 +101,20 @@ void VansSolver::advance(double t, double dt, const FluidField* ex) {
   integrator_->advance(t, dt, u_.data(), ex ? u_mean_.data() : nullptr);
   const Eigen::VectorXd u_integrated = u_;
 
-  // Project onto d(alpha)/dt + div(alpha u) = 0 with the drag-weighted operator.
+  // Project onto d(alpha)/dt + div(alpha u) = 0 with the drag-weighted operator. A face answers a
+  // pressure correction held over the step as the integrator answers a constant force against
+  // its drag: w = end(drag) / dt (1 / (1 + dt drag) for backward Euler). A weight that is not
+  // the integrator's own leaves part of each correction to the next step, and in a dense bed
+  // that lag feeds the grains' pressure force back with a gain above one (docs/fluid.md).
   const double s = dt / props_.density;
-  const Eigen::VectorXd w = (1.0 + dt * drag_.array()).inverse().matrix();
+  Eigen::VectorXd w(u_.size());
+  mean_share_.resize(u_.size());
+  const TimeIntegrator::Response clear = integrator_->response(0);
+  for (Eigen::Index f = 0; f < u_.size(); ++f) {
+    const TimeIntegrator::Response r = drag_[f] > 0 ? integrator_->response(drag_[f]) : clear;
+    w[f] = r.end / dt;
+    mean_share_[f] = r.mean / r.end;
+  }
   projection_.set_coefficients(alpha_f_.cwiseProduct(w));
   const Eigen::VectorXd rhs =
       (ops_.D * alpha_f_.cwiseProduct(u_) + ops_.cell_volume.cwiseProduct(dalpha_dt_)) / s;
@@ -113,9 +124,10 @@ void VansSolver::advance(double t, double dt, const FluidField* ex) {
   u_ -= s * w.cwiseProduct(ops_.G * phi);
   p_ += phi;
   if (ex) {
-    // The drag-weighted projection applies drag to its own correction too: over the step the
-    // liquid took beta (u_exchange - u_p) dt exactly, with u_exchange = mean + (u - u_integrated).
-    u_exchange_ = u_mean_ + (u_ - u_integrated);
+    // The correction is a force held over the step, so drag acted on its time average too: over
+    // the step the liquid took beta (u_exchange - u_p) dt exactly, with
+    // u_exchange = mean + (mean / end)(u - u_integrated).
+    u_exchange_ = u_mean_ + mean_share_.cwiseProduct(u_ - u_integrated);
     lid_mean_ = 0;
     for (const auto& q : integrator_->quadrature()) lid_mean_ += q.w * lid_(q.t);
   } else {

@@ -109,6 +109,7 @@ class VansSolver final : private SplitOde {
   Eigen::VectorXd alpha_f_, drag_, source_, dalpha_dt_;  // of the current step
   Eigen::VectorXd alpha_c_;                              // cell void fraction of the step
   Eigen::VectorXd u_mean_, u_exchange_;  // integrator's time average; velocity drag acted on
+  Eigen::VectorXd mean_share_;           // per face: mean / end of the response to a force
   double lid_mean_ = 0;                  // lid velocity averaged as the integrator applied it
   Eigen::VectorXd kdiag_;                // K_ii / V_i
   std::array<SpMat, 3> K_blocks_;

@@ -44,6 +44,9 @@ class Effect {
   // The DEM step this effect tolerates: above `warn` the run is accurate no more (e.g. 20 % of
   // the Rayleigh time), above `refuse` it is unstable and the scene is refused.
   virtual StepLimit step_limit(const System&) const { return {}; }
+  // Checks against the whole built system, once, when a scene is built (after every effect is
+  // constructed, so no effect relies on another's construction); throws InputError naming a key.
+  virtual void validate(const System&) const {}
 
   // Scalars for the time series (e.g. "contacts/count", "fluid/max_mass_residual").
   virtual void probe(const System&, std::map<std::string, double>&) const {}

@@ -103,6 +103,32 @@ TEST_P(KernelConservation, DenseBedInCellsHalfAGrainWideStaysBounded) {
 INSTANTIATE_TEST_SUITE_P(Kernels, KernelConservation,
                          ::testing::Values("divided", "gaussian", "centre"));
 
+TEST(VoidFractionBound, MovesTheExcessToTheNearestRoomInOnePass) {
+  // Every bottom cell holds three cells' worth of the bound (centre kernel, 2 x 2 x 8 cells of
+  // 1 mm, walls in y): each bottom cell's only room at distance 1 is the cell above it, at
+  // distance 2 the one above that, so the bed ends exactly at the bound in the three lowest
+  // layers and empty above, each grain's weights spread over its own column only.
+  const Grid grid = Grid::box({0, 0, 0}, {0.002, 0.002, 0.008}, 2, 2, 8);
+  const double alpha_min = 0.3, cap = (1 - alpha_min) * 1e-9;
+  const double d = std::cbrt(6 * (3 * cap / 4) / std::numbers::pi);  // four grains per cell
+  GrainSet g;
+  for (int c = 0; c < 4; ++c)
+    for (int q = 0; q < 4; ++q)
+      g.add(4 * c + q, {0.0005 + 0.001 * (c % 2), 0.0005 + 0.001 * (c / 2), 0.0005}, d, 2500, 0);
+  GrainWeights w;
+  VoidFractionCentre().weights(grid, g, w);
+  const BoundReport r = bound_void_fraction(grid, g, volumes(grid), alpha_min, w);
+  expect_conserving(grid, g, w);
+  const auto solid = solid_volume(g, w, grid.cells());
+  for (int k = 0; k < grid.nz; ++k)
+    for (int j = 0; j < 2; ++j)
+      for (int i = 0; i < 2; ++i)
+        EXPECT_NEAR(solid[grid.index(i, j, k)], k < 3 ? cap : 0.0, 1e-12 * cap)
+            << "cell " << i << " " << j << " " << k;
+  EXPECT_NEAR(r.moved, 4 * 2 * cap, 1e-12 * cap);
+  EXPECT_EQ(r.entries, 3 * r.entries_in);  // each weight now in its cell and the two above
+}
+
 TEST(VoidFractionBound, RefusesMoreSolidThanTheGridCanHold) {
   const Grid grid = Grid::box({0, 0, 0}, {0.003, 0.003, 0.003}, 2, 2, 2);
   GrainSet g;

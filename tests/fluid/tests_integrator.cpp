@@ -68,6 +68,37 @@ TEST(FluidIntegrator, MeanIsTheAverageItAppliedEuler) {
   check_mean(Method::euler, false, true);
 }
 
+// response(lambda) is what the integrator did to dy/dt = -lambda y + 1 from y = 0: component 1
+// of Linear is exactly that problem, integrated for real; lambda = 0 has the exact answer
+// y(dt) = dt, and the mean of y = t is dt/2 for a quadrature of order 2 or more (ark324) and
+// (dt + h)/2 for backward Euler's right-end rule over steps h.
+void check_response(Method m, bool adaptive, double fixed_step) {
+  Linear ode(false);
+  IntegratorSettings s;
+  s.method = m;
+  s.adaptive = adaptive;
+  s.fixed_step = fixed_step;
+  auto integ = make_arkode_integrator(ode, s);
+  const double dt = 0.01;
+  double y[2] = {0, 0}, mean[2];
+  integ->advance(0, dt, y, mean);
+  const TimeIntegrator::Response r = integ->response(Linear::lam[1]);
+  EXPECT_NEAR(r.end, y[1], 1e-15);
+  EXPECT_NEAR(r.mean, mean[1], 1e-15);
+  const TimeIntegrator::Response clear = integ->response(0);
+  EXPECT_NEAR(clear.end, dt, 1e-16);
+  const double h = fixed_step > 0 ? fixed_step : dt;
+  EXPECT_NEAR(clear.mean, m == Method::euler ? (dt + h) / 2 : dt / 2, 1e-16);
+}
+
+TEST(FluidIntegrator, ResponseIsWhatTheIntegratorDidToAConstantForce) {
+  check_response(Method::ark324, false, 0);
+  check_response(Method::ark324, false, 0.0025);
+  check_response(Method::ark324, true, 0);
+  check_response(Method::euler, false, 0);
+  check_response(Method::euler, false, 0.001);
+}
+
 TEST(FluidIntegrator, EulerIsBackwardEulerForTheImplicitPart) {
   Linear ode(false);
   IntegratorSettings s;

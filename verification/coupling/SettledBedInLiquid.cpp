@@ -1,0 +1,250 @@
+// The paper's step 2 at a reduced size, through the same scene files and snapshot a user runs:
+// a bidisperse glass bed (large below small, the solid volumes of cases/sheared_reduced.toml)
+// settled dry, its last snapshot loaded with `from_snapshot` under the full liquid (Di Felice
+// drag, pressure gradient, viscous force, virtual mass) with the lid at 106 mm/s from t = 0.
+// Every fluid integrator (ark324 fixed and adaptive, euler) with the Gaussian and the divided
+// kernel, at the paper's cell size (2.3 x 2.5 x 2 mm) and at half of it. Checks on every run:
+// it completes, the solid volume on the grid and the liquid's mass residual stay at round-off,
+// and the bound on alpha keeps each grain's weights to a bounded number of cells. Reported: the
+// integrator's linear iterations per step, the bound's sweeps, and the cost per simulated second.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include "common/Error.hpp"
+#include "effects/Registry.hpp"
+#include "io/RunOutput.hpp"
+#include "io/Snapshot.hpp"
+#include "scene/Build.hpp"
+#include "scene/SceneReader.hpp"
+#include "verification/Report.hpp"
+#include "verification/Timer.hpp"
+
+namespace bedshear::verify {
+
+namespace {
+
+constexpr const char* kGlass = R"(
+[[materials]]
+name = "glass"
+density = 2500.0
+youngs_modulus = 0.46e9
+poisson_ratio = 0.245
+restitution = 0.051
+friction = 0.6
+)";
+
+struct Footprint {
+  double lx, ly;
+  int nx, ny;  // cells at the paper's size
+};
+
+// One generated batch of the paper's grains (Gaussian diameters, sigma 0.1 mm cut at 0.2 mm).
+std::string generated_batch(const Footprint& fp, const char* species, double solid, double d,
+                            double z_lo, double z_hi, int seed) {
+  return fmt::format(R"(
+[[grains]]
+species = "{}"
+material = "glass"
+solid_volume = {}
+diameter = {}
+diameter_std = 1e-4
+diameter_cut = 2e-4
+region_lo = [0.0, 0.0, {}]
+region_hi = [{}, {}, {}]
+seed = {}
+)",
+                     species, solid, d, z_lo, fp.lx, fp.ly, z_hi, seed);
+}
+
+std::string dry_scene(const Footprint& fp, const std::string& folder) {
+  const double scale = fp.lx * fp.ly / (0.03 * 0.015);
+  return fmt::format(R"(
+[domain]
+size = [{}, {}, 0.03]
+periodic_x = true
+{}{}{}
+[effects.gravity]
+[effects.contacts]
+[effects.walls]
+[run]
+dt = 1e-6
+coupling_interval = 100
+end_time = 0.25
+[output]
+folder = "{}"
+snapshot_interval = 0.25
+)",
+                     fp.lx, fp.ly, kGlass,
+                     generated_batch(fp, "large", 1.0e-6 * scale, 3e-3, 0.0, 0.011, 1),
+                     generated_batch(fp, "small", 1.5e-6 * scale, 2e-3, 0.011, 0.029, 2), folder);
+}
+
+struct Config {
+  std::string label, method, integrator, kernel;
+  int refine;            // 1: the paper's cell size, 2: half of it
+  bool refused = false;  // the scene is refused with a message naming the key
+};
+
+std::string wet_scene(const Footprint& fp, const Config& c, const std::string& snapshot,
+                      double t_end, const std::string& folder) {
+  const std::string batch = R"(
+[[grains]]
+species = "{0}"
+material = "glass"
+from_snapshot = "{1}"
+)";
+  return fmt::format(R"(
+[domain]
+size = [{0}, {1}, 0.03]
+periodic_x = true
+lid = true
+lid_velocity = [[0.0, 0.106]]
+{2}{3}{4}
+[effects.gravity]
+[effects.contacts]
+[effects.walls]
+[effects.fluid]
+density = 931.0
+viscosity = 0.651
+cells = [{5}, {6}, {7}]
+method = "{8}"
+integrator = "{9}"
+[effects.void_fraction]
+kernel = "{10}"
+[effects.drag]
+law = "difelice"
+[effects.pressure_gradient]
+[effects.viscous_force]
+[effects.virtual_mass]
+[run]
+dt = 1e-6
+coupling_interval = 100
+end_time = {11}
+[output]
+folder = "{12}"
+snapshot_interval = {11}
+timeseries_interval = {11}
+)",
+                     fp.lx, fp.ly, kGlass, fmt::format(fmt::runtime(batch), "large", snapshot),
+                     fmt::format(fmt::runtime(batch), "small", snapshot), fp.nx * c.refine,
+                     fp.ny * c.refine, 15 * c.refine, c.method, c.integrator, c.kernel, t_end,
+                     folder);
+}
+
+// Runs a scene as `bedshear run` does, keeping the largest value of each probe.
+std::map<std::string, double> run_scene(const std::string& text, const std::string& name,
+                                        std::size_t& grains) {
+  const EffectRegistry registry = builtin_effects();
+  const Scene scene = parse_scene(text, name, registry);
+  std::vector<std::string> warnings;
+  auto sim = build_simulation(scene, registry, warnings);
+  prepare_output_folder(scene.output.folder, name);
+  RunOutput output(scene.output, scene.text, *sim);
+  struct Peaks final : Observer {
+    std::map<std::string, double> max;
+    void observe(const System& sys, const std::vector<std::unique_ptr<Effect>>& effects) override {
+      std::map<std::string, double> p;
+      for (const auto& e : effects) e->probe(sys, p);
+      for (const auto& [k, v] : p) max[k] = std::max(max.count(k) ? max[k] : -HUGE_VAL, v);
+    }
+  } peaks;
+  sim->run(scene.run.end_time, std::numeric_limits<long long>::max(), {&output, &peaks});
+  grains = sim->system().grains.size();
+  return peaks.max;
+}
+
+}  // namespace
+
+CaseResult settled_bed_in_liquid(const Options& opt) {
+  Timer timer;
+  CaseResult r;
+  r.name = "settled_bed_in_liquid";
+  const Footprint fp = opt.quick ? Footprint{0.015, 0.0075, 6, 3} : Footprint{0.03, 0.015, 13, 6};
+  const double t_end = opt.quick ? 0.01 : 0.05;
+  r.summary = fmt::format(
+      "The paper's step 2, reduced ({:g} x {:g} x 30 mm box): a bed settled dry for 0.25 s, "
+      "loaded with from_snapshot under the full liquid with the lid at 106 mm/s, run for {:g} s "
+      "with every fluid integrator and both kernels at the paper's cell size and at half of it. "
+      "Checks: the run completes, solid volume and mass residual at round-off, bounded weights.",
+      fp.lx * 1e3, fp.ly * 1e3, t_end);
+  const std::filesystem::path dir =
+      std::filesystem::path(opt.output_dir.empty() ? std::filesystem::temp_directory_path().string()
+                                                   : opt.output_dir) /
+      fmt::format("settled_bed_in_liquid_{}", opt.quick ? "quick" : "full");
+  std::filesystem::remove_all(dir);
+  std::size_t grains = 0;
+  run_scene(dry_scene(fp, (dir / "dry").string()), "settled_bed_in_liquid (dry settle)", grains);
+  const std::string snapshot = list_snapshots((dir / "dry").string()).back();
+
+  const std::vector<Config> configs = {
+      {"ark324 fixed", "ark324", "fixed", "gaussian", 1},
+      {"ark324 adaptive", "ark324", "adaptive", "gaussian", 1},
+      {"euler", "euler", "fixed", "gaussian", 1},
+      {"ark324 fixed", "ark324", "fixed", "divided", 1},
+      {"ark324 adaptive", "ark324", "adaptive", "divided", 1},
+      {"euler", "euler", "fixed", "divided", 1},
+      {"ark324 fixed", "ark324", "fixed", "gaussian", 2},
+      {"ark324 adaptive", "ark324", "adaptive", "gaussian", 2},
+      {"euler", "euler", "fixed", "gaussian", 2},
+      {"ark324 fixed", "ark324", "fixed", "divided", 2, true},
+      {"ark324 adaptive", "ark324", "adaptive", "divided", 2, true},
+      {"euler", "euler", "fixed", "divided", 2, true},
+  };
+  Table t(fmt::format("{} grains under the liquid, lid 106 mm/s, {:g} s", grains, t_end),
+          {"fluid integrator", "kernel", "cells", "completed", "solid volume error",
+           "mass residual [1/s]", "linear its / step", "bound sweeps", "weights / grain",
+           "wall per simulated s [s]"});
+  double worst_solid = 0, worst_mass = 0, worst_weights = 0;
+  long long failed = 0;
+  for (std::size_t k = 0; k < configs.size(); ++k) {
+    const Config& c = configs[k];
+    const std::string cells =
+        fmt::format("{}x{}x{}", fp.nx * c.refine, fp.ny * c.refine, 15 * c.refine);
+    Timer run_timer;
+    std::map<std::string, double> p;
+    std::string done = "yes";
+    try {
+      std::size_t n = 0;
+      p = run_scene(wet_scene(fp, c, snapshot, t_end, (dir / fmt::format("wet{}", k)).string()),
+                    "settled_bed_in_liquid (" + c.label + ", " + c.kernel + ", " + cells + ")", n);
+      if (c.refused) ++failed;
+    } catch (const InputError& e) {
+      const bool named = std::string(e.what()).find("void_fraction] kernel") != std::string::npos;
+      done = c.refused && named ? "refused (void_fraction.kernel)" : std::string("no: ") + e.what();
+      if (!c.refused || !named) ++failed;
+    } catch (const std::exception& e) {
+      done = std::string("no: ") + e.what();
+      ++failed;
+    }
+    const double wall = run_timer.seconds();
+    const double steps = t_end / 1e-4;
+    worst_solid = std::max(worst_solid, p["void_fraction/solid_volume_error"]);
+    worst_mass = std::max(worst_mass, p["fluid/max_mass_residual"]);
+    worst_weights = std::max(worst_weights, p["void_fraction/bound_growth"]);
+    t.add_row({c.label, c.kernel, cells, done, p["void_fraction/solid_volume_error"],
+               p["fluid/max_mass_residual"], p["fluid/sundials_linear_iterations"] / steps,
+               static_cast<long long>(p["void_fraction/bound_sweeps"]),
+               p["void_fraction/weights_per_grain"], wall / t_end});
+  }
+  r.tables.push_back(t);
+  std::filesystem::remove_all(dir);
+  r.checks.push_back({"runs that did not end as expected", static_cast<double>(failed), 0, 0, false,
+                      "a settled bed under the liquid is the normal state; the divided kernel "
+                      "in cells below 29 satellite shares of 0.1 alpha is refused"});
+  r.checks.push_back({"largest solid volume error on the grid", worst_solid, 0, 1e-12, false,
+                      "conservation of solid volume (round-off)"});
+  r.checks.push_back({"largest mass residual [1/s]", worst_mass, 0, 1e-9, false,
+                      "discrete continuity (round-off)"});
+  // A Gaussian grain of the paper's sizes covers at most 4 x 4 x 5 cells at half the paper's
+  // cell size, and the divided kernel at most 29; the bound moves shares one cell at a time.
+  r.checks.push_back({"largest growth of the weights by the bound", worst_weights, 1, 6, false,
+                      "bounded memory: each share reaches its cell and at most six neighbours"});
+  r.wall_seconds = timer.seconds();
+  return r;
+}
+
+}  // namespace bedshear::verify
