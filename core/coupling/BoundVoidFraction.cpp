@@ -149,7 +149,7 @@ std::vector<std::pair<std::size_t, Row>> plan(const Grid& grid, const std::vecto
 
 BoundReport bound_void_fraction(const Grid& grid, const GrainSet& g,
                                 const std::vector<double>& cell_volume, double alpha_min,
-                                GrainWeights& w) {
+                                GrainWeights& w, GrainWeights& scratch) {
   BoundReport report;
   report.entries_in = report.entries = w.cell.size();
   const std::size_t n = grid.cells();
@@ -171,31 +171,60 @@ BoundReport bound_void_fraction(const Grid& grid, const GrainSet& g,
   report.sweeps = 1;
   std::vector<int> row_of(n, -1);
   for (std::size_t r = 0; r < rows.size(); ++r) row_of[rows[r].first] = static_cast<int>(r);
-  GrainWeights out;
+  // Grains with no share in a donor cell keep their weights as they are; the others merge the
+  // rows of their cells on a dense accumulator (cells in increasing order, as the kernels give).
+  GrainWeights& out = scratch;
+  out.clear();
   out.cell.reserve(w.cell.size());
   out.weight.reserve(w.weight.size());
-  std::vector<std::size_t> cells;
-  std::vector<double> ws;
+  std::vector<double> acc(n, 0.0);
+  std::vector<char> seen(n, 0);
+  std::vector<std::size_t> touched;
   for (std::size_t i = 0; i < g.size(); ++i) {
-    cells.clear();
-    ws.clear();
-    for (std::size_t e = w.start[i]; e < w.start[i + 1]; ++e) {
-      const int r = row_of[w.cell[e]];
+    const std::size_t b = w.start[i], e = w.start[i + 1];
+    bool moves = false;
+    for (std::size_t q = b; q < e; ++q) moves = moves || row_of[w.cell[q]] >= 0;
+    if (!moves) {
+      out.cell.insert(out.cell.end(), w.cell.begin() + static_cast<long>(b),
+                      w.cell.begin() + static_cast<long>(e));
+      out.weight.insert(out.weight.end(), w.weight.begin() + static_cast<long>(b),
+                        w.weight.begin() + static_cast<long>(e));
+      out.start.push_back(out.cell.size());
+      continue;
+    }
+    touched.clear();
+    auto add = [&](std::size_t m, double v) {
+      if (!seen[m]) touched.push_back(m);
+      seen[m] = 1;
+      acc[m] += v;
+    };
+    for (std::size_t q = b; q < e; ++q) {
+      const int r = row_of[w.cell[q]];
       if (r < 0) {
-        cells.push_back(w.cell[e]);
-        ws.push_back(w.weight[e]);
+        add(w.cell[q], w.weight[q]);
         continue;
       }
-      for (const auto& [m, f] : rows[static_cast<std::size_t>(r)].second) {
-        cells.push_back(m);
-        ws.push_back(w.weight[e] * f);
-      }
+      for (const auto& [m, f] : rows[static_cast<std::size_t>(r)].second) add(m, w.weight[q] * f);
     }
-    out.append(cells, ws);
+    std::sort(touched.begin(), touched.end());
+    for (std::size_t m : touched) {
+      out.cell.push_back(m);
+      out.weight.push_back(acc[m]);
+      acc[m] = 0.0;
+      seen[m] = 0;
+    }
+    out.start.push_back(out.cell.size());
   }
   report.entries = out.cell.size();
-  w = std::move(out);
+  std::swap(w, out);
   return report;
+}
+
+BoundReport bound_void_fraction(const Grid& grid, const GrainSet& g,
+                                const std::vector<double>& cell_volume, double alpha_min,
+                                GrainWeights& w) {
+  GrainWeights scratch;
+  return bound_void_fraction(grid, g, cell_volume, alpha_min, w, scratch);
 }
 
 }  // namespace bedshear

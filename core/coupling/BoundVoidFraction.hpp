@@ -24,6 +24,11 @@ struct BoundReport {
 };
 
 // Throws NumericalError when the grains hold more than (1 - alpha_min) of the whole grid.
+// `scratch` (any content) keeps its memory for the next call: the time loop calls this every
+// fluid step, and fresh weight arrays of a 10 000-grain bed cost page faults each time.
+BoundReport bound_void_fraction(const Grid& grid, const GrainSet& g,
+                                const std::vector<double>& cell_volume, double alpha_min,
+                                GrainWeights& w, GrainWeights& scratch);
 BoundReport bound_void_fraction(const Grid& grid, const GrainSet& g,
                                 const std::vector<double>& cell_volume, double alpha_min,
                                 GrainWeights& w);

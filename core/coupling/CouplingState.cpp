@@ -38,8 +38,8 @@ const GrainWeights& grain_weights(System& sys) {
   else
     VoidFractionCentre().weights(grid, sys.grains, s.weights);
   if (s.bound && s.alpha_min > 0)
-    s.bound_report =
-        bound_void_fraction(grid, sys.grains, cell_volumes(sys), s.alpha_min, s.weights);
+    s.bound_report = bound_void_fraction(grid, sys.grains, cell_volumes(sys), s.alpha_min,
+                                         s.weights, s.bound_scratch);
   s.weights_step = sys.clock.step;
   s.weights_grains = sys.grains.size();
   return s.weights;

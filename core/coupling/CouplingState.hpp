@@ -18,6 +18,7 @@ struct CouplingState {
   double alpha_min = 0.0;                      // bound on the void fraction (0: no bound)
   bool bound = false;                          // the kernel comes with a bound (void_fraction)
   GrainWeights weights;
+  GrainWeights bound_scratch;   // the bound's working copy, kept for its memory
   BoundReport bound_report;     // of the last weights (sweeps, volume moved, entries)
   long long weights_step = -1;  // DEM step the weights belong to
   std::size_t weights_grains = 0;

@@ -24,9 +24,14 @@ void add_image(const std::vector<double>& faces, double xc, double s, double cut
   if (hi <= lo) return;
   const double q = 1.0 / (std::numbers::sqrt2 * s);
   const int k0 = cell_of(faces, lo), k1 = cell_of(faces, hi);
+  // A cell's lower end is the upper end of the one before (the same argument, so the same bits):
+  // one erf per face.
+  double below = std::erf((std::max(lo, faces[k0]) - xc) * q);
   for (int k = k0; k <= k1; ++k) {
     const double a = std::max(lo, faces[k]), b = std::min(hi, faces[k + 1]);
-    if (b > a) acc[k] += 0.5 * (std::erf((b - xc) * q) - std::erf((a - xc) * q));
+    const double above = std::erf((b - xc) * q);
+    if (b > a) acc[k] += 0.5 * (above - below);
+    below = above;
   }
 }
 
