@@ -15,6 +15,26 @@
 
 namespace bedshear::app {
 
+namespace {
+
+// Where the wall time went: the grain side (integrator, contacts, walls, gravity) and the liquid
+// side (every fluid phase and the fluid forces on the grains), then each effect.
+void print_cost(std::ostream& out, const CostProfile& c) {
+  const double grains = c.grain_side(), liquid = c.liquid_side(), total = grains + liquid;
+  if (!(total > 0)) return;
+  out << fmt::format(
+      "bedshear: cost: grains {:.3g} s ({:.0f} %), liquid and coupling {:.3g} s "
+      "({:.0f} %, {:.0f} % of the grains' time); {} fluid steps, {} DEM steps\n",
+      grains, 100 * grains / total, liquid, 100 * liquid / total,
+      grains > 0 ? 100 * liquid / grains : 0.0, c.fluid_steps, c.dem_steps);
+  std::string line = fmt::format("  integrator {:.3g} s", c.integrator);
+  for (const auto& e : c.effects)
+    line += fmt::format(", {} {:.3g} s", e.effect, e.fluid_phases() + e.grain_forces);
+  out << line << "\n";
+}
+
+}  // namespace
+
 int run(const RunArgs& args) {
   const EffectRegistry registry = builtin_effects();
   Scene scene = read_scene(args.scene, registry);
@@ -31,20 +51,22 @@ int run(const RunArgs& args) {
     sim->resume();
   }
   const System& sys = sim->system();
-  std::cerr << fmt::format("bedshear: {} grains, {} effects, dt = {:g} s, fluid step = {:g} s, "
-                           "from t = {:g} s to {:g} s -> {}\n",
-                           sys.grains.size(), sim->effects().size(), sys.clock.dt,
-                           sys.clock.fluid_dt(), sys.clock.time, scene.run.end_time,
-                           scene.output.folder);
+  std::cerr << fmt::format(
+      "bedshear: {} grains, {} effects, dt = {:g} s, fluid step = {:g} s, "
+      "from t = {:g} s to {:g} s -> {}\n",
+      sys.grains.size(), sim->effects().size(), sys.clock.dt, sys.clock.fluid_dt(), sys.clock.time,
+      scene.run.end_time, scene.output.folder);
 
   RunOutput output(scene.output, scene.text, *sim);
   Progress progress(std::cerr, isatty(fileno(stderr)) != 0, scene.run.end_time,
                     scene.output.progress_interval);
   std::vector<Observer*> observers{&output};
   if (!args.quiet) observers.push_back(&progress);
-  const long long max_steps = scene.run.max_steps > 0 ? scene.run.max_steps
-                                                      : std::numeric_limits<long long>::max();
+  const long long max_steps =
+      scene.run.max_steps > 0 ? scene.run.max_steps : std::numeric_limits<long long>::max();
+  sim->set_profiling(true);
   sim->run(scene.run.end_time, max_steps, observers);
+  if (!args.quiet) print_cost(std::cerr, sim->cost());
   return 0;
 }
 

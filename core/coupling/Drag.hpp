@@ -24,6 +24,7 @@ class Drag final : public Effect {
   static SectionSchema schema();
   Drag(const Params& p, System& sys);
   std::string_view name() const override { return "drag"; }
+  bool liquid_side() const override { return true; }
   void before_fluid(System& sys) override;
   void advance_fluid(System& sys, double dt) override;
   void after_fluid(System& sys) override;

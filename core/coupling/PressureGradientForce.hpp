@@ -14,6 +14,7 @@ class PressureGradientForce final : public Effect {
   static SectionSchema schema();
   PressureGradientForce(const Params&, System&) {}
   std::string_view name() const override { return "pressure_gradient"; }
+  bool liquid_side() const override { return true; }
   void after_fluid(System& sys) override;
   void add_grain_forces(System& sys) override;
   void publish(const System& sys, std::vector<Dataset>& out) const override;

@@ -19,6 +19,7 @@ class VirtualMass final : public Effect {
   static SectionSchema schema();
   VirtualMass(const Params& p, System& sys);
   std::string_view name() const override { return "virtual_mass"; }
+  bool liquid_side() const override { return true; }
   void setup(System& sys) override;
   void before_fluid(System& sys) override;
   void advance_fluid(System& sys, double dt) override;

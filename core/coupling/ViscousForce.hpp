@@ -12,6 +12,7 @@ class ViscousForce final : public Effect {
   static SectionSchema schema();
   ViscousForce(const Params&, System&) {}
   std::string_view name() const override { return "viscous_force"; }
+  bool liquid_side() const override { return true; }
   void after_fluid(System& sys) override;
   void add_grain_forces(System& sys) override;
   void publish(const System& sys, std::vector<Dataset>& out) const override;

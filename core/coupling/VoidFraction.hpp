@@ -13,6 +13,7 @@ class VoidFraction final : public Effect {
   static SectionSchema schema();
   VoidFraction(const Params& p, System& sys);
   std::string_view name() const override { return "void_fraction"; }
+  bool liquid_side() const override { return true; }
   void before_fluid(System& sys) override;
   // Refuses the divided kernel for moving grains in cells where one satellite crossing a face
   // changes alpha by more than 0.1 (the liquid answers with jets).

@@ -16,6 +16,7 @@ class FluidEffect final : public Effect {
   static SectionSchema schema();
   FluidEffect(const Params& p, System& sys);
   std::string_view name() const override { return "fluid"; }
+  bool liquid_side() const override { return true; }
   void setup(System& sys) override;
   void advance_fluid(System& sys, double dt) override;
   void probe(const System& sys, std::map<std::string, double>& out) const override;

@@ -32,6 +32,8 @@ class Effect {
  public:
   virtual ~Effect() = default;
   virtual std::string_view name() const = 0;
+  // The liquid or its coupling to the grains (for the cost split of CostProfile).
+  virtual bool liquid_side() const { return false; }
 
   // After every effect is built and before the first step (also after a restart).
   virtual void setup(System&) {}

@@ -1,5 +1,6 @@
 #include "sim/TimeLoop.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -8,7 +9,9 @@
 namespace bedshear {
 
 Simulation::Simulation(System system, std::vector<std::unique_ptr<Effect>> effects)
-    : sys_(std::move(system)), effects_(std::move(effects)) {}
+    : sys_(std::move(system)), effects_(std::move(effects)) {
+  set_profiling(false);  // sizes the profile to the effects
+}
 
 Effect* Simulation::find(std::string_view name) const {
   for (const auto& e : effects_)
@@ -29,11 +32,36 @@ StepLimit Simulation::step_limit() const {
   return all;
 }
 
+void Simulation::set_profiling(bool on) {
+  profiling_ = on;
+  sync_profile();
+}
+
+void Simulation::sync_profile() {
+  if (cost_.effects.size() == effects_.size()) return;  // effects() may have been edited
+  cost_ = {};
+  for (const auto& e : effects_)
+    cost_.effects.push_back({std::string(e->name()), e->liquid_side()});
+}
+
+template <class F>
+void Simulation::timed(double& total, F&& f) {
+  if (!profiling_) {
+    f();
+    return;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  f();
+  total += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 void Simulation::compute_grain_forces() {
-  for (auto& e : effects_) e->add_grain_forces(sys_);
+  for (std::size_t k = 0; k < effects_.size(); ++k)
+    timed(cost_.effects[k].grain_forces, [&] { effects_[k]->add_grain_forces(sys_); });
 }
 
 void Simulation::initialise() {
+  sync_profile();
   for (auto& e : effects_) e->setup(sys_);
   sys_.grains.velocity_estimate = sys_.grains.velocity;  // the state's own time: v* = v(0)
   sys_.grains.omega_estimate = sys_.grains.omega;
@@ -53,18 +81,26 @@ void Simulation::resume() {
 
 void Simulation::step() {
   if (!initialised_) initialise();
+  sync_profile();
   Clock& c = sys_.clock;
   if (sys_.fluid) {
-    for (auto& e : effects_) e->before_fluid(sys_);
-    for (auto& e : effects_) e->advance_fluid(sys_, c.fluid_dt());
-    for (auto& e : effects_) e->after_fluid(sys_);
+    const std::size_t n = effects_.size();
+    for (std::size_t k = 0; k < n; ++k)
+      timed(cost_.effects[k].before_fluid, [&] { effects_[k]->before_fluid(sys_); });
+    for (std::size_t k = 0; k < n; ++k)
+      timed(cost_.effects[k].advance_fluid,
+            [&] { effects_[k]->advance_fluid(sys_, c.fluid_dt()); });
+    for (std::size_t k = 0; k < n; ++k)
+      timed(cost_.effects[k].after_fluid, [&] { effects_[k]->after_fluid(sys_); });
+    ++cost_.fluid_steps;
   }
   for (int s = 0; s < c.coupling_interval; ++s) {
     if (!sys_.grains.empty()) {
-      verlet_first_half(sys_);
+      timed(cost_.integrator, [&] { verlet_first_half(sys_); });
       compute_grain_forces();
-      verlet_second_half(sys_);
+      timed(cost_.integrator, [&] { verlet_second_half(sys_); });
     }
+    ++cost_.dem_steps;
     ++c.step;
     // Time from the step count, so long runs do not accumulate round-off.
     c.time = static_cast<double>(c.step) * c.dt;

@@ -5,6 +5,7 @@
 #include <memory>
 #include <vector>
 
+#include "sim/CostProfile.hpp"
 #include "sim/Effect.hpp"
 
 namespace bedshear {
@@ -42,11 +43,21 @@ class Simulation {
   // The tightest step limits over all effects.
   StepLimit step_limit() const;
 
+  // Times every phase of every effect from now on (a few clock reads per effect and DEM step:
+  // off by default, so that the verification cases' costs are the physics' alone).
+  void set_profiling(bool on);
+  const CostProfile& cost() const { return cost_; }
+
  private:
   void compute_grain_forces();  // adds every effect's forces to cleared ones
+  void sync_profile();
+  template <class F>
+  void timed(double& total, F&& f);
   System sys_;
   std::vector<std::unique_ptr<Effect>> effects_;
   bool initialised_ = false;
+  bool profiling_ = false;
+  CostProfile cost_;
 };
 
 }  // namespace bedshear
