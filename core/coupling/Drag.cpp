@@ -47,7 +47,7 @@ void Drag::before_fluid(System& sys) {
     ledger_[i] = {};
     const double a = std::clamp(w.sample(i, f.alpha), 1e-6, 1.0);
     const Vec3 u = w.sample(i, f.u);
-    const Vec3 v = g.fixed[i] ? Vec3{} : g.velocity[i];
+    const Vec3 v = g.motion_velocity(i);
     k_[i] = law_->coefficient({2 * g.radius[i], a, norm(u - v), f.density, f.viscosity});
     vref_[i] = v;
     uf_[i] = u;
@@ -82,7 +82,7 @@ void Drag::add_grain_forces(System& sys) {
   if (!sys.fluid || k_.size() != g.size()) return;
   const double h = eval_weight_ * sys.clock.dt;
   for (std::size_t i = 0; i < g.size(); ++i) {
-    const Vec3 v = g.fixed[i] ? Vec3{} : g.velocity[i];
+    const Vec3 v = g.motion_velocity(i);
     const Vec3 F = k_[i] * (uf_[i] - v);
     g.force[i] += F;
     if (!g.fixed[i]) ledger_[i] += h * F;  // fixed grains pass their drag to their support
@@ -102,7 +102,7 @@ void Drag::probe(const System& sys, std::map<std::string, double>& out) const {
   Vec3 F;
   double kmax = 0;
   for (std::size_t i = 0; i < k_.size() && i < sys.grains.size(); ++i) {
-    const Vec3 v = sys.grains.fixed[i] ? Vec3{} : sys.grains.velocity[i];
+    const Vec3 v = sys.grains.motion_velocity(i);
     F += k_[i] * (uf_[i] - v);
     kmax = std::max(kmax, k_[i]);
   }
@@ -110,17 +110,6 @@ void Drag::probe(const System& sys, std::map<std::string, double>& out) const {
   out["drag/force_y"] = F.y;
   out["drag/force_z"] = F.z;
   out["drag/max_coefficient"] = kmax;
-}
-
-void Drag::publish(const System& sys, std::vector<Dataset>& out) const {
-  Dataset d{"grains/drag_force", "N", {}, {k_.size(), 3}, "drag on each grain, K (u_f - v_p)"};
-  d.data.reserve(3 * k_.size());
-  for (std::size_t i = 0; i < k_.size() && i < sys.grains.size(); ++i) {
-    const Vec3 v = sys.grains.fixed[i] ? Vec3{} : sys.grains.velocity[i];
-    const Vec3 F = k_[i] * (uf_[i] - v);
-    d.data.insert(d.data.end(), {F.x, F.y, F.z});
-  }
-  out.push_back(std::move(d));
 }
 
 void Drag::save(StateWriter& w) const {

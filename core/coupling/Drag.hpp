@@ -29,7 +29,9 @@ class Drag final : public Effect {
   void after_fluid(System& sys) override;
   void add_grain_forces(System& sys) override;
   void probe(const System& sys, std::map<std::string, double>& out) const override;
-  void publish(const System& sys, std::vector<Dataset>& out) const override;
+  GrainForce grain_force() const override {
+    return {"force_drag", "fluid", "drag on each grain, K (u_f - v_p)"};
+  }
   void save(StateWriter& w) const override;
   void load(const StateReader& r) override;
 

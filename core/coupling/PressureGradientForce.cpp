@@ -21,14 +21,4 @@ void PressureGradientForce::add_grain_forces(System& sys) {
   for (std::size_t i = 0; i < g.size(); ++i) g.force[i] -= g.volume(i) * grad_p_[i];
 }
 
-void PressureGradientForce::publish(const System& sys, std::vector<Dataset>& out) const {
-  const GrainSet& g = sys.grains;
-  Dataset d{"grains/pressure_force", "N", {}, {grad_p_.size(), 3}, "-V_p grad p on each grain"};
-  for (std::size_t i = 0; i < grad_p_.size() && i < g.size(); ++i) {
-    const Vec3 F = -g.volume(i) * grad_p_[i];
-    d.data.insert(d.data.end(), {F.x, F.y, F.z});
-  }
-  out.push_back(std::move(d));
-}
-
 }  // namespace bedshear

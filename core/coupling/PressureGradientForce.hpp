@@ -16,7 +16,9 @@ class PressureGradientForce final : public Effect {
   std::string_view name() const override { return "pressure_gradient"; }
   void after_fluid(System& sys) override;
   void add_grain_forces(System& sys) override;
-  void publish(const System& sys, std::vector<Dataset>& out) const override;
+  GrainForce grain_force() const override {
+    return {"force_pressure", "fluid", "pressure-gradient force -V_p grad p on each grain"};
+  }
 
  private:
   std::vector<Vec3> grad_p_;  // at each grain, Pa/m

@@ -77,6 +77,14 @@ void VirtualMass::add_grain_forces(System& sys) {
   eval_weight_ = 1.0;
 }
 
+void VirtualMass::complete_grain_force(const System& sys, std::vector<Vec3>& f) const {
+  // The implicit part -m_a dv_p/dt, with dv_p/dt = F / (m + m_a) from the total applied force F.
+  const GrainSet& g = sys.grains;
+  for (std::size_t i = 0; i < f.size() && i < g.size(); ++i)
+    if (g.fixed[i] == GrainSet::kFree)
+      f[i] -= (g.added_mass[i] / (g.mass[i] + g.added_mass[i])) * g.force[i];
+}
+
 Vec3 VirtualMass::pending_impulse(const System& sys, const std::vector<Vec3>& v) const {
   Vec3 s;
   const GrainSet& g = sys.grains;

@@ -24,6 +24,11 @@ class VirtualMass final : public Effect {
   void advance_fluid(System& sys, double dt) override;
   void after_fluid(System& sys) override;
   void add_grain_forces(System& sys) override;
+  GrainForce grain_force() const override {
+    return {"force_virtual_mass", "fluid",
+            "virtual-mass force C rho_f V_p (Du_f/Dt - dv_p/dt), the implicit part included"};
+  }
+  void complete_grain_force(const System& sys, std::vector<Vec3>& f) const override;
   void save(StateWriter& w) const override;
   void load(const StateReader& r) override;
 

@@ -18,14 +18,4 @@ void ViscousForce::add_grain_forces(System& sys) {
   for (std::size_t i = 0; i < g.size(); ++i) g.force[i] += g.volume(i) * div_tau_[i];
 }
 
-void ViscousForce::publish(const System& sys, std::vector<Dataset>& out) const {
-  const GrainSet& g = sys.grains;
-  Dataset d{"grains/viscous_force", "N", {}, {div_tau_.size(), 3}, "V_p div(tau) on each grain"};
-  for (std::size_t i = 0; i < div_tau_.size() && i < g.size(); ++i) {
-    const Vec3 F = g.volume(i) * div_tau_[i];
-    d.data.insert(d.data.end(), {F.x, F.y, F.z});
-  }
-  out.push_back(std::move(d));
-}
-
 }  // namespace bedshear

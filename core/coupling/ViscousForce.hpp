@@ -14,7 +14,9 @@ class ViscousForce final : public Effect {
   std::string_view name() const override { return "viscous_force"; }
   void after_fluid(System& sys) override;
   void add_grain_forces(System& sys) override;
-  void publish(const System& sys, std::vector<Dataset>& out) const override;
+  GrainForce grain_force() const override {
+    return {"force_viscous", "fluid", "viscous-stress force V_p div(tau) on each grain"};
+  }
 
  private:
   std::vector<Vec3> div_tau_;  // at each grain, Pa/m

@@ -30,6 +30,9 @@ class Contacts final : public Effect {
   StepLimit step_limit(const System& sys) const override;
   void probe(const System& sys, std::map<std::string, double>& out) const override;
   void publish(const System& sys, std::vector<Dataset>& out) const override;
+  GrainForce grain_force() const override {
+    return {"force_contact_grains", "contact", "Hertz-Mindlin force from the other grains"};
+  }
   void save(StateWriter& w) const override;
   void load(const StateReader& r) override;
 

@@ -13,6 +13,7 @@ class Gravity final : public Effect {
   std::string_view name() const override { return "gravity"; }
   void setup(System& sys) override;
   void add_grain_forces(System& sys) override;
+  GrainForce grain_force() const override { return {"force_gravity", "", "weight m g"}; }
 
  private:
   Vec3 g_;

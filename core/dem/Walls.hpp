@@ -49,6 +49,9 @@ class Walls final : public Effect {
   StepLimit step_limit(const System& sys) const override;
   void probe(const System& sys, std::map<std::string, double>& out) const override;
   void publish(const System& sys, std::vector<Dataset>& out) const override;
+  GrainForce grain_force() const override {
+    return {"force_contact_walls", "contact", "Hertz-Mindlin force from the walls and the lid"};
+  }
   void save(StateWriter& w) const override;
   void load(const StateReader& r) override;
 

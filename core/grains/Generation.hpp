@@ -22,6 +22,8 @@ struct GrainBatch {
   std::vector<Vec3> positions;
   std::vector<double> diameters;
   std::vector<Vec3> velocities;  // empty: at rest
+  std::vector<Vec3> omegas;      // angular velocities; empty: not spinning
+  std::vector<int> fixed_each;   // per explicit grain, 1: held in place; empty: as `motion`
 
   // Generated grains: Gaussian diameters truncated at mean ± cut, placed at random without
   // overlap inside [region_lo, region_hi]. Either `count` or `solid_volume` sets how many.
@@ -30,8 +32,11 @@ struct GrainBatch {
   double diameter_mean = 0, diameter_std = 0, diameter_cut = 0;  // m
   Vec3 region_lo, region_hi;
   std::uint64_t seed = 1;
-};
 
+  // How every grain of the batch moves (GrainSet::fixed): free, held in place, or at its given
+  // velocity and angular velocity whatever the forces.
+  std::uint8_t motion = GrainSet::kFree;
+};
 
 // Appends the batch's grains to `grains` (ids continue from the largest present). Generated
 // grains do not overlap each other nor any grain already present (periodic images included when

@@ -24,7 +24,10 @@ struct GrainSet {
   std::vector<double>
       added_mass;            // kg, set by effects that treat inertia implicitly (virtual mass)
   std::vector<int> species;  // index into System::species
-  std::vector<std::uint8_t> fixed;  // 1: held in place (frozen beds, probes)
+  // How the grain moves: kFree under its forces; kHeld in place (frozen beds, roughness
+  // layers); kPrescribed at its velocity and angular velocity, held constant (drag checks).
+  static constexpr std::uint8_t kFree = 0, kHeld = 1, kPrescribed = 2;
+  std::vector<std::uint8_t> fixed;
 
   std::size_t size() const { return position.size(); }
   bool empty() const { return position.empty(); }
@@ -37,6 +40,8 @@ struct GrainSet {
   double volume(std::size_t i) const {
     return 4.0 / 3.0 * std::numbers::pi * radius[i] * radius[i] * radius[i];
   }
+  // The velocity the grain moves with: zero when held, whatever `velocity` holds.
+  Vec3 motion_velocity(std::size_t i) const { return fixed[i] == kHeld ? Vec3{} : velocity[i]; }
   double kinetic_energy() const;  // translational + rotational, J
   Vec3 momentum() const;          // kg m/s
 };

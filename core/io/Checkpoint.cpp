@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-
 #include "common/Error.hpp"
 #include "io/Hdf5.hpp"
 
@@ -42,8 +41,12 @@ class H5StateReader final : public StateReader {
 };
 
 // Doubles round-trip exactly through HDF5's native double; bools and small ints go as int64.
-std::vector<std::int64_t> widen(const std::vector<int>& v) { return {v.begin(), v.end()}; }
-std::vector<std::int64_t> widen(const std::vector<std::uint8_t>& v) { return {v.begin(), v.end()}; }
+std::vector<std::int64_t> widen(const std::vector<int>& v) {
+  return {v.begin(), v.end()};
+}
+std::vector<std::int64_t> widen(const std::vector<std::uint8_t>& v) {
+  return {v.begin(), v.end()};
+}
 
 std::vector<Vec3> flat_to_vec3(const std::vector<double>& d) {
   std::vector<Vec3> v(d.size() / 3);
@@ -65,7 +68,8 @@ void fluid_arrays(FluidField& f, auto&& real, auto&& vec) {
 
 }  // namespace
 
-void write_checkpoint(const std::string& path, const Simulation& sim, const std::string& scene_text) {
+void write_checkpoint(const std::string& path, const Simulation& sim,
+                      const std::string& scene_text) {
   const System& s = sim.system();
   const GrainSet& g = s.grains;
   h5::AtomicFile af(path);
@@ -97,6 +101,13 @@ void write_checkpoint(const std::string& path, const Simulation& sim, const std:
     e->save(w);
   }
   f.write_strings("effects_list", names);
+  // The per-grain force record, so that a snapshot at the restart time has it too.
+  std::vector<std::string> recorded;
+  for (const auto& r : sim.grain_forces()) {
+    recorded.push_back(r.what.name);
+    f.write("recorded_forces/" + r.what.name, r.force);
+  }
+  f.write_strings("recorded_forces_list", recorded);
   f.write_strings("scene", {scene_text});
   af.commit();
 }
@@ -112,8 +123,8 @@ void read_checkpoint(const std::string& path, Simulation& sim) {
     throw IoError("checkpoint '" + path + "' was written by a scene with other effects");
   const auto id = f.read_int("grains/id");
   if (id.size() != g.size())
-    throw IoError(fmt::format("checkpoint '{}' holds {} grains, the scene {}", path, id.size(),
-                              g.size()));
+    throw IoError(
+        fmt::format("checkpoint '{}' holds {} grains, the scene {}", path, id.size(), g.size()));
   s.clock.step = f.read_int("clock/step").at(0);
   s.clock.time = f.read_real("clock/time").at(0);
   g.id = id;
@@ -148,6 +159,12 @@ void read_checkpoint(const std::string& path, Simulation& sim) {
     H5StateReader r(f, "effects/" + std::string(e->name()) + "/");
     e->load(r);
   }
+  sim.grain_forces().clear();
+  if (f.exists("recorded_forces_list"))
+    for (const auto& name : f.read_strings("recorded_forces_list"))
+      for (const auto& e : sim.effects())
+        if (e->grain_force().name == name)
+          sim.grain_forces().push_back({e->grain_force(), f.read_vec3("recorded_forces/" + name)});
 }
 
 }  // namespace bedshear

@@ -3,18 +3,39 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <limits>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "common/Error.hpp"
 #include "io/Checkpoint.hpp"
 #include "io/Hdf5.hpp"
 #include "io/Snapshot.hpp"
+#include "io/Xdmf.hpp"
 
 namespace bedshear {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+// The liquid's grid: cell edges per axis (z possibly stretched) and the cell numbering.
+void write_grid(h5::File& f, const Grid& g) {
+  std::vector<double> x(g.nx + 1), y(g.ny + 1);
+  for (int i = 0; i <= g.nx; ++i) x[i] = g.lo.x + i * g.dx();
+  for (int j = 0; j <= g.ny; ++j) y[j] = g.lo.y + j * g.dy();
+  f.write("fluid/grid/x", x, 1, "m");
+  f.write("fluid/grid/y", y, 1, "m");
+  f.write("fluid/grid/z", g.zf, 1, "m");
+  f.attribute("fluid", "nx", static_cast<long long>(g.nx));
+  f.attribute("fluid", "ny", static_cast<long long>(g.ny));
+  f.attribute("fluid", "nz", static_cast<long long>(g.nz));
+  f.attribute("fluid", "layout",
+              std::string("cell-centred fields, one row per cell, cell (i, j, k) in row "
+                          "i + nx (j + ny k): x fastest, then y, then z"));
+}
+
+}  // namespace
 
 void prepare_output_folder(const std::string& folder, const std::string& where) {
   std::error_code ec;
@@ -22,9 +43,10 @@ void prepare_output_folder(const std::string& folder, const std::string& where) 
   const fs::path probe = fs::path(folder) / ".write-test";
   std::ofstream test(probe);
   if (ec || !test)
-    throw InputError(where, "cannot write to output folder '" + folder + "'" +
-                                (ec ? " (" + ec.message() + ")" : ""),
-                     "choose a writable folder with [output] folder = \"...\" or fix its permissions");
+    throw InputError(
+        where,
+        "cannot write to output folder '" + folder + "'" + (ec ? " (" + ec.message() + ")" : ""),
+        "choose a writable folder with [output] folder = \"...\" or fix its permissions");
   test.close();
   fs::remove(probe, ec);
 }
@@ -60,20 +82,25 @@ void RunOutput::observe(const System& sys, const std::vector<std::unique_ptr<Eff
   const double eps = 0.5 * sys.clock.dt;
   if (t + eps >= next_sample_) {
     sample(sys, effects);
-    next_sample_ = settings_.timeseries_interval > 0 ? next_sample_ + settings_.timeseries_interval
-                                                     : t;
+    next_sample_ =
+        settings_.timeseries_interval > 0 ? next_sample_ + settings_.timeseries_interval : t;
   }
   if (t + eps >= next_snapshot_) {
     write_snapshot(sys, effects);
-    next_snapshot_ = settings_.snapshot_interval > 0
-                         ? next_snapshot_ + settings_.snapshot_interval
-                         : std::numeric_limits<double>::infinity();
+    next_snapshot_ = settings_.snapshot_interval > 0 ? next_snapshot_ + settings_.snapshot_interval
+                                                     : std::numeric_limits<double>::infinity();
     write_timeseries();
   }
   if (t + eps >= next_checkpoint_) {
     write_checkpoint((fs::path(settings_.folder) / "checkpoint.h5").string(), sim_, scene_text_);
     next_checkpoint_ += settings_.checkpoint_interval;
   }
+}
+
+bool RunOutput::wants_grain_forces(const System& sys) const {
+  // The next fluid step ends at or after the next snapshot (the time loop records the last
+  // step of a run itself).
+  return sys.clock.time + sys.clock.fluid_dt() + 0.5 * sys.clock.dt >= next_snapshot_;
 }
 
 void RunOutput::finish(const System& sys, const std::vector<std::unique_ptr<Effect>>& effects) {
@@ -112,6 +139,7 @@ void RunOutput::write_snapshot(const System& sys,
   f.write("grains/radius", g.radius, 1, "m");
   f.write("grains/species", g.species);
   f.write("grains/force", g.force, "N");
+  write_grain_forces(f, g.size());
   std::vector<Dataset> extra;
   for (const auto& e : effects) e->publish(sys, extra);
   for (const auto& d : extra) {
@@ -123,6 +151,7 @@ void RunOutput::write_snapshot(const System& sys,
   f.write_strings("species", species);
   f.write("box/lo", std::vector<double>{sys.domain.lo.x, sys.domain.lo.y, sys.domain.lo.z}, 1, "m");
   f.write("box/hi", std::vector<double>{sys.domain.hi.x, sys.domain.hi.y, sys.domain.hi.z}, 1, "m");
+  if (sys.fluid) write_grid(f, sys.fluid->grid);
   f.attribute("/", "time", sys.clock.time);
   f.attribute("/", "step", sys.clock.step);
   af.commit();
@@ -131,7 +160,34 @@ void RunOutput::write_snapshot(const System& sys,
   snapshot_times_.push_back(sys.clock.time);
   snapshot_grains_.push_back(g.size());
   snapshot_index_.push_back(index);
-  write_xdmf();
+  write_xdmf(sys);
+}
+
+// Each effect's recorded force, and the sums F_c (contact) and F_fp (fluid) of their groups.
+void RunOutput::write_grain_forces(h5::File& f, std::size_t grains) const {
+  struct Sum {
+    std::string name, doc;
+    std::vector<Vec3> force;
+  };
+  std::vector<Sum> sums{{"contact", "F_c: every contact force (grains and walls)", {}},
+                        {"fluid", "F_fp: every force of the liquid on the grain", {}}};
+  for (const auto& r : sim_.grain_forces()) {
+    if (r.force.size() != grains) continue;  // recorded before grains were added
+    const std::string name = "grains/" + r.what.name;
+    f.write(name, r.force, "N");
+    f.attribute(name, "doc", r.what.doc);
+    for (Sum& s : sums) {
+      if (s.name != r.what.group) continue;
+      s.force.resize(grains);
+      for (std::size_t i = 0; i < grains; ++i) s.force[i] += r.force[i];
+    }
+  }
+  for (const Sum& s : sums) {
+    if (s.force.empty()) continue;
+    const std::string name = "grains/force_" + s.name;
+    f.write(name, s.force, "N");
+    f.attribute(name, "doc", s.doc);
+  }
 }
 
 void RunOutput::write_timeseries() const {
@@ -141,38 +197,12 @@ void RunOutput::write_timeseries() const {
   af.commit();
 }
 
-void RunOutput::write_xdmf() const {
-  std::string x =
-      "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n"
-      "<Grid Name=\"grains\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-  for (std::size_t s = 0; s < snapshot_times_.size(); ++s) {
-    const std::string file = fmt::format("snapshots/{:06d}.h5", snapshot_index_[s]);
-    const std::size_t n = snapshot_grains_[s];
-    auto item = [&](const std::string& set, int cols, const char* type) {
-      return fmt::format(
-          "  <DataItem Dimensions=\"{}{}\" NumberType=\"{}\" Precision=\"8\" Format=\"HDF\">"
-          "{}:/grains/{}</DataItem>\n",
-          n, cols > 1 ? fmt::format(" {}", cols) : "", type, file, set);
-    };
-    x += fmt::format(" <Grid Name=\"t{}\" GridType=\"Uniform\">\n  <Time Value=\"{:.17g}\"/>\n", s,
-                     snapshot_times_[s]);
-    x += fmt::format("  <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"{}\"/>\n", n);
-    x += "  <Geometry GeometryType=\"XYZ\">\n" + item("position", 3, "Float") + "  </Geometry>\n";
-    x += "  <Attribute Name=\"radius\" Center=\"Node\">\n" + item("radius", 1, "Float") +
-         "  </Attribute>\n";
-    x += "  <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">\n" +
-         item("velocity", 3, "Float") + "  </Attribute>\n";
-    x += "  <Attribute Name=\"species\" Center=\"Node\">\n" +
-         fmt::format("  <DataItem Dimensions=\"{}\" NumberType=\"Int\" Precision=\"4\" "
-                     "Format=\"HDF\">{}:/grains/species</DataItem>\n",
-                     n, file) +
-         "  </Attribute>\n </Grid>\n";
-  }
-  x += "</Grid>\n</Domain>\n</Xdmf>\n";
-  const fs::path path = fs::path(settings_.folder) / "run.xmf";
-  const fs::path tmp = path.string() + ".partial";
-  std::ofstream(tmp) << x;
-  fs::rename(tmp, path);
+void RunOutput::write_xdmf(const System& sys) const {
+  std::vector<XdmfSnapshot> list;
+  for (std::size_t s = 0; s < snapshot_times_.size(); ++s)
+    list.push_back({snapshot_times_[s], snapshot_index_[s], snapshot_grains_[s]});
+  write_xdmf_file((fs::path(settings_.folder) / "run.xmf").string(), list,
+                  sys.fluid ? &sys.fluid->grid : nullptr);
 }
 
 }  // namespace bedshear

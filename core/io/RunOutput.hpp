@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "io/Hdf5.hpp"
 #include "io/OutputSettings.hpp"
 #include "sim/TimeLoop.hpp"
 
@@ -22,14 +23,16 @@ class RunOutput final : public Observer {
   void start(const System&, const std::vector<std::unique_ptr<Effect>>&) override;
   void observe(const System&, const std::vector<std::unique_ptr<Effect>>&) override;
   void finish(const System&, const std::vector<std::unique_ptr<Effect>>&) override;
+  bool wants_grain_forces(const System&) const override;
 
   int snapshots_written() const { return static_cast<int>(snapshot_times_.size()); }
 
  private:
   void write_snapshot(const System&, const std::vector<std::unique_ptr<Effect>>&);
+  void write_grain_forces(h5::File& f, std::size_t grains) const;
   void sample(const System&, const std::vector<std::unique_ptr<Effect>>&);
   void write_timeseries() const;
-  void write_xdmf() const;
+  void write_xdmf(const System&) const;
 
   OutputSettings settings_;
   std::string scene_text_;

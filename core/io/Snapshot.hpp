@@ -3,11 +3,14 @@
 // read back. Each snapshot is one file <folder>/snapshots/NNNNNN.h5 (layout in docs/output.md):
 //   /  attributes: time [s], step
 //   grains/id (N, int64), position (N x 3, m), velocity (N x 3, m/s), omega (N x 3, rad/s),
-//          radius (N, m), species (N, int32), force (N x 3, N: total of the step),
-//          force_fluid, force_contact (N x 3, N; when the effects that make them are on)
+//          radius (N, m), species (N, int32), force (N x 3, N: applied force of the step),
+//          force_<part> of each effect that makes one (gravity, contact_grains, contact_walls,
+//          drag, pressure, viscous, virtual_mass) and the sums force_contact (F_c) and
+//          force_fluid (F_fp) (N x 3, N; when the effects that make them are on)
 //   contacts/i, j (M, grain ids; j < 0 for a wall), point (M x 3, m), force_normal (M x 3, N),
 //          force_tangential (M x 3, N)                          (when contacts are on)
-//   fluid/...  cell fields                                      (when the fluid is on)
+//   fluid/velocity, alpha, pressure (cells), grid/x, y, z (cell edges); attributes nx, ny,
+//          nz, layout                                           (when the fluid is on)
 //   species (names), box/lo, box/hi (m)
 #include <cstdint>
 #include <string>

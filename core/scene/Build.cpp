@@ -48,23 +48,34 @@ void add_from_snapshot(const GrainBatch& batch, int species, System& sys, const 
                      "check the snapshot and the box size");
 }
 
+// The batch's grains from `first` on: held ones at rest, the others as the batch says.
+void set_motion(const GrainBatch& batch, std::size_t first, GrainSet& g) {
+  for (std::size_t i = first; i < g.size(); ++i) {
+    const std::size_t k = i - first;
+    g.fixed[i] =
+        k < batch.fixed_each.size() && batch.fixed_each[k] == 1 ? GrainSet::kHeld : batch.motion;
+    if (g.fixed[i] == GrainSet::kHeld) g.velocity[i] = g.omega[i] = {};
+  }
+}
+
 void place_grains(const Scene& scene, System& sys) {
   for (std::size_t b = 0; b < scene.batches.size(); ++b) {
     const GrainBatch& batch = scene.batches[b];
     const int sp = scene.batch_species[b];
     const std::string at = fmt::format("{}: [[grains]] #{}", scene.file, b + 1);
+    const std::size_t first = sys.grains.size();
     if (!batch.from_snapshot.empty()) {
       add_from_snapshot(batch, sp, sys, at);
-      continue;
-    }
-    if (batch.positions.empty()) {
+    } else if (batch.positions.empty()) {
       generate_batch(batch, sp, sys.domain.lo, sys.domain.hi, sys.domain.periodic, at, sys.grains);
-      continue;
+    } else {
+      std::int64_t next = next_id(sys.grains);
+      for (std::size_t i = 0; i < batch.positions.size(); ++i)
+        sys.grains.add(next++, batch.positions[i], batch.diameters[i], batch.density, sp,
+                       batch.velocities.empty() ? Vec3{} : batch.velocities[i],
+                       batch.omegas.empty() ? Vec3{} : batch.omegas[i]);
     }
-    std::int64_t next = next_id(sys.grains);
-    for (std::size_t i = 0; i < batch.positions.size(); ++i)
-      sys.grains.add(next++, batch.positions[i], batch.diameters[i], batch.density, sp,
-                     batch.velocities.empty() ? Vec3{} : batch.velocities[i]);
+    set_motion(batch, first, sys.grains);
   }
 }
 
@@ -97,15 +108,16 @@ std::unique_ptr<Simulation> build_simulation(const Scene& scene, const EffectReg
   const StepLimit lim = sim->step_limit();
   const double dt = scene.run.dt;
   if (dt > lim.refuse)
-    throw InputError(scene.file + ": [run] key 'dt'",
-                     fmt::format("dt = {:g} s is above the stability bound {:g} s ({})", dt,
-                                 lim.refuse, lim.reason),
-                     fmt::format("choose dt <= {:.3g} s (recommended <= {:.3g} s)", lim.refuse,
-                                 lim.warn));
+    throw InputError(
+        scene.file + ": [run] key 'dt'",
+        fmt::format("dt = {:g} s is above the stability bound {:g} s ({})", dt, lim.refuse,
+                    lim.reason),
+        fmt::format("choose dt <= {:.3g} s (recommended <= {:.3g} s)", lim.refuse, lim.warn));
   if (dt > lim.warn)
-    warnings.push_back(fmt::format("[run] dt = {:g} s is above the recommended {:g} s ({}): "
-                                   "results lose accuracy",
-                                   dt, lim.warn, lim.reason));
+    warnings.push_back(
+        fmt::format("[run] dt = {:g} s is above the recommended {:g} s ({}): "
+                    "results lose accuracy",
+                    dt, lim.warn, lim.reason));
   return sim;
 }
 

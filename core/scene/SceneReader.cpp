@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -15,8 +16,8 @@ namespace bedshear {
 
 namespace {
 
-const std::vector<std::string> kTopLevel = {"domain", "materials", "grains", "run", "output",
-                                            "effects"};
+const std::vector<std::string> kTopLevel = {"domain", "materials", "grains",      "run",
+                                            "output", "effects",   "trajectories"};
 
 Domain make_domain(const Params& p, const std::string& at) {
   Domain d;
@@ -64,11 +65,51 @@ Vec3 row3(const std::vector<double>& r, const std::string& at, const std::string
   return {r[0], r[1], r[2]};
 }
 
+// A list given per explicit grain: none, or one per position.
+void per_position(std::size_t given, std::size_t n, const std::string& at, const std::string& key) {
+  if (given != 0 && given != n)
+    throw InputError(at + " key '" + key + "'", fmt::format("{} rows for {} positions", given, n),
+                     "give one per position, or none");
+}
+
+// fixed, fixed_each and prescribed: how the batch's grains move (GrainSet::fixed).
+void read_motion(const Params& p, GrainBatch& b, const std::string& at) {
+  for (double f : p.real_list("fixed_each")) {
+    if (f != 0 && f != 1)
+      throw InputError(at + " key 'fixed_each'", fmt::format("value {:g} is neither 0 nor 1", f),
+                       "write 1 for a held grain and 0 for a free one");
+    b.fixed_each.push_back(static_cast<int>(f));
+  }
+  const bool fixed = p.boolean("fixed"), prescribed = p.boolean("prescribed");
+  if (fixed + prescribed + !b.fixed_each.empty() > 1)
+    throw InputError(at + " key 'fixed'",
+                     "more than one of fixed, fixed_each and prescribed is set",
+                     "hold grains with fixed (or fixed_each), or move them with prescribed");
+  if ((!b.omegas.empty() || !b.fixed_each.empty()) && p.table("positions").empty())
+    throw InputError(at + " key '" + (b.omegas.empty() ? "fixed_each" : "omegas") + "'",
+                     "given for grains without explicit positions",
+                     "list the grains with positions, or use fixed = true for the whole batch");
+  auto held = [&](std::size_t i) {
+    return fixed || (i < b.fixed_each.size() && b.fixed_each[i] == 1);
+  };
+  for (const auto* rows : {&b.velocities, &b.omegas})
+    for (std::size_t i = 0; i < rows->size(); ++i)
+      if (held(i) && norm2((*rows)[i]) > 0)
+        throw InputError(at + " key 'fixed'",
+                         fmt::format("held grain {} is given a velocity or angular velocity", i),
+                         "remove it from velocities/omegas, or use prescribed = true to move "
+                         "grains at them");
+  if (fixed) b.motion = GrainSet::kHeld;
+  if (prescribed) b.motion = GrainSet::kPrescribed;
+}
+
 GrainBatch make_batch(const Params& p, const Domain& d, const std::string& at) {
   GrainBatch b;
   b.species = p.text("species");
   for (const auto& r : p.table("positions")) b.positions.push_back(row3(r, at, "positions"));
   for (const auto& r : p.table("velocities")) b.velocities.push_back(row3(r, at, "velocities"));
+  for (const auto& r : p.table("omegas")) b.omegas.push_back(row3(r, at, "omegas"));
+  read_motion(p, b, at);
   b.diameters = p.real_list("diameters");
   b.count = p.integer("count");
   b.solid_volume = p.real("solid_volume");
@@ -95,10 +136,9 @@ GrainBatch make_batch(const Params& p, const Domain& d, const std::string& at) {
       throw InputError(at + " key 'diameters'",
                        fmt::format("{} diameters for {} positions", b.diameters.size(), n),
                        "give one diameter for all, or one per position");
-    if (!b.velocities.empty() && b.velocities.size() != n)
-      throw InputError(at + " key 'velocities'",
-                       fmt::format("{} velocities for {} positions", b.velocities.size(), n),
-                       "give one velocity per position, or none");
+    per_position(b.velocities.size(), n, at, "velocities");
+    per_position(b.omegas.size(), n, at, "omegas");
+    per_position(b.fixed_each.size(), n, at, "fixed_each");
     if (b.count > 0 || b.solid_volume > 0)
       throw InputError(at, "both explicit positions and count/solid_volume are set",
                        "use positions for explicit grains, or count/solid_volume to generate");
@@ -125,7 +165,8 @@ GrainBatch make_batch(const Params& p, const Domain& d, const std::string& at) {
                      "choose diameter_cut < diameter");
   for (int a = 0; a < 3; ++a) {
     if (!(b.region_hi[a] > b.region_lo[a]))
-      throw InputError(at + " key 'region_hi'", "the region is empty along " + std::string(1, "xyz"[a]),
+      throw InputError(at + " key 'region_hi'",
+                       "the region is empty along " + std::string(1, "xyz"[a]),
                        "set region_hi > region_lo in every component");
     if (b.region_lo[a] < d.lo[a] || b.region_hi[a] > d.hi[a])
       throw InputError(at + " key 'region_lo'", "the region reaches outside the box",
@@ -134,9 +175,32 @@ GrainBatch make_batch(const Params& p, const Domain& d, const std::string& at) {
   return b;
 }
 
+TrajectorySettings make_trajectories(const Params& p, const std::string& at) {
+  TrajectorySettings t;
+  t.on = true;
+  for (double id : p.real_list("ids")) {
+    if (id != std::floor(id))
+      throw InputError(at + " key 'ids'", fmt::format("{:g} is not a grain id", id),
+                       "give whole numbers, the grains/id of a snapshot");
+    t.ids.push_back(static_cast<std::int64_t>(id));
+  }
+  t.lo = p.vector3("region_lo");
+  t.hi = p.vector3("region_hi");
+  t.region = t.hi.x > t.lo.x && t.hi.y > t.lo.y && t.hi.z > t.lo.z;
+  if (!t.region && !(t.hi == t.lo))
+    throw InputError(at + " key 'region_hi'", "the region is empty along some axis",
+                     "set region_hi > region_lo in every component");
+  if (t.ids.empty() && !t.region)
+    throw InputError(at, "no grains chosen: neither ids nor a region is set",
+                     "set ids = [0, 3] or region_lo and region_hi");
+  t.every = p.integer("every");
+  return t;
+}
+
 }  // namespace
 
-Scene parse_scene(const std::string& text, const std::string& name, const EffectRegistry& registry) {
+Scene parse_scene(const std::string& text, const std::string& name,
+                  const EffectRegistry& registry) {
   toml::value root;
   try {
     std::istringstream in(text);
@@ -158,7 +222,8 @@ Scene parse_scene(const std::string& text, const std::string& name, const Effect
     if (std::find(kTopLevel.begin(), kTopLevel.end(), k) == kTopLevel.end())
       throw InputError(where(root.as_table().at(k), name) + ": top-level key '" + k + "'",
                        "unknown section" + did_you_mean(k, kTopLevel),
-                       "use [domain], [[materials]], [[grains]], [effects.NAME], [run], [output]");
+                       "use [domain], [[materials]], [[grains]], [effects.NAME], [run], [output], "
+                       "[trajectories]");
   auto section = [&](const std::string& key) -> toml::value {
     return root.contains(key) ? root.at(key) : toml::value(toml::table{});
   };
@@ -166,11 +231,17 @@ Scene parse_scene(const std::string& text, const std::string& name, const Effect
   const Params domain = validate_table(section("domain"), domain_schema(), "[domain]", name);
   s.domain = make_domain(domain, name + ": [domain]");
 
-  if (!root.contains("materials") || !root.at("materials").is_array())
-    throw InputError(name + ": [[materials]]", "no materials",
+  // A liquid-only scene (no grains) needs no material.
+  if (root.contains("materials") && !root.at("materials").is_array())
+    throw InputError(where(root.at("materials"), name) + ": materials",
+                     "materials must be an array of tables",
+                     "write each material as [[materials]]");
+  if (!root.contains("materials") && root.contains("grains"))
+    throw InputError(name + ": [[materials]]", "no materials, but the scene has [[grains]]",
                      "add at least one [[materials]] table with a name");
   int n = 0;
-  for (const auto& t : root.at("materials").as_array()) {
+  const toml::array none;
+  for (const auto& t : root.contains("materials") ? root.at("materials").as_array() : none) {
     const std::string label = fmt::format("[[materials]] #{}", ++n);
     Material m = make_material(validate_table(t, material_schema(), label, name));
     if (index_of(s.materials, m.name) >= 0)
@@ -192,10 +263,10 @@ Scene parse_scene(const std::string& text, const std::string& name, const Effect
       if (mat < 0) {
         std::vector<std::string> names;
         for (const auto& m : s.materials) names.push_back(m.name);
-        throw InputError(at + " key 'material'",
-                         "no material '" + p.text("material") + "'" +
-                             did_you_mean(p.text("material"), names),
-                         "name one of the [[materials]]");
+        throw InputError(
+            at + " key 'material'",
+            "no material '" + p.text("material") + "'" + did_you_mean(p.text("material"), names),
+            "name one of the [[materials]]");
       }
       GrainBatch b = make_batch(p, s.domain, at);
       b.density = s.materials[mat].density;
@@ -250,6 +321,10 @@ Scene parse_scene(const std::string& text, const std::string& name, const Effect
   s.output.timeseries_interval = out.real("timeseries_interval");
   s.output.checkpoint_interval = out.real("checkpoint_interval");
   s.output.progress_interval = out.real("progress_interval");
+  if (root.contains("trajectories"))
+    s.output.trajectories = make_trajectories(
+        validate_table(root.at("trajectories"), trajectories_schema(), "[trajectories]", name),
+        where(root.at("trajectories"), name) + ": [trajectories]");
   return s;
 }
 

@@ -12,6 +12,7 @@ SectionSchema material_schema();
 SectionSchema grains_schema();
 SectionSchema run_schema();
 SectionSchema output_schema();
+SectionSchema trajectories_schema();
 std::vector<SectionSchema> scene_sections();  // all of the above, in file order
 
 }  // namespace bedshear

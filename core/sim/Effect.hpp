@@ -28,6 +28,14 @@ struct StepLimit {
   std::string reason;  // e.g. "20 % of the Rayleigh time of the smallest grain (d = 1.8 mm)"
 };
 
+// The force an effect adds to each grain, as snapshots name it: `grains/<name>`, summed with
+// the others of its `group` ("contact": F_c, "fluid": F_fp) when the group is not empty.
+struct GrainForce {
+  std::string name;  // e.g. "force_drag"; empty: the effect adds no grain force
+  std::string group;
+  std::string doc;
+};
+
 class Effect {
  public:
   virtual ~Effect() = default;
@@ -44,6 +52,12 @@ class Effect {
   // The DEM step this effect tolerates: above `warn` the run is accurate no more (e.g. 20 % of
   // the Rayleigh time), above `refuse` it is unstable and the scene is refused.
   virtual StepLimit step_limit(const System&) const { return {}; }
+
+  // What add_grain_forces adds, for the per-grain force record (Simulation::grain_forces).
+  virtual GrainForce grain_force() const { return {}; }
+  // Completes the recorded force `f` (what add_grain_forces added) with what the effect applies
+  // implicitly, once every effect has added its forces (the added mass of the virtual mass).
+  virtual void complete_grain_force(const System&, std::vector<Vec3>& /*f*/) const {}
 
   // Scalars for the time series (e.g. "contacts/count", "fluid/max_mass_residual").
   virtual void probe(const System&, std::map<std::string, double>&) const {}

@@ -25,9 +25,10 @@ void verlet_first_half(System& sys) {
     const Vec3 f = force[i], t = torque[i];
     force[i] = {};
     torque[i] = {};
-    if (fixed[i]) {
+    if (fixed[i]) {  // held or prescribed: v and omega stay; a prescribed grain drifts
       ve[i] = v[i];
       we[i] = w[i];
+      if (fixed[i] == GrainSet::kPrescribed) x[i] = box.wrap(x[i] + dt * v[i]);
       continue;
     }
     const Vec3 dv = (0.5 * dt / (mass[i] + added[i])) * f;

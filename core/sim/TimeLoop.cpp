@@ -29,8 +29,29 @@ StepLimit Simulation::step_limit() const {
   return all;
 }
 
-void Simulation::compute_grain_forces() {
-  for (auto& e : effects_) e->add_grain_forces(sys_);
+void Simulation::compute_grain_forces(bool record) {
+  if (!record) {
+    for (auto& e : effects_) e->add_grain_forces(sys_);
+    return;
+  }
+  std::vector<Vec3>& f = sys_.grains.force;
+  std::vector<Vec3> before;
+  recorded_.clear();
+  std::vector<const Effect*> by;
+  for (auto& e : effects_) {
+    GrainForce what = e->grain_force();
+    if (what.name.empty()) {
+      e->add_grain_forces(sys_);
+      continue;
+    }
+    before = f;
+    e->add_grain_forces(sys_);
+    std::vector<Vec3> part(f.size());
+    for (std::size_t i = 0; i < f.size(); ++i) part[i] = f[i] - before[i];
+    recorded_.push_back({std::move(what), std::move(part)});
+    by.push_back(e.get());
+  }
+  for (std::size_t k = 0; k < by.size(); ++k) by[k]->complete_grain_force(sys_, recorded_[k].force);
 }
 
 void Simulation::initialise() {
@@ -42,7 +63,7 @@ void Simulation::initialise() {
     for (auto& e : effects_) e->after_fluid(sys_);
   }
   sys_.grains.clear_forces();  // in a step, the first half of the integrator clears them
-  compute_grain_forces();
+  compute_grain_forces(true);
   initialised_ = true;
 }
 
@@ -62,7 +83,7 @@ void Simulation::step() {
   for (int s = 0; s < c.coupling_interval; ++s) {
     if (!sys_.grains.empty()) {
       verlet_first_half(sys_);
-      compute_grain_forces();
+      compute_grain_forces(record_next_ && s + 1 == c.coupling_interval);
       verlet_second_half(sys_);
     }
     ++c.step;
@@ -78,6 +99,9 @@ void Simulation::run(double end_time, long long max_steps,
   long long n = 0;
   const double tol = 0.5 * sys_.clock.dt;
   while (sys_.clock.time + tol < end_time && n < max_steps) {
+    // The last step is recorded too: its state is the run's final output.
+    record_next_ = n + 1 == max_steps || sys_.clock.time + sys_.clock.fluid_dt() + tol >= end_time;
+    for (auto* o : observers) record_next_ = record_next_ || o->wants_grain_forces(sys_);
     step();
     ++n;
     for (auto* o : observers) o->observe(sys_, effects_);

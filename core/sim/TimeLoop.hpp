@@ -15,6 +15,8 @@ class Observer {
   virtual ~Observer() = default;
   virtual void start(const System&, const std::vector<std::unique_ptr<Effect>>&) {}
   virtual void observe(const System&, const std::vector<std::unique_ptr<Effect>>&) = 0;
+  // Whether the observation after the next fluid step needs the per-grain force record.
+  virtual bool wants_grain_forces(const System&) const { return false; }
   virtual void finish(const System&, const std::vector<std::unique_ptr<Effect>>&) {}
 };
 
@@ -42,11 +44,25 @@ class Simulation {
   // The tightest step limits over all effects.
   StepLimit step_limit() const;
 
+  // What each effect added to each grain at the last recorded force evaluation: the initial
+  // one, the last DEM step of the fluid steps that an observer asked for and of a run's last
+  // fluid step (the
+  // difference of the total force across the effect, so the physics is the same with or
+  // without the record). Restored from checkpoints.
+  struct RecordedForce {
+    GrainForce what;
+    std::vector<Vec3> force;  // N, per grain
+  };
+  const std::vector<RecordedForce>& grain_forces() const { return recorded_; }
+  std::vector<RecordedForce>& grain_forces() { return recorded_; }
+
  private:
-  void compute_grain_forces();  // adds every effect's forces to cleared ones
+  void compute_grain_forces(bool record);  // adds every effect's forces to cleared ones
   System sys_;
   std::vector<std::unique_ptr<Effect>> effects_;
   bool initialised_ = false;
+  bool record_next_ = false;  // record the forces of the next fluid step's last DEM step
+  std::vector<RecordedForce> recorded_;
 };
 
 }  // namespace bedshear

@@ -5,11 +5,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "effects/Registry.hpp"
-#include "io/RunOutput.hpp"
 #include "io/Snapshot.hpp"
-#include "scene/Build.hpp"
-#include "scene/SceneReader.hpp"
+#include "tests/io/RunScene.hpp"
 
 using namespace bedshear;
 namespace fs = std::filesystem;
@@ -43,15 +40,9 @@ snapshot_interval = 5e-4
 }  // namespace
 
 TEST(Output, SnapshotsRoundTripTheGrains) {
-  const fs::path dir = fs::temp_directory_path() / "bedshear_test_output";
-  fs::remove_all(dir);
-  std::vector<std::string> warnings;
-  const auto reg = builtin_effects();
-  Scene scene = parse_scene(kScene, "scene.toml", reg);
-  scene.output.folder = dir.string();
-  auto sim = build_simulation(scene, reg, warnings);
-  RunOutput out(scene.output, scene.text, *sim);
-  sim->run(scene.run.end_time, 1000000, {&out});
+  const test::FinishedRun r = test::run_scene(kScene, "bedshear_test_output");
+  const fs::path& dir = r.dir;
+  const auto& sim = r.sim;
 
   const auto files = list_snapshots(dir.string());
   ASSERT_EQ(files.size(), 5u);  // t = 0, 0.5, 1, 1.5, 2 ms
@@ -75,7 +66,8 @@ TEST(Output, SnapshotsRoundTripTheGrains) {
   ss << x.rdbuf();
   const std::string xmf = ss.str();
   std::size_t grids = 0;
-  for (std::size_t p = 0; (p = xmf.find("GridType=\"Uniform\"", p)) != std::string::npos; ++p) ++grids;
+  for (std::size_t p = 0; (p = xmf.find("GridType=\"Uniform\"", p)) != std::string::npos; ++p)
+    ++grids;
   EXPECT_EQ(grids, 5u);
   EXPECT_NE(xmf.find("snapshots/000004.h5:/grains/position"), std::string::npos);
   EXPECT_TRUE(fs::exists(dir / "timeseries.h5"));
