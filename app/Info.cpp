@@ -33,11 +33,11 @@ void print_section(const SectionSchema& s, const std::string& format, const std:
     std::cout << "| key | type | unit | default | bounds | description |\n"
                  "|---|---|---|---|---|---|\n";
     for (const auto& p : s.params)
-      std::cout << fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", p.key, kind_name(p.kind),
-                               p.unit.empty() ? "1" : p.unit,
-                               p.default_value ? "`" + format_value(*p.default_value) + "`"
-                                               : "required",
-                               cell(format_bounds(p)), cell(p.doc));
+      std::cout << fmt::format(
+          "| `{}` | {} | {} | {} | {} | {} |\n", p.key, kind_name(p.kind),
+          p.unit.empty() ? "1" : p.unit,
+          p.default_value ? "`" + format_value(*p.default_value) + "`" : "required",
+          cell(format_bounds(p)), cell(p.doc));
     std::cout << "\n";
     return;
   }
@@ -75,7 +75,7 @@ int info(const InfoArgs& args) {
                        "no such effect or section" + did_you_mean(args.effect, names),
                        "run 'bedshear info' for the list");
     }
-    print_section(e->schema, args.format, "effects." + e->schema.name);
+    print_section(e->schema, args.format, (e->probe ? "probes." : "effects.") + e->schema.name);
     return 0;
   }
   if (args.format == "markdown")
@@ -84,7 +84,13 @@ int info(const InfoArgs& args) {
                  "## Scene sections\n\n";
   for (const auto& s : sections) print_section(s, args.format, heading(s));
   if (args.format == "markdown") std::cout << "## Effects\n\n";
-  for (const auto& e : reg.entries()) print_section(e.schema, args.format, "effects." + e.schema.name);
+  for (const auto& e : reg.entries())
+    if (!e.probe) print_section(e.schema, args.format, "effects." + e.schema.name);
+  if (args.format == "markdown")
+    std::cout << "## Probes\n\nTime series chosen in the scene as `[probes.NAME]`, written to "
+                 "timeseries.h5.\n\n";
+  for (const auto& e : reg.entries())
+    if (e.probe) print_section(e.schema, args.format, "probes." + e.schema.name);
   if (args.format == "markdown")
     std::cout << "## Render options\n\nGiven to `bedshear render` as `--KEY VALUE`.\n\n";
   print_section(render::options_schema(), args.format, "render");

@@ -111,6 +111,7 @@ void Walls::add_grain_forces(System& sys) {
   // Forces are evaluated at the end of the step being taken (time + dt), except at t = 0.
   const double u_lid = sys.domain.lid_schedule.velocity(sys.clock.time + dt);
   const std::size_t nw = planes_.size();
+  sys.wall_load.assign(nw, {});
   if (!batch_) batch_ = std::make_unique<ContactBatch>();
   ContactBatch& b = *batch_;
   b.clear();
@@ -185,6 +186,7 @@ void Walls::flush(System& sys, double dt, double h) {
   for (int m = 0; m < b.size(); ++m) {
     const std::int32_t i = b.i(m), s = b.slot(m);
     g.force[i] += b.force(m);
+    sys.wall_load[static_cast<std::size_t>(s) % nw] -= b.force(m);  // the reaction
     g.torque[i] += b.torque_i(m);
     if (b.touching(m) && b.law(m).mu_roll > 0)
       g.torque[i] += rolling_torque(b.law(m).mu_roll, b.r_eff(m), b.fn(m), we[i]);

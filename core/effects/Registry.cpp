@@ -1,15 +1,19 @@
 // The one place that lists every effect. Order here is the order of `bedshear info` and docs.
 #include "effects/Registry.hpp"
 
-#include "dem/Contacts.hpp"
-#include "dem/Gravity.hpp"
-#include "dem/Walls.hpp"
-#include "fluid/FluidEffect.hpp"
 #include "coupling/Drag.hpp"
 #include "coupling/PressureGradientForce.hpp"
 #include "coupling/VirtualMass.hpp"
 #include "coupling/ViscousForce.hpp"
 #include "coupling/VoidFraction.hpp"
+#include "dem/Contacts.hpp"
+#include "dem/Gravity.hpp"
+#include "dem/Walls.hpp"
+#include "fluid/FluidEffect.hpp"
+#include "probes/FlowRate.hpp"
+#include "probes/FluidVelocity.hpp"
+#include "probes/Momentum.hpp"
+#include "probes/WallForce.hpp"
 
 namespace bedshear {
 
@@ -24,6 +28,11 @@ EffectRegistry builtin_effects() {
   r.add<PressureGradientForce>();
   r.add<ViscousForce>();
   r.add<VirtualMass>();
+  // Probes, after every effect: they see the forces of the step complete.
+  r.add_probe<WallForce>();
+  r.add_probe<FlowRate>();
+  r.add_probe<FluidVelocity>();
+  r.add_probe<Momentum>();
   return r;
 }
 

@@ -15,16 +15,24 @@ namespace bedshear {
 struct EffectEntry {
   SectionSchema schema;
   std::function<std::unique_ptr<Effect>(const Params&, System&)> make;
+  // A probe ([probes.NAME]): it only measures, and runs after every effect of the scene.
+  bool probe = false;
 };
 
 class EffectRegistry {
  public:
   // E provides `static SectionSchema schema()` and a constructor E(const Params&, System&).
   template <class E>
-  void add() {
-    entries_.push_back({E::schema(), [](const Params& p, System& s) -> std::unique_ptr<Effect> {
+  void add(bool probe = false) {
+    entries_.push_back({E::schema(),
+                        [](const Params& p, System& s) -> std::unique_ptr<Effect> {
                           return std::make_unique<E>(p, s);
-                        }});
+                        },
+                        probe});
+  }
+  template <class P>
+  void add_probe() {
+    add<P>(true);
   }
   const EffectEntry* find(const std::string& name) const;
   std::vector<std::string> names() const;

@@ -99,8 +99,9 @@ std::unique_ptr<Simulation> build_simulation(const Scene& scene, const EffectReg
       effects.push_back(entry->make(cfg.params, sys));
     } catch (const InputError& e) {
       // Effects name their key; the scene adds the file and the table.
-      throw InputError(scene.file + ": [effects." + cfg.name + "] " + e.where(), e.problem(),
-                       e.remedy());
+      throw InputError(
+          scene.file + (entry->probe ? ": [probes." : ": [effects.") + cfg.name + "] " + e.where(),
+          e.problem(), e.remedy());
     }
   }
   auto sim = std::make_unique<Simulation>(std::move(sys), std::move(effects));

@@ -16,8 +16,8 @@ namespace bedshear {
 
 namespace {
 
-const std::vector<std::string> kTopLevel = {"domain", "materials", "grains",      "run",
-                                            "output", "effects",   "trajectories"};
+const std::vector<std::string> kTopLevel = {"domain", "materials",    "grains",  "run",
+                                            "output", "trajectories", "effects", "probes"};
 
 Domain make_domain(const Params& p, const std::string& at) {
   Domain d;
@@ -197,6 +197,35 @@ TrajectorySettings make_trajectories(const Params& p, const std::string& at) {
   return t;
 }
 
+// The [effects.NAME] tables (or, with `probes`, the [probes.NAME] tables) in registry order,
+// which is the phase order; what each needs must be among the [effects.NAME] tables `eff`.
+void read_effects(const toml::value& tables, const toml::value& eff, bool probes,
+                  const EffectRegistry& registry, const std::string& name, Scene& s) {
+  const std::string kind = probes ? "probes" : "effects";
+  if (!tables.is_table())
+    throw InputError(where(tables, name) + ": " + kind, kind + " must be tables",
+                     "write each as [" + kind + ".NAME]");
+  std::vector<std::string> known;
+  for (const auto& e : registry.entries())
+    if (e.probe == probes) known.push_back(e.schema.name);
+  for (const auto& kv : tables.as_table())
+    if (std::find(known.begin(), known.end(), kv.first) == known.end())
+      throw InputError(
+          where(kv.second, name) + ": [" + kind + "." + kv.first + "]",
+          std::string(probes ? "unknown probe" : "unknown effect") + did_you_mean(kv.first, known),
+          "run 'bedshear info' for the list of " + kind);
+  for (const auto& entry : registry.entries()) {
+    if (entry.probe != probes || !tables.contains(entry.schema.name)) continue;
+    const toml::value& t = tables.at(entry.schema.name);
+    const std::string label = "[" + kind + "." + entry.schema.name + "]";
+    s.effects.push_back({entry.schema.name, validate_table(t, entry.schema, label, name)});
+    for (const auto& req : entry.schema.requires_effects)
+      if (!eff.contains(req))
+        throw InputError(where(t, name) + ": " + label, "needs effect '" + req + "'",
+                         "add [effects." + req + "] to the scene");
+  }
+}
+
 }  // namespace
 
 Scene parse_scene(const std::string& text, const std::string& name,
@@ -223,7 +252,7 @@ Scene parse_scene(const std::string& text, const std::string& name,
       throw InputError(where(root.as_table().at(k), name) + ": top-level key '" + k + "'",
                        "unknown section" + did_you_mean(k, kTopLevel),
                        "use [domain], [[materials]], [[grains]], [effects.NAME], [run], [output], "
-                       "[trajectories]");
+                       "[trajectories], [probes.NAME]");
   auto section = [&](const std::string& key) -> toml::value {
     return root.contains(key) ? root.at(key) : toml::value(toml::table{});
   };
@@ -284,30 +313,12 @@ Scene parse_scene(const std::string& text, const std::string& name,
     }
   }
 
-  if (root.contains("effects")) {
-    const toml::value& eff = root.at("effects");
-    if (!eff.is_table())
-      throw InputError(where(eff, name) + ": effects", "effects must be tables",
-                       "write each effect as [effects.NAME]");
-    for (const auto& kv : eff.as_table())
-      if (!registry.find(kv.first))
-        throw InputError(where(kv.second, name) + ": [effects." + kv.first + "]",
-                         "unknown effect" + did_you_mean(kv.first, registry.names()),
-                         "run 'bedshear info' for the list of effects");
-    for (const auto& entry : registry.entries()) {  // registry order is the phase order
-      if (!eff.contains(entry.schema.name)) continue;
-      const toml::value& t = eff.at(entry.schema.name);
-      const std::string label = "[effects." + entry.schema.name + "]";
-      s.effects.push_back({entry.schema.name, validate_table(t, entry.schema, label, name)});
-      for (const auto& req : entry.schema.requires_effects)
-        if (!eff.contains(req))
-          throw InputError(where(t, name) + ": " + label, "needs effect '" + req + "'",
-                           "add [effects." + req + "] to the scene");
-    }
-  }
+  const toml::value effects = section("effects");
+  read_effects(effects, effects, false, registry, name, s);
   if (s.effects.empty())
     throw InputError(name + ": [effects]", "the scene names no effects, so nothing would happen",
                      "add e.g. [effects.gravity] and [effects.contacts]");
+  read_effects(section("probes"), effects, true, registry, name, s);
 
   const Params run = validate_table(section("run"), run_schema(), "[run]", name);
   s.run.dt = run.real("dt");

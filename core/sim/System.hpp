@@ -26,7 +26,10 @@ struct System {
   std::vector<Material> materials;
   std::vector<Species> species;
   GrainSet grains;
-  Vec3 gravity{};                     // set by the gravity effect; zero without it
+  Vec3 gravity{};  // set by the gravity effect; zero without it
+  // Per wall plane (walls' order: x, y, z, low side first), the contact force of the grains on
+  // it at the last force evaluation, N; set by the walls effect, empty without it.
+  std::vector<Vec3> wall_load;
   std::unique_ptr<FluidField> fluid;  // created by the fluid effect; null without it
   Clock clock;
   // State the coupling effects share (kernel weights), see coupling/CouplingState.hpp; null

@@ -41,6 +41,8 @@ seed = 7
 [effects.gravity]
 [effects.contacts]
 [effects.walls]
+[probes.wall_force]
+[probes.momentum]
 
 [run]
 dt = 2e-6
@@ -86,10 +88,14 @@ TEST(Checkpoint, RestartContinuesBitForBit) {
   EXPECT_TRUE(same_bits(a.velocity, b.velocity));
   EXPECT_TRUE(same_bits(a.omega, b.omega));
   EXPECT_TRUE(same_bits(a.force, b.force));
-  // The run must actually have contacts for the test to mean something.
-  std::map<std::string, double> probe;
+  // The run must actually have contacts for the test to mean something; the probes' state
+  // (the walls' impulses) continues too.
+  std::map<std::string, double> probe, again;
   for (const auto& e : straight->effects()) e->probe(straight->system(), probe);
+  for (const auto& e : resumed->effects()) e->probe(resumed->system(), again);
   EXPECT_GT(probe["contacts/count"], 10);
+  EXPECT_LT(probe["wall_force/floor/impulse_z"], 0.0);
+  EXPECT_EQ(probe, again);
 }
 
 TEST(Checkpoint, SameSceneGivesTheSameBits) {

@@ -1,0 +1,1 @@
+bedshear_test(probes tests_probes.cpp)
