@@ -19,3 +19,4 @@ add_subdirectory(analysis)  # GCI
 add_subdirectory(dem)       # Hertz impacts, restitution, step convergence, oblique impacts, settled bed
 add_subdirectory(fluid)     # Couette, duct series, GCI
 add_subdirectory(coupling)  # settling sphere, buoyancy, frozen bed, momentum budget
+add_subdirectory(scenes)    # the same checks as plain scene files through the command line
