@@ -38,11 +38,11 @@ int run(const RunArgs& args) {
     sim->resume();
   }
   const System& sys = sim->system();
-  std::cerr << fmt::format(
-      "bedshear: {} grains, {} effects, dt = {:g} s, fluid step = {:g} s, "
-      "from t = {:g} s to {:g} s -> {}\n",
-      sys.grains.size(), sim->effects().size(), sys.clock.dt, sys.clock.fluid_dt(), sys.clock.time,
-      scene.run.end_time, scene.output.folder);
+  std::cerr << fmt::format("bedshear: {} grains, {} effects, dt = {:g} s, fluid step = {:g} s, "
+                           "from t = {:g} s to {:g} s -> {}\n",
+                           sys.grains.size(), sim->effects().size(), sys.clock.dt,
+                           sys.clock.fluid_dt(), sys.clock.time, scene.run.end_time,
+                           scene.output.folder);
 
   RunOutput output(scene.output, scene.text, *sim);
   Progress progress(std::cerr, isatty(fileno(stderr)) != 0, scene.run.end_time,
@@ -50,8 +50,8 @@ int run(const RunArgs& args) {
   std::vector<Observer*> observers{&output};
   if (trajectories) observers.push_back(trajectories.get());
   if (!args.quiet) observers.push_back(&progress);
-  const long long max_steps =
-      scene.run.max_steps > 0 ? scene.run.max_steps : std::numeric_limits<long long>::max();
+  const long long max_steps = scene.run.max_steps > 0 ? scene.run.max_steps
+                                                      : std::numeric_limits<long long>::max();
   sim->run(scene.run.end_time, max_steps, observers);
   return 0;
 }

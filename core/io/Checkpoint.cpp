@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+
 #include "common/Error.hpp"
 #include "io/Hdf5.hpp"
 
@@ -41,12 +42,8 @@ class H5StateReader final : public StateReader {
 };
 
 // Doubles round-trip exactly through HDF5's native double; bools and small ints go as int64.
-std::vector<std::int64_t> widen(const std::vector<int>& v) {
-  return {v.begin(), v.end()};
-}
-std::vector<std::int64_t> widen(const std::vector<std::uint8_t>& v) {
-  return {v.begin(), v.end()};
-}
+std::vector<std::int64_t> widen(const std::vector<int>& v) { return {v.begin(), v.end()}; }
+std::vector<std::int64_t> widen(const std::vector<std::uint8_t>& v) { return {v.begin(), v.end()}; }
 
 std::vector<Vec3> flat_to_vec3(const std::vector<double>& d) {
   std::vector<Vec3> v(d.size() / 3);
@@ -68,8 +65,7 @@ void fluid_arrays(FluidField& f, auto&& real, auto&& vec) {
 
 }  // namespace
 
-void write_checkpoint(const std::string& path, const Simulation& sim,
-                      const std::string& scene_text) {
+void write_checkpoint(const std::string& path, const Simulation& sim, const std::string& scene_text) {
   const System& s = sim.system();
   const GrainSet& g = s.grains;
   h5::AtomicFile af(path);
@@ -123,8 +119,8 @@ void read_checkpoint(const std::string& path, Simulation& sim) {
     throw IoError("checkpoint '" + path + "' was written by a scene with other effects");
   const auto id = f.read_int("grains/id");
   if (id.size() != g.size())
-    throw IoError(
-        fmt::format("checkpoint '{}' holds {} grains, the scene {}", path, id.size(), g.size()));
+    throw IoError(fmt::format("checkpoint '{}' holds {} grains, the scene {}", path, id.size(),
+                              g.size()));
   s.clock.step = f.read_int("clock/step").at(0);
   s.clock.time = f.read_real("clock/time").at(0);
   g.id = id;

@@ -43,10 +43,9 @@ void prepare_output_folder(const std::string& folder, const std::string& where) 
   const fs::path probe = fs::path(folder) / ".write-test";
   std::ofstream test(probe);
   if (ec || !test)
-    throw InputError(
-        where,
-        "cannot write to output folder '" + folder + "'" + (ec ? " (" + ec.message() + ")" : ""),
-        "choose a writable folder with [output] folder = \"...\" or fix its permissions");
+    throw InputError(where, "cannot write to output folder '" + folder + "'" +
+                                (ec ? " (" + ec.message() + ")" : ""),
+                     "choose a writable folder with [output] folder = \"...\" or fix its permissions");
   test.close();
   fs::remove(probe, ec);
 }
@@ -82,13 +81,14 @@ void RunOutput::observe(const System& sys, const std::vector<std::unique_ptr<Eff
   const double eps = 0.5 * sys.clock.dt;
   if (t + eps >= next_sample_) {
     sample(sys, effects);
-    next_sample_ =
-        settings_.timeseries_interval > 0 ? next_sample_ + settings_.timeseries_interval : t;
+    next_sample_ = settings_.timeseries_interval > 0 ? next_sample_ + settings_.timeseries_interval
+                                                     : t;
   }
   if (t + eps >= next_snapshot_) {
     write_snapshot(sys, effects);
-    next_snapshot_ = settings_.snapshot_interval > 0 ? next_snapshot_ + settings_.snapshot_interval
-                                                     : std::numeric_limits<double>::infinity();
+    next_snapshot_ = settings_.snapshot_interval > 0
+                         ? next_snapshot_ + settings_.snapshot_interval
+                         : std::numeric_limits<double>::infinity();
     write_timeseries();
   }
   if (t + eps >= next_checkpoint_) {

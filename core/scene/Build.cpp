@@ -109,16 +109,15 @@ std::unique_ptr<Simulation> build_simulation(const Scene& scene, const EffectReg
   const StepLimit lim = sim->step_limit();
   const double dt = scene.run.dt;
   if (dt > lim.refuse)
-    throw InputError(
-        scene.file + ": [run] key 'dt'",
-        fmt::format("dt = {:g} s is above the stability bound {:g} s ({})", dt, lim.refuse,
-                    lim.reason),
-        fmt::format("choose dt <= {:.3g} s (recommended <= {:.3g} s)", lim.refuse, lim.warn));
+    throw InputError(scene.file + ": [run] key 'dt'",
+                     fmt::format("dt = {:g} s is above the stability bound {:g} s ({})", dt,
+                                 lim.refuse, lim.reason),
+                     fmt::format("choose dt <= {:.3g} s (recommended <= {:.3g} s)", lim.refuse,
+                                 lim.warn));
   if (dt > lim.warn)
-    warnings.push_back(
-        fmt::format("[run] dt = {:g} s is above the recommended {:g} s ({}): "
-                    "results lose accuracy",
-                    dt, lim.warn, lim.reason));
+    warnings.push_back(fmt::format("[run] dt = {:g} s is above the recommended {:g} s ({}): "
+                                   "results lose accuracy",
+                                   dt, lim.warn, lim.reason));
   return sim;
 }
 

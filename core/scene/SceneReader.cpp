@@ -165,8 +165,7 @@ GrainBatch make_batch(const Params& p, const Domain& d, const std::string& at) {
                      "choose diameter_cut < diameter");
   for (int a = 0; a < 3; ++a) {
     if (!(b.region_hi[a] > b.region_lo[a]))
-      throw InputError(at + " key 'region_hi'",
-                       "the region is empty along " + std::string(1, "xyz"[a]),
+      throw InputError(at + " key 'region_hi'", "the region is empty along " + std::string(1, "xyz"[a]),
                        "set region_hi > region_lo in every component");
     if (b.region_lo[a] < d.lo[a] || b.region_hi[a] > d.hi[a])
       throw InputError(at + " key 'region_lo'", "the region reaches outside the box",
@@ -228,8 +227,7 @@ void read_effects(const toml::value& tables, const toml::value& eff, bool probes
 
 }  // namespace
 
-Scene parse_scene(const std::string& text, const std::string& name,
-                  const EffectRegistry& registry) {
+Scene parse_scene(const std::string& text, const std::string& name, const EffectRegistry& registry) {
   toml::value root;
   try {
     std::istringstream in(text);
@@ -292,10 +290,10 @@ Scene parse_scene(const std::string& text, const std::string& name,
       if (mat < 0) {
         std::vector<std::string> names;
         for (const auto& m : s.materials) names.push_back(m.name);
-        throw InputError(
-            at + " key 'material'",
-            "no material '" + p.text("material") + "'" + did_you_mean(p.text("material"), names),
-            "name one of the [[materials]]");
+        throw InputError(at + " key 'material'",
+                         "no material '" + p.text("material") + "'" +
+                             did_you_mean(p.text("material"), names),
+                         "name one of the [[materials]]");
       }
       GrainBatch b = make_batch(p, s.domain, at);
       b.density = s.materials[mat].density;

@@ -67,8 +67,7 @@ TEST(Checkpoint, RestartContinuesBitForBit) {
   auto straight = build();
   for (int i = 0; i < 2 * n; ++i) straight->step();
 
-  const auto path =
-      (std::filesystem::temp_directory_path() / "bedshear_test_checkpoint.h5").string();
+  const auto path = (std::filesystem::temp_directory_path() / "bedshear_test_checkpoint.h5").string();
   {
     auto first = build();
     for (int i = 0; i < n; ++i) first->step();

@@ -66,8 +66,7 @@ TEST(Output, SnapshotsRoundTripTheGrains) {
   ss << x.rdbuf();
   const std::string xmf = ss.str();
   std::size_t grids = 0;
-  for (std::size_t p = 0; (p = xmf.find("GridType=\"Uniform\"", p)) != std::string::npos; ++p)
-    ++grids;
+  for (std::size_t p = 0; (p = xmf.find("GridType=\"Uniform\"", p)) != std::string::npos; ++p) ++grids;
   EXPECT_EQ(grids, 5u);
   EXPECT_NE(xmf.find("snapshots/000004.h5:/grains/position"), std::string::npos);
   EXPECT_TRUE(fs::exists(dir / "timeseries.h5"));

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <numbers>
 
+#include "common/Error.hpp"
 #include "effects/Registry.hpp"
 #include "io/Checkpoint.hpp"
 #include "io/Hdf5.hpp"
@@ -155,4 +156,25 @@ TEST(Trajectories, RestartContinuesTheFileBitForBit) {
   }
   fs::remove_all(one);
   fs::remove_all(two);
+}
+
+TEST(Trajectories, BadChoicesAreRefusedNamingTheKey) {
+  auto refusal = [](const std::string& table) {
+    std::string text = kImpact;
+    text.replace(text.find("ids = [0]"), 9, table);
+    try {
+      const Scene scene = scene_in(text, fs::temp_directory_path() / "bedshear_test_traj_bad");
+      auto sim = build(scene);
+      TrajectoryOutput out(scene.output.trajectories, scene.output.folder, 0, sim->system(),
+                           "[trajectories]");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(refusal("ids = [5]").find("key 'ids'"), std::string::npos);
+  EXPECT_NE(refusal("ids = [0.5]").find("key 'ids'"), std::string::npos);
+  EXPECT_NE(refusal("every = 2").find("no grains chosen"), std::string::npos);
+  EXPECT_NE(refusal("region_lo = [0, 0, 0.009]\nregion_hi = [0.01, 0.01, 0.01]").find("region"),
+            std::string::npos);
 }

@@ -147,8 +147,9 @@ end_time = 0.5
 }
 
 TEST(Probes, ProbeWithoutTheEffectItNeedsIsRefused) {
-  const std::string grains = "[[grains]]\nspecies = \"s\"\nmaterial = \"glass\"\n"
-                             "positions = [[0.01, 0.01, 0.01]]\ndiameters = [2e-3]\n";
+  const std::string grains =
+      "[[grains]]\nspecies = \"s\"\nmaterial = \"glass\"\n"
+      "positions = [[0.01, 0.01, 0.01]]\ndiameters = [2e-3]\n";
   const std::string run = "[run]\ndt = 1e-6\nend_time = 1e-3\n";
   auto message = [&](const std::string& probe) {
     try {
