@@ -75,7 +75,7 @@ int info(const InfoArgs& args) {
                        "no such effect or section" + did_you_mean(args.effect, names),
                        "run 'bedshear info' for the list");
     }
-    print_section(e->schema, args.format, "effects." + e->schema.name);
+    print_section(e->schema, args.format, (e->probe ? "probes." : "effects.") + e->schema.name);
     return 0;
   }
   if (args.format == "markdown")
@@ -84,7 +84,13 @@ int info(const InfoArgs& args) {
                  "## Scene sections\n\n";
   for (const auto& s : sections) print_section(s, args.format, heading(s));
   if (args.format == "markdown") std::cout << "## Effects\n\n";
-  for (const auto& e : reg.entries()) print_section(e.schema, args.format, "effects." + e.schema.name);
+  for (const auto& e : reg.entries())
+    if (!e.probe) print_section(e.schema, args.format, "effects." + e.schema.name);
+  if (args.format == "markdown")
+    std::cout << "## Probes\n\nTime series chosen in the scene as `[probes.NAME]`, written to "
+                 "timeseries.h5.\n\n";
+  for (const auto& e : reg.entries())
+    if (e.probe) print_section(e.schema, args.format, "probes." + e.schema.name);
   if (args.format == "markdown")
     std::cout << "## Render options\n\nGiven to `bedshear render` as `--KEY VALUE`.\n\n";
   print_section(render::options_schema(), args.format, "render");

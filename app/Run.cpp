@@ -10,6 +10,7 @@
 #include "io/Checkpoint.hpp"
 #include "io/Progress.hpp"
 #include "io/RunOutput.hpp"
+#include "io/Trajectories.hpp"
 #include "scene/Build.hpp"
 #include "scene/SceneReader.hpp"
 
@@ -44,6 +45,12 @@ int run(const RunArgs& args) {
   std::vector<std::string> warnings;
   auto sim = build_simulation(scene, registry, warnings);
   for (const auto& w : warnings) std::cerr << "bedshear: warning: " << w << "\n";
+  // Grains are chosen in the scene's initial state, also when restarting.
+  std::unique_ptr<TrajectoryOutput> trajectories;
+  if (scene.output.trajectories.on)
+    trajectories = std::make_unique<TrajectoryOutput>(
+        scene.output.trajectories, scene.output.folder, scene.output.snapshot_interval,
+        sim->system(), scene.file + ": [trajectories]");
   // Only now, with the scene valid, is anything written.
   prepare_output_folder(scene.output.folder, scene.file + ": [output] key 'folder'");
   if (!args.restart.empty()) {
@@ -61,6 +68,7 @@ int run(const RunArgs& args) {
   Progress progress(std::cerr, isatty(fileno(stderr)) != 0, scene.run.end_time,
                     scene.output.progress_interval);
   std::vector<Observer*> observers{&output};
+  if (trajectories) observers.push_back(trajectories.get());
   if (!args.quiet) observers.push_back(&progress);
   const long long max_steps =
       scene.run.max_steps > 0 ? scene.run.max_steps : std::numeric_limits<long long>::max();

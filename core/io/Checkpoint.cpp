@@ -97,6 +97,13 @@ void write_checkpoint(const std::string& path, const Simulation& sim, const std:
     e->save(w);
   }
   f.write_strings("effects_list", names);
+  // The per-grain force record, so that a snapshot at the restart time has it too.
+  std::vector<std::string> recorded;
+  for (const auto& r : sim.grain_forces()) {
+    recorded.push_back(r.what.name);
+    f.write("recorded_forces/" + r.what.name, r.force);
+  }
+  f.write_strings("recorded_forces_list", recorded);
   f.write_strings("scene", {scene_text});
   af.commit();
 }
@@ -148,6 +155,12 @@ void read_checkpoint(const std::string& path, Simulation& sim) {
     H5StateReader r(f, "effects/" + std::string(e->name()) + "/");
     e->load(r);
   }
+  sim.grain_forces().clear();
+  if (f.exists("recorded_forces_list"))
+    for (const auto& name : f.read_strings("recorded_forces_list"))
+      for (const auto& e : sim.effects())
+        if (e->grain_force().name == name)
+          sim.grain_forces().push_back({e->grain_force(), f.read_vec3("recorded_forces/" + name)});
 }
 
 }  // namespace bedshear

@@ -33,8 +33,8 @@ struct Scene {
   std::vector<Material> materials;
   std::vector<Species> species;
   std::vector<GrainBatch> batches;
-  std::vector<int> batch_species;  // species index of each batch
-  std::vector<EffectConfig> effects;  // in registry order
+  std::vector<int> batch_species;     // species index of each batch
+  std::vector<EffectConfig> effects;  // in registry order, the [probes.NAME] last
   RunConfig run;
   OutputSettings output;
 

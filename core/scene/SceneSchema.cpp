@@ -56,6 +56,21 @@ SectionSchema grains_schema() {
                   .above(0),
               table("velocities", "m/s", "velocities of the explicit grains (rows [vx, vy, vz])")
                   .def(Table{}),
+              table("omegas", "rad/s",
+                    "angular velocities of the explicit grains (rows [wx, wy, wz])")
+                  .def(Table{}),
+              boolean("fixed",
+                      "every grain of the batch is held in place (frozen beds, roughness layers); "
+                      "its velocity is zero and forces do not move it")
+                  .def(false),
+              real_list("fixed_each", "",
+                        "per explicit grain, 1: held in place, 0: free (instead of fixed)")
+                  .def(std::vector<double>{})
+                  .range(0, 1),
+              boolean("prescribed",
+                      "every grain of the batch moves at its given velocity and angular velocity, "
+                      "held constant whatever the forces (drag checks in a moving liquid)")
+                  .def(false),
               integer("count", "number of generated grains").def(0LL).at_least(0),
               real("solid_volume", "m^3", "generated grains until their volume sums to this")
                   .def(0.0)
@@ -105,8 +120,31 @@ SectionSchema output_schema() {
           {}};
 }
 
+SectionSchema trajectories_schema() {
+  return {"trajectories",
+          "Chosen grains recorded every `every` fluid steps into one file, trajectories.h5 "
+          "(time, step, and per grain position, velocity, omega, force), instead of one snapshot "
+          "per sample. Give ids, a region, or both.",
+          {
+              real_list("ids", "", "ids of the grains to record (grains/id of a snapshot)")
+                  .def(std::vector<double>{})
+                  .at_least(0),
+              vector3("region_lo", "m", "lower corner of a region: the grains inside at the start")
+                  .def(Vec3{}),
+              vector3("region_hi", "m", "upper corner of the region (region unused when empty)")
+                  .def(Vec3{}),
+              integer("every",
+                      "fluid steps between samples (with coupling_interval = 1, DEM "
+                      "steps)")
+                  .def(1LL)
+                  .at_least(1),
+          },
+          {}};
+}
+
 std::vector<SectionSchema> scene_sections() {
-  return {domain_schema(), material_schema(), grains_schema(), run_schema(), output_schema()};
+  return {domain_schema(), material_schema(),     grains_schema(),
+          run_schema(),    trajectories_schema(), output_schema()};
 }
 
 }  // namespace bedshear
