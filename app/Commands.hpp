@@ -1,5 +1,6 @@
 #pragma once
 // Subcommands of the `bedshear` executable. Each returns the process exit status.
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -8,18 +9,19 @@ namespace bedshear::app {
 
 struct RunArgs {
   std::string scene;
-  std::string restart;  // checkpoint to continue from
-  std::string output;   // overrides [output] folder
-  double end_time = 0;  // overrides [run] end_time when > 0
+  std::string restart;             // checkpoint to continue from
+  std::string output;              // overrides [output] folder
+  std::optional<double> end_time;  // overrides [run] end_time
+  bool overwrite = false;          // replace another run's output in the folder
   bool quiet = false;
 };
 int run(const RunArgs& args);
 
 struct RenderArgs {
-  std::string input;     // a run's output folder, or one snapshot file
+  std::string input;        // a run's output folder, or one snapshot file
   long long snapshot = -1;  // index into the folder's snapshots; negative counts from the end
-  bool frames = false;   // one image per snapshot (movie frames) instead of one picture
-  std::string out;       // image file (or frames folder); default under <folder>/images
+  bool frames = false;      // one image per snapshot (movie frames) instead of one picture
+  std::string out;          // image file (or frames folder); default under <folder>/images
   std::vector<std::pair<std::string, std::string>> options;  // render keys as given
 };
 int render(const RenderArgs& args);

@@ -1,49 +1,87 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <limits>
 
 #include "app/Commands.hpp"
+#include "common/Error.hpp"
 #include "effects/Registry.hpp"
 #include "io/Checkpoint.hpp"
+#include "io/OutputFolder.hpp"
 #include "io/Progress.hpp"
 #include "io/RunOutput.hpp"
 #include "scene/Build.hpp"
+#include "scene/Fingerprint.hpp"
 #include "scene/SceneReader.hpp"
 
 namespace bedshear::app {
 
+namespace {
+
+void apply_overrides(const RunArgs& args, Scene& scene) {
+  if (!args.output.empty()) scene.output.folder = args.output;
+  if (args.end_time) {
+    const double t = *args.end_time;
+    if (!std::isfinite(t) || !(t > 0))
+      throw InputError("--end-time", fmt::format("{:g} is not a finite time > 0", t),
+                       "give the simulated end time in s, e.g. --end-time 0.5");
+    scene.run.end_time = t;
+  }
+  if (args.overwrite && !args.restart.empty())
+    throw InputError("--overwrite", "cannot be combined with --restart",
+                     "--restart continues the run in its folder; --overwrite starts a new one");
+}
+
+}  // namespace
+
 int run(const RunArgs& args) {
   const EffectRegistry registry = builtin_effects();
   Scene scene = read_scene(args.scene, registry);
-  if (!args.output.empty()) scene.output.folder = args.output;
-  if (args.end_time > 0) scene.run.end_time = args.end_time;
+  apply_overrides(args, scene);
 
   std::vector<std::string> warnings;
   auto sim = build_simulation(scene, registry, warnings);
   for (const auto& w : warnings) std::cerr << "bedshear: warning: " << w << "\n";
-  // Only now, with the scene valid, is anything written.
-  prepare_output_folder(scene.output.folder, scene.file + ": [output] key 'folder'");
+  const SceneRecord record = scene_record(scene);
   if (!args.restart.empty()) {
-    read_checkpoint(args.restart, *sim);
-    sim->resume();
+    read_checkpoint(args.restart, record, *sim);
+    const double t = sim->system().clock.time;
+    if (t > scene.run.end_time + 0.5 * scene.run.dt)
+      throw InputError("--restart",
+                       fmt::format("the checkpoint is at t = {:g} s, past end_time = {:g} s", t,
+                                   scene.run.end_time),
+                       "raise [run] end_time, or give --end-time");
   }
+  try {  // effects' setup errors (e.g. a box too small for the grains) before any file
+    if (args.restart.empty())
+      sim->initialise();
+    else
+      sim->resume();
+  } catch (const InputError& e) {
+    throw InputError(scene.file + ": " + e.where(), e.problem(), e.remedy());
+  }
+  // Only now, with the scene valid, is anything written.
+  const OutputFolder folder(scene.output.folder, scene.file + ": [output] key 'folder'",
+                            !args.restart.empty() ? FolderUse::restart
+                            : args.overwrite      ? FolderUse::overwrite
+                                                  : FolderUse::fresh);
   const System& sys = sim->system();
-  std::cerr << fmt::format("bedshear: {} grains, {} effects, dt = {:g} s, fluid step = {:g} s, "
-                           "from t = {:g} s to {:g} s -> {}\n",
-                           sys.grains.size(), sim->effects().size(), sys.clock.dt,
-                           sys.clock.fluid_dt(), sys.clock.time, scene.run.end_time,
-                           scene.output.folder);
+  std::cerr << fmt::format(
+      "bedshear: {} grains, {} effects, dt = {:g} s, fluid step = {:g} s, "
+      "from t = {:g} s to {:g} s -> {}\n",
+      sys.grains.size(), sim->effects().size(), sys.clock.dt, sys.clock.fluid_dt(), sys.clock.time,
+      scene.run.end_time, scene.output.folder);
 
-  RunOutput output(scene.output, scene.text, *sim);
+  RunOutput output(scene.output, record, *sim);
   Progress progress(std::cerr, isatty(fileno(stderr)) != 0, scene.run.end_time,
                     scene.output.progress_interval);
   std::vector<Observer*> observers{&output};
   if (!args.quiet) observers.push_back(&progress);
-  const long long max_steps = scene.run.max_steps > 0 ? scene.run.max_steps
-                                                      : std::numeric_limits<long long>::max();
+  const long long max_steps =
+      scene.run.max_steps > 0 ? scene.run.max_steps : std::numeric_limits<long long>::max();
   sim->run(scene.run.end_time, max_steps, observers);
   return 0;
 }

@@ -1,6 +1,6 @@
 // bedshear: run scenes, verify the models, print the parameter reference.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include <iostream>
 #include <limits>
@@ -19,7 +19,10 @@ int main(int argc, char** argv) {
   run->add_option("scene", ra.scene, "scene file (TOML)")->required();
   run->add_option("--restart", ra.restart, "continue from this checkpoint (of the same scene)");
   run->add_option("--output", ra.output, "output folder (instead of [output] folder)");
-  run->add_option("--end-time", ra.end_time, "simulated end time in s (instead of [run] end_time)");
+  double end_time = 0;
+  run->add_option("--end-time", end_time, "simulated end time in s (instead of [run] end_time)");
+  run->add_flag("--overwrite", ra.overwrite,
+                "replace the output of another run in the output folder (else it is refused)");
   run->add_flag("--quiet", ra.quiet, "no progress reports");
 
   app::RenderArgs rna;
@@ -47,7 +50,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
 
   app::InfoArgs ia;
-  auto* info = cli.add_subcommand("info", "list every effect and scene key with unit, default, bounds");
+  auto* info =
+      cli.add_subcommand("info", "list every effect and scene key with unit, default, bounds");
   info->add_option("--format", ia.format, "text or markdown")
       ->check(CLI::IsMember({"text", "markdown"}))
       ->capture_default_str();
@@ -60,7 +64,10 @@ int main(int argc, char** argv) {
     return rc == 0 ? 0 : 2;
   }
   try {
-    if (*run) return app::run(ra);
+    if (*run) {
+      if (run->count("--end-time") > 0) ra.end_time = end_time;
+      return app::run(ra);
+    }
     if (*render) {
       for (std::size_t i = 0; i < render_keys.params.size(); ++i)
         if (render->count("--" + render_keys.params[i].key) > 0)

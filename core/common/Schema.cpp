@@ -15,7 +15,6 @@ ParamSpec make(std::string key, Kind kind, std::string unit, std::string doc) {
   p.doc = std::move(doc);
   return p;
 }
-std::string num(double v) { return fmt::format("{:g}", v); }
 }  // namespace
 
 ParamSpec real(std::string key, std::string unit, std::string doc) {
@@ -59,20 +58,32 @@ std::vector<std::string> SectionSchema::keys() const {
 
 std::string kind_name(Kind k) {
   switch (k) {
-    case Kind::Real: return "real";
-    case Kind::Integer: return "integer";
-    case Kind::Boolean: return "boolean";
-    case Kind::Choice: return "choice";
-    case Kind::Text: return "string";
-    case Kind::Vector3: return "[x, y, z]";
-    case Kind::RealList: return "list of reals";
-    case Kind::Table: return "table of rows";
+    case Kind::Real:
+      return "real";
+    case Kind::Integer:
+      return "integer";
+    case Kind::Boolean:
+      return "boolean";
+    case Kind::Choice:
+      return "choice";
+    case Kind::Text:
+      return "string";
+    case Kind::Vector3:
+      return "[x, y, z]";
+    case Kind::RealList:
+      return "list of reals";
+    case Kind::Table:
+      return "table of rows";
   }
   return "?";
 }
 
-std::string format_value(const Value& v) {
+std::string format_value(const Value& v, bool exact) {
   struct V {
+    bool exact;
+    std::string num(double d) const {
+      return exact ? fmt::format("{:.17g}", d) : fmt::format("{:g}", d);
+    }
     std::string operator()(double d) const { return num(d); }
     std::string operator()(long long i) const { return std::to_string(i); }
     std::string operator()(bool b) const { return b ? "true" : "false"; }
@@ -91,11 +102,15 @@ std::string format_value(const Value& v) {
       return s + "]";
     }
   };
-  return std::visit(V{}, v);
+  return std::visit(V{exact}, v);
 }
 
 std::string format_bounds(const ParamSpec& p) {
   const bool lo = std::isfinite(p.min), hi = std::isfinite(p.max);
+  // Integer bounds in full: %g would print 2147483647 as 2.14748e+09.
+  auto num = [&](double v) {
+    return p.kind == Kind::Integer ? fmt::format("{:.0f}", v) : fmt::format("{:g}", v);
+  };
   if (!p.choices.empty()) {
     std::string s;
     for (std::size_t i = 0; i < p.choices.size(); ++i) s += (i ? " | " : "") + p.choices[i];

@@ -20,22 +20,43 @@ using Value = std::variant<double, long long, bool, std::string, Vec3, std::vect
 struct ParamSpec {
   std::string key;
   Kind kind = Kind::Real;
-  std::string unit;                 // SI unit, "" when dimensionless, "-" for non-numbers
+  std::string unit;                    // SI unit, "" when dimensionless, "-" for non-numbers
   std::optional<Value> default_value;  // nullopt: the key is required
   double min = -std::numeric_limits<double>::infinity();
   double max = std::numeric_limits<double>::infinity();
-  bool min_exclusive = false;       // the bound itself is not allowed
+  bool min_exclusive = false;  // the bound itself is not allowed
   bool max_exclusive = false;
   std::vector<std::string> choices;  // for Kind::Choice
   std::string doc;
 
   // Fluent helpers keep schema tables short and readable.
-  ParamSpec& def(Value v) { default_value = std::move(v); return *this; }
-  ParamSpec& range(double lo, double hi) { min = lo; max = hi; return *this; }
-  ParamSpec& above(double lo) { min = lo; min_exclusive = true; return *this; }
-  ParamSpec& at_least(double lo) { min = lo; return *this; }
-  ParamSpec& below(double hi) { max = hi; max_exclusive = true; return *this; }
-  ParamSpec& at_most(double hi) { max = hi; return *this; }
+  ParamSpec& def(Value v) {
+    default_value = std::move(v);
+    return *this;
+  }
+  ParamSpec& range(double lo, double hi) {
+    min = lo;
+    max = hi;
+    return *this;
+  }
+  ParamSpec& above(double lo) {
+    min = lo;
+    min_exclusive = true;
+    return *this;
+  }
+  ParamSpec& at_least(double lo) {
+    min = lo;
+    return *this;
+  }
+  ParamSpec& below(double hi) {
+    max = hi;
+    max_exclusive = true;
+    return *this;
+  }
+  ParamSpec& at_most(double hi) {
+    max = hi;
+    return *this;
+  }
   bool required() const { return !default_value.has_value(); }
 };
 
@@ -60,7 +81,8 @@ struct SectionSchema {
 };
 
 std::string kind_name(Kind k);
-std::string format_value(const Value& v);
+// As TOML would write it; numbers with %g, or with `exact` to the last bit (17 digits).
+std::string format_value(const Value& v, bool exact = false);
 // "[0, 1]", "> 0", "" when unbounded.
 std::string format_bounds(const ParamSpec& p);
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "common/Error.hpp"
 #include "coupling/CouplingState.hpp"
 #include "coupling/Flatten.hpp"
 
@@ -130,6 +131,7 @@ void Drag::save(StateWriter& w) const {
   w.put("drag/ledger", flatten(ledger_));
   w.put("drag/pending", flatten(pending_));
   w.put("drag/promised_dt", std::vector<double>{promised_dt_});
+  w.put("drag/eval_weight", std::vector<double>{eval_weight_});
 }
 
 void Drag::load(const StateReader& r) {
@@ -140,9 +142,12 @@ void Drag::load(const StateReader& r) {
   ledger_ = unflatten(r.get_real("drag/ledger"));
   pending_ = unflatten(r.get_real("drag/pending"));
   promised_dt_ = r.get_real("drag/promised_dt").at(0);
-  // The saved last evaluation was counted whole; its second half-kick comes from the
-  // re-evaluation at restart, which must therefore not be counted again.
-  eval_weight_ = 0.0;
+  // A restart evaluates no forces before its first step: the weight goes on as it was.
+  eval_weight_ = r.get_real("drag/eval_weight").at(0);
+  const std::size_t n = k_.size();
+  if (uf_.size() != n || vref_.size() != n || ledger_.size() != n || pending_.size() != n)
+    throw InputError("drag", "the saved drag arrays differ in length",
+                     "restart from a checkpoint written by a run of this scene");
 }
 
 }  // namespace bedshear

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "common/Error.hpp"
 #include "coupling/CouplingState.hpp"
 #include "coupling/Flatten.hpp"
 #include "coupling/FluidSample.hpp"
@@ -89,6 +90,8 @@ void VirtualMass::save(StateWriter& w) const {
   w.put("virtual_mass/vref", flatten(vref_));
   w.put("virtual_mass/ledger", flatten(ledger_));
   w.put("virtual_mass/pending", flatten(pending_));
+  w.put("virtual_mass/dudt", flatten(dudt_));
+  w.put("virtual_mass/eval_weight", std::vector<double>{eval_weight_});
 }
 
 void VirtualMass::load(const StateReader& r) {
@@ -96,8 +99,13 @@ void VirtualMass::load(const StateReader& r) {
   vref_ = unflatten(r.get_real("virtual_mass/vref"));
   ledger_ = unflatten(r.get_real("virtual_mass/ledger"));
   pending_ = unflatten(r.get_real("virtual_mass/pending"));
-  dudt_.assign(vref_.size(), {});
-  eval_weight_ = 0.0;
+  dudt_ = unflatten(r.get_real("virtual_mass/dudt"));
+  // A restart evaluates no forces before its first step: the weight goes on as it was.
+  eval_weight_ = r.get_real("virtual_mass/eval_weight").at(0);
+  const std::size_t n = vref_.size();
+  if (ledger_.size() != n || pending_.size() != n || dudt_.size() != n)
+    throw InputError("virtual_mass", "the saved virtual-mass arrays differ in length",
+                     "restart from a checkpoint written by a run of this scene");
 }
 
 }  // namespace bedshear

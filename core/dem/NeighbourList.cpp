@@ -1,5 +1,7 @@
 #include "dem/NeighbourList.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -20,10 +22,12 @@ void NeighbourList::build(const GrainSet& g, const Domain& d) {
   const Vec3 L = d.size();
   for (int a = 0; a < 3; ++a) {
     if (d.periodic[a] && L[a] < 2 * cut)
-      throw InputError("domain",
-                       "a periodic side is shorter than two neighbour cut-offs (" +
-                           std::to_string(2 * cut) + " m)",
-                       "enlarge the box along its periodic axes");
+      throw InputError("[domain] key 'size'",
+                       fmt::format("the periodic side {} = {:g} m is shorter than two neighbour "
+                                   "cut-offs, 2 x (largest diameter {:g} m + skin {:g} m) = {:g} m",
+                                   "xyz"[a], L[a], 2 * r_max, skin_, 2 * cut),
+                       fmt::format("make size along {} at least {:g} m, or the grains smaller",
+                                   "xyz"[a], 2 * cut));
     nc[a] = std::max(1, static_cast<int>(std::floor(L[a] / cut)));
   }
   while (static_cast<double>(nc[0]) * nc[1] * nc[2] > 8.0 * static_cast<double>(n) + 1000)

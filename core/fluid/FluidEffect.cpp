@@ -1,10 +1,18 @@
 #include "fluid/FluidEffect.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 
 #include "common/Error.hpp"
+#include "common/MemoryBudget.hpp"
 
 namespace bedshear {
+
+namespace {
+// Memory of a run per fluid cell, measured (peak RSS of fluid-only runs over their cell count).
+constexpr double kBytesPerCell = 4000;
+}  // namespace
 
 SectionSchema FluidEffect::schema() {
   return {
@@ -55,6 +63,9 @@ FluidEffect::FluidEffect(const Params& p, System& sys) {
                        "write e.g. cells = [42, 16, 15]");
     n[a] = static_cast<int>(cells[a]);
   }
+  const double n_cells = static_cast<double>(n[0]) * n[1] * n[2];
+  check_memory(n_cells * kBytesPerCell, "fluid.cells",
+               fmt::format("a grid of {} x {} x {} cells", n[0], n[1], n[2]), "use fewer cells");
   const Domain& d = sys.domain;
   if (!d.periodic[0] || d.periodic[2])
     throw InputError("fluid", "the liquid needs a domain periodic in x and walled in z",

@@ -4,6 +4,7 @@
 // costs O(N) tests on average.
 #include "grains/Generation.hpp"
 
+#include <fmt/format.h>
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
 
@@ -14,10 +15,20 @@
 #include <string>
 
 #include "common/Error.hpp"
+#include "common/MemoryBudget.hpp"
 
 namespace bedshear {
 
 namespace {
+
+// Smallest share of the Gaussian the window mean +- cut may keep (cut >= 0.0125 sd): at most
+// 100 draws per accepted diameter on average.
+constexpr double kMinAccepted = 0.01;
+constexpr double kMinCutOverStd = 0.0125331;  // erf(x / sqrt 2) = 0.01
+constexpr double kMaxPacking = 0.64;          // random close packing of spheres
+// Bytes of GrainSet's arrays per grain (id, seven Vec3, four doubles, species, fixed) plus the
+// drawn diameter: a lower bound of a run's memory per grain.
+constexpr double kBytesPerGrain = 8 + 7 * 24 + 4 * 8 + 4 + 1 + 8;
 
 struct RngDeleter {
   void operator()(gsl_rng* r) const { gsl_rng_free(r); }
@@ -134,15 +145,40 @@ void generate_batch(const GrainBatch& b, int species_index, const Vec3& box_lo, 
   }
 
   if (!(b.diameter_mean > 0))
-    throw InputError(where + ".diameter_mean", "must be positive", "give the mean diameter in m");
+    throw InputError(where + " key 'diameter'", "must be positive", "give the mean diameter in m");
   if (b.diameter_std < 0 || b.diameter_cut < 0 || b.diameter_cut >= b.diameter_mean)
-    throw InputError(where + ".diameter_cut", "needs 0 <= std and 0 <= cut < mean",
+    throw InputError(where + " key 'diameter_cut'", "needs 0 <= std and 0 <= cut < mean",
                      "give the standard deviation and truncation half-width in m");
   const double sd = b.diameter_std, cut = b.diameter_std > 0 ? b.diameter_cut : 0.0;
-  long long count = b.count;
-  if (count <= 0 && b.solid_volume > 0)
-    count =
-        std::llround(b.solid_volume / (std::numbers::pi / 6 * mean_cube(b.diameter_mean, sd, cut)));
+  // Diameters are drawn by rejection: a window holding a tiny share of the Gaussian would
+  // reject (practically) forever, so it is refused.
+  const double accepted = sd > 0 ? std::erf(cut / (sd * std::numbers::sqrt2)) : 1.0;
+  if (!(accepted >= kMinAccepted))
+    throw InputError(where + " key 'diameter_cut'",
+                     fmt::format("diameter_cut = {:g} m keeps {:.2g} % of the Gaussian of "
+                                 "diameter_std = {:g} m: the diameters cannot be drawn",
+                                 b.diameter_cut, 100 * accepted, sd),
+                     fmt::format("set diameter_cut >= {:.3g} m (typically 2 to 3 diameter_std), "
+                                 "or diameter_std = 0 for one diameter",
+                                 1.001 * kMinCutOverStd * sd));
+  // The count in double first: solid_volume = 1e300 must not overflow an integer.
+  const double mean_volume = std::numbers::pi / 6 * mean_cube(b.diameter_mean, sd, cut);
+  const double wanted = b.count > 0 ? static_cast<double>(b.count) : b.solid_volume / mean_volume;
+  check_memory(wanted * kBytesPerGrain,
+               where + (b.count > 0 ? " key 'count'" : " key 'solid_volume'"),
+               std::isfinite(wanted) ? fmt::format("{:.4g} grains", wanted)
+                                     : std::string("more than 1e308 grains"),
+               "lower count or solid_volume");
+  double region_volume = 1;
+  for (int a = 0; a < 3; ++a) region_volume *= b.region_hi[a] - b.region_lo[a];
+  if (wanted * mean_volume > kMaxPacking * region_volume)
+    throw InputError(where + (b.count > 0 ? " key 'count'" : " key 'solid_volume'"),
+                     fmt::format("{:.4g} grains of {:g} m^3 on average fill {:.3g} of the region's "
+                                 "{:g} m^3, above the densest random packing {:g}",
+                                 wanted, mean_volume, wanted * mean_volume / region_volume,
+                                 region_volume, kMaxPacking),
+                     "enlarge region_lo/region_hi or lower the count");
+  const long long count = std::llround(wanted);
   if (count <= 0)
     throw InputError(where, "neither a positive count nor a solid volume",
                      "set `count` or `solid_volume`");
@@ -154,9 +190,13 @@ void generate_batch(const GrainBatch& b, int species_index, const Vec3& box_lo, 
   std::vector<double> diam(static_cast<std::size_t>(count));
   for (double& d : diam) {
     double x = 0;
-    if (sd > 0) do
-        x = gsl_ran_gaussian(rng.get(), sd);
-      while (std::fabs(x) > cut);
+    // With >= 1 % accepted, 10^5 rejections in a row has probability 1e-436: the bound only
+    // makes the loop finite by construction.
+    for (int t = 0; sd > 0; ++t) {
+      x = gsl_ran_gaussian(rng.get(), sd);
+      if (std::fabs(x) <= cut) break;
+      if (t == 100000) throw NumericalError(where + ": no diameter drawn in 10^5 tries");
+    }
     d = b.diameter_mean + x;
   }
   std::sort(diam.begin(), diam.end(), std::greater<>());

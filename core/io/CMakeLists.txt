@@ -1,3 +1,3 @@
-add_library(bedshear_io Hdf5.cpp Checkpoint.cpp RunOutput.cpp SnapshotReader.cpp Progress.cpp)
+add_library(bedshear_io AtomicWrite.cpp Hdf5.cpp Checkpoint.cpp RunOutput.cpp OutputFolder.cpp SnapshotReader.cpp Progress.cpp)
 add_library(bedshear::io ALIAS bedshear_io)
 target_link_libraries(bedshear_io PUBLIC bedshear::sim bedshear_hdf5 PRIVATE bedshear_warnings)

@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+#include <tuple>
 
 #include "common/Error.hpp"
 #include "io/Hdf5.hpp"
@@ -42,8 +45,12 @@ class H5StateReader final : public StateReader {
 };
 
 // Doubles round-trip exactly through HDF5's native double; bools and small ints go as int64.
-std::vector<std::int64_t> widen(const std::vector<int>& v) { return {v.begin(), v.end()}; }
-std::vector<std::int64_t> widen(const std::vector<std::uint8_t>& v) { return {v.begin(), v.end()}; }
+std::vector<std::int64_t> widen(const std::vector<int>& v) {
+  return {v.begin(), v.end()};
+}
+std::vector<std::int64_t> widen(const std::vector<std::uint8_t>& v) {
+  return {v.begin(), v.end()};
+}
 
 std::vector<Vec3> flat_to_vec3(const std::vector<double>& d) {
   std::vector<Vec3> v(d.size() / 3);
@@ -65,7 +72,7 @@ void fluid_arrays(FluidField& f, auto&& real, auto&& vec) {
 
 }  // namespace
 
-void write_checkpoint(const std::string& path, const Simulation& sim, const std::string& scene_text) {
+void write_checkpoint(const std::string& path, const Simulation& sim, const SceneRecord& scene) {
   const System& s = sim.system();
   const GrainSet& g = s.grains;
   h5::AtomicFile af(path);
@@ -97,56 +104,177 @@ void write_checkpoint(const std::string& path, const Simulation& sim, const std:
     e->save(w);
   }
   f.write_strings("effects_list", names);
-  f.write_strings("scene", {scene_text});
+  f.write_strings("scene", {scene.text});
+  f.write_strings("scene_fingerprint", scene.fingerprint);
   af.commit();
 }
 
-void read_checkpoint(const std::string& path, Simulation& sim) {
+namespace {
+
+[[noreturn]] void damaged(const std::string& what) {
+  throw IoError(what);
+}
+
+// The first line where the checkpoint's scene and this one differ, as "key: there, here".
+std::string first_difference(const std::vector<std::string>& there,
+                             const std::vector<std::string>& here) {
+  auto key = [](const std::string& line) { return line.substr(0, line.find(" = ")); };
+  for (std::size_t i = 0; i < std::max(there.size(), here.size()); ++i) {
+    if (i < there.size() && i < here.size() && there[i] == here[i]) continue;
+    if (i >= there.size())
+      return fmt::format("the scene has '{}', the checkpoint's has not", here[i]);
+    if (i >= here.size())
+      return fmt::format("the checkpoint's scene has '{}', this one has not", there[i]);
+    if (key(there[i]) != key(here[i]))
+      return fmt::format("the checkpoint's scene has '{}' where this one has '{}'", there[i],
+                         here[i]);
+    return fmt::format("{}: the checkpoint's scene has {}, this one {}", key(here[i]),
+                       there[i].substr(key(there[i]).size() + 3),
+                       here[i].substr(key(here[i]).size() + 3));
+  }
+  return "";
+}
+
+template <class T>
+void expect_rows(const std::vector<T>& v, std::size_t n, const std::string& name) {
+  if (v.size() != n)
+    damaged(fmt::format("dataset {} has {} rows for {} grains", name, v.size(), n));
+}
+
+void expect_finite(const std::vector<Vec3>& v, const std::string& name) {
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v[i].x) || !std::isfinite(v[i].y) || !std::isfinite(v[i].z))
+      damaged(fmt::format("dataset {} row {} is not finite", name, i));
+}
+
+void expect_positive(const std::vector<double>& v, const std::string& name, bool zero_allowed) {
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v[i]) || v[i] < 0 || (!zero_allowed && v[i] == 0))
+      damaged(fmt::format("dataset {} row {} is {:g}, not a finite value {} 0", name, i, v[i],
+                          zero_allowed ? ">=" : ">"));
+}
+
+void read_grains(const h5::File& f, System& s) {
+  GrainSet& g = s.grains;
+  const auto id = f.read_int("grains/id");
+  if (id.size() != g.size())
+    damaged(fmt::format("it holds {} grains, the scene {}", id.size(), g.size()));
+  const std::size_t n = id.size();
+  GrainSet r;
+  r.id = id;
+  const std::pair<const char*, std::vector<Vec3>*> vec[] = {{"grains/position", &r.position},
+                                                            {"grains/velocity", &r.velocity},
+                                                            {"grains/omega", &r.omega},
+                                                            {"grains/force", &r.force},
+                                                            {"grains/torque", &r.torque}};
+  for (const auto& [name, out] : vec) {
+    *out = f.read_vec3(name);
+    expect_rows(*out, n, name);
+    expect_finite(*out, name);
+  }
+  const std::tuple<const char*, std::vector<double>*, bool> real[] = {
+      {"grains/radius", &r.radius, false},
+      {"grains/mass", &r.mass, false},
+      {"grains/inertia", &r.inertia, false},
+      {"grains/added_mass", &r.added_mass, true}};
+  for (const auto& [name, out, zero] : real) {
+    *out = f.read_real(name, 1);
+    expect_rows(*out, n, name);
+    expect_positive(*out, name, zero);
+  }
+  const auto sp = f.read_int("grains/species");
+  const auto fx = f.read_int("grains/fixed");
+  expect_rows(sp, n, "grains/species");
+  expect_rows(fx, n, "grains/fixed");
+  for (std::size_t i = 0; i < n; ++i) {
+    if (sp[i] < 0 || sp[i] >= static_cast<std::int64_t>(s.species.size()))
+      damaged(fmt::format("dataset grains/species row {} is {}, the scene has {} species", i, sp[i],
+                          s.species.size()));
+    if (fx[i] != 0 && fx[i] != 1)
+      damaged(fmt::format("dataset grains/fixed row {} is {}, not 0 or 1", i, fx[i]));
+  }
+  std::vector<std::int64_t> sorted = id;
+  std::sort(sorted.begin(), sorted.end());
+  for (std::size_t i = 0; i < n; ++i)
+    if (sorted[i] < 0 || (i > 0 && sorted[i] == sorted[i - 1]))
+      damaged(fmt::format("dataset grains/id holds {} twice or a negative id", sorted[i]));
+  r.species.assign(sp.begin(), sp.end());
+  r.fixed.assign(fx.begin(), fx.end());
+  r.velocity_estimate = g.velocity_estimate;
+  r.omega_estimate = g.omega_estimate;
+  g = std::move(r);
+}
+
+void read_clock(const h5::File& f, Clock& c) {
+  const auto step = f.read_int("clock/step");
+  const auto time = f.read_real("clock/time", 1);
+  if (step.size() != 1 || time.size() != 1)
+    damaged("datasets clock/step and clock/time must hold one value each");
+  // The loop keeps time = step * dt exactly; anything else was not written by this scene.
+  if (step[0] < 0 || !(time[0] == static_cast<double>(step[0]) * c.dt))
+    damaged(fmt::format("clock/time = {:g} s does not match clock/step = {} steps of dt = {:g} s",
+                        time[0], step[0], c.dt));
+  c.step = step[0];
+  c.time = time[0];
+}
+
+void read_checked(const std::string& path, const SceneRecord& scene, Simulation& sim) {
   const h5::File f = h5::File::open(path);
   System& s = sim.system();
-  GrainSet& g = s.grains;
 
+  if (!f.exists("scene_fingerprint"))
+    damaged("it has no scene_fingerprint (written by an older bedshear, or not a checkpoint)");
+  const std::string diff = first_difference(f.read_strings("scene_fingerprint"), scene.fingerprint);
+  if (!diff.empty()) damaged("it was written by another scene: " + diff);
   std::vector<std::string> names;
   for (const auto& e : sim.effects()) names.emplace_back(e->name());
   if (f.read_strings("effects_list") != names)
-    throw IoError("checkpoint '" + path + "' was written by a scene with other effects");
-  const auto id = f.read_int("grains/id");
-  if (id.size() != g.size())
-    throw IoError(fmt::format("checkpoint '{}' holds {} grains, the scene {}", path, id.size(),
-                              g.size()));
-  s.clock.step = f.read_int("clock/step").at(0);
-  s.clock.time = f.read_real("clock/time").at(0);
-  g.id = id;
-  g.position = f.read_vec3("grains/position");
-  g.velocity = f.read_vec3("grains/velocity");
-  g.omega = f.read_vec3("grains/omega");
-  g.force = f.read_vec3("grains/force");
-  g.torque = f.read_vec3("grains/torque");
-  g.radius = f.read_real("grains/radius");
-  g.mass = f.read_real("grains/mass");
-  g.inertia = f.read_real("grains/inertia");
-  g.added_mass = f.read_real("grains/added_mass");
-  const auto sp = f.read_int("grains/species");
-  const auto fx = f.read_int("grains/fixed");
-  g.species.assign(sp.begin(), sp.end());
-  g.fixed.assign(fx.begin(), fx.end());
+    damaged("it was written by a scene with other effects");
+  read_clock(f, s.clock);
+  read_grains(f, s);
 
   if (s.fluid) {
-    if (!f.exists("fluid/alpha"))
-      throw IoError("checkpoint '" + path + "' has no fluid, the scene has one");
+    if (!f.exists("fluid/alpha")) damaged("it has no fluid, the scene has one");
     const std::size_t cells = s.fluid->grid.cells();
+    auto check = [&](const std::string& name, const std::vector<double>& v, std::size_t per_cell) {
+      if (v.size() != per_cell * cells)
+        damaged(fmt::format("dataset {} holds {} numbers, the scene's grid {} x {} cells", name,
+                            v.size(), cells, per_cell));
+      for (std::size_t i = 0; i < v.size(); ++i)
+        if (!std::isfinite(v[i]))
+          damaged(fmt::format("dataset {} entry {} is not finite", name, i));
+    };
     fluid_arrays(
         *s.fluid,
-        [&](const char* n, std::vector<double>& v) { v = f.read_real(std::string("fluid/") + n); },
+        [&](const char* n, std::vector<double>& v) {
+          v = f.read_real(std::string("fluid/") + n);
+          check(std::string("fluid/") + n, v, 1);
+        },
         [&](const char* n, std::vector<Vec3>& v) {
-          v = flat_to_vec3(f.read_real(std::string("fluid/") + n));
+          const auto flat = f.read_real(std::string("fluid/") + n);
+          check(std::string("fluid/") + n, flat, 3);
+          v = flat_to_vec3(flat);
         });
-    if (s.fluid->alpha.size() != cells)
-      throw IoError("checkpoint '" + path + "' was written on another grid");
   }
   for (auto& e : sim.effects()) {
     H5StateReader r(f, "effects/" + std::string(e->name()) + "/");
     e->load(r);
+  }
+}
+
+}  // namespace
+
+void read_checkpoint(const std::string& path, const SceneRecord& scene, Simulation& sim) {
+  const std::string at = "checkpoint '" + path + "'";
+  const std::string remedy =
+      "restart from the checkpoint.h5 of a run of this same scene (only [run] end_time, "
+      "max_steps and [output] may change on restart)";
+  try {
+    read_checked(path, scene, sim);
+  } catch (const InputError& e) {  // an effect's own check of its state
+    throw InputError(at, e.where() + ": " + e.problem(), remedy);
+  } catch (const std::exception& e) {  // IoError from the reader, or a short effect array
+    throw InputError(at, e.what(), remedy);
   }
 }
 

@@ -1,16 +1,24 @@
 #include "io/Hdf5.hpp"
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
 #include "common/Error.hpp"
+#include "common/MemoryBudget.hpp"
+#include "io/AtomicWrite.hpp"
 
 namespace bedshear::h5 {
 
 namespace {
 
 // HDF5 prints its own error stack by default; bedshear reports through exceptions instead.
-void quiet() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+void quiet() {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+}
 
 [[noreturn]] void fail(const std::string& file, const std::string& what) {
   throw IoError("HDF5 file '" + file + "': " + what);
@@ -26,11 +34,25 @@ struct Handle {  // closes any HDF5 id with its matching close function
 
 }  // namespace
 
-File File::create(const std::string& path) {
+File File::create_in_memory(const std::string& path) {
   quiet();
-  const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (id < 0) fail(path, "cannot create (is the folder writable?)");
+  Handle fapl{H5Pcreate(H5P_FILE_ACCESS), H5Pclose};
+  // The core driver without a backing store: HDF5 never writes to the disk itself.
+  if (fapl.id < 0 || H5Pset_fapl_core(fapl.id, 1 << 20, false) < 0)
+    fail(path, "cannot set up an in-memory file");
+  const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.id);
+  if (id < 0) fail(path, "cannot create in memory");
   return File(id, path);
+}
+
+std::string File::image() const {
+  if (H5Fflush(id_, H5F_SCOPE_LOCAL) < 0) fail(path_, "cannot flush");
+  const ssize_t size = H5Fget_file_image(id_, nullptr, 0);
+  if (size < 0) fail(path_, "cannot take the file image");
+  std::string bytes(static_cast<std::size_t>(size), '\0');
+  if (H5Fget_file_image(id_, bytes.data(), bytes.size()) != size)
+    fail(path_, "cannot take the file image");
+  return bytes;
 }
 
 File File::open(const std::string& path) {
@@ -139,15 +161,44 @@ bool File::exists(const std::string& name) const {
 }
 
 namespace {
+
+// The extents of a dataset, checked: rank 1, or 2 when `columns` is not 1 (then the second
+// extent must equal `columns` unless it is 0, any), and no more elements than memory holds.
+// A crafted file may declare any rank and extents; buffers are sized from these checks only.
+std::vector<hsize_t> checked_extents(hid_t set, const std::string& path, const std::string& name,
+                                     std::size_t columns) {
+  Handle space{H5Dget_space(set), H5Sclose};
+  const int rank = H5Sget_simple_extent_ndims(space.id);
+  if (rank < 0) fail(path, "cannot read the shape of dataset " + name);
+  std::vector<hsize_t> dims(static_cast<std::size_t>(std::max(rank, 1)), 1);
+  if (rank > 0 && H5Sget_simple_extent_dims(space.id, dims.data(), nullptr) != rank)
+    fail(path, "cannot read the shape of dataset " + name);
+  const int max_rank = columns == 1 ? 1 : 2;
+  if (rank < 1 || rank > max_rank)
+    fail(path, fmt::format("dataset {} has {} dimensions, expected {}", name, rank,
+                           max_rank == 1 ? "1" : "1 or 2"));
+  if (columns > 1 && (rank != 2 || dims[1] != columns))
+    fail(path, fmt::format("dataset {} is shaped ({}), expected (N, {})", name,
+                           fmt::join(dims, ", "), columns));
+  double total = 1;
+  for (hsize_t d : dims) total *= static_cast<double>(d);
+  const double memory = physical_memory_bytes();
+  if (memory > 0 && total * 8 > memory)
+    fail(path,
+         fmt::format("dataset {} declares {:g} elements, more than memory holds", name, total));
+  return dims;
+}
+
 template <class T>
 std::vector<T> read_all(hid_t file, const std::string& path, const std::string& name, hid_t type,
-                        std::size_t per_row_out) {
+                        std::size_t columns, std::size_t per_row_out) {
   Handle set{H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose};
   if (set.id < 0) fail(path, "no dataset " + name);
-  Handle space{H5Dget_space(set.id), H5Sclose};
-  hsize_t dims[2] = {0, 1};
-  const int rank = H5Sget_simple_extent_dims(space.id, dims, nullptr);
-  const hsize_t total = rank == 2 ? dims[0] * dims[1] : dims[0];
+  hsize_t total = 1;
+  for (hsize_t d : checked_extents(set.id, path, name, columns)) total *= d;
+  if (total % per_row_out != 0)
+    fail(path,
+         fmt::format("dataset {} holds {} numbers, not rows of {}", name, total, per_row_out));
   std::vector<T> out(total / per_row_out);
   if (total > 0 && H5Dread(set.id, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
     fail(path, "cannot read dataset " + name);
@@ -155,22 +206,21 @@ std::vector<T> read_all(hid_t file, const std::string& path, const std::string& 
 }
 }  // namespace
 
-std::vector<double> File::read_real(const std::string& name) const {
-  return read_all<double>(id_, path_, name, H5T_NATIVE_DOUBLE, 1);
+std::vector<double> File::read_real(const std::string& name, std::size_t columns) const {
+  return read_all<double>(id_, path_, name, H5T_NATIVE_DOUBLE, columns, 1);
 }
 std::vector<Vec3> File::read_vec3(const std::string& name) const {
-  return read_all<Vec3>(id_, path_, name, H5T_NATIVE_DOUBLE, 3);
+  return read_all<Vec3>(id_, path_, name, H5T_NATIVE_DOUBLE, 3, 3);
 }
 std::vector<std::int64_t> File::read_int(const std::string& name) const {
-  return read_all<std::int64_t>(id_, path_, name, H5T_NATIVE_INT64, 1);
+  return read_all<std::int64_t>(id_, path_, name, H5T_NATIVE_INT64, 1, 1);
 }
 
 std::vector<std::string> File::read_strings(const std::string& name) const {
   Handle set{H5Dopen2(id_, name.c_str(), H5P_DEFAULT), H5Dclose};
   if (set.id < 0) fail(path_, "no dataset " + name);
+  const hsize_t n = checked_extents(set.id, path_, name, 1).at(0);
   Handle space{H5Dget_space(set.id), H5Sclose};
-  hsize_t n = 0;
-  H5Sget_simple_extent_dims(space.id, &n, nullptr);
   Handle type{H5Tcopy(H5T_C_S1), H5Tclose};
   H5Tset_size(type.id, H5T_VARIABLE);
   std::vector<char*> ptrs(n, nullptr);
@@ -182,12 +232,21 @@ std::vector<std::string> File::read_strings(const std::string& name) const {
 }
 
 namespace {
+// Opens an attribute that must hold one value: reading an array into one would overrun it.
 hid_t open_attr(hid_t file, const std::string& path, const std::string& object,
                 const std::string& key, Handle& obj) {
   obj.id = open_object(file, path, object);
   const hid_t a = H5Aopen(obj.id, key.c_str(), H5P_DEFAULT);
   if (a < 0) fail(path, "no attribute " + object + "@" + key);
+  Handle space{H5Aget_space(a), H5Sclose};
+  if (H5Sget_simple_extent_npoints(space.id) != 1) {
+    H5Aclose(a);
+    fail(path, "attribute " + object + "@" + key + " holds more than one value");
+  }
   return a;
+}
+void read_attr(hid_t a, hid_t type, void* out, const std::string& path, const std::string& what) {
+  if (H5Aread(a, type, out) < 0) fail(path, "cannot read attribute " + what);
 }
 }  // namespace
 
@@ -195,7 +254,7 @@ double File::attribute_real(const std::string& object, const std::string& key) c
   Handle obj{-1, H5Oclose};
   Handle a{open_attr(id_, path_, object, key, obj), H5Aclose};
   double v = 0;
-  H5Aread(a.id, H5T_NATIVE_DOUBLE, &v);
+  read_attr(a.id, H5T_NATIVE_DOUBLE, &v, path_, object + "@" + key);
   return v;
 }
 
@@ -203,7 +262,7 @@ long long File::attribute_int(const std::string& object, const std::string& key)
   Handle obj{-1, H5Oclose};
   Handle a{open_attr(id_, path_, object, key, obj), H5Aclose};
   long long v = 0;
-  H5Aread(a.id, H5T_NATIVE_LLONG, &v);
+  read_attr(a.id, H5T_NATIVE_LLONG, &v, path_, object + "@" + key);
   return v;
 }
 
@@ -213,10 +272,16 @@ std::string File::attribute_text(const std::string& object, const std::string& k
   Handle type{H5Tcopy(H5T_C_S1), H5Tclose};
   H5Tset_size(type.id, H5T_VARIABLE);
   char* p = nullptr;
-  H5Aread(a.id, type.id, &p);
+  read_attr(a.id, type.id, &p, path_, object + "@" + key);
   std::string s = p ? p : "";
   H5free_memory(p);
   return s;
+}
+
+bool File::is_group(const std::string& name) const {
+  if (!exists(name)) return false;
+  Handle g{H5Gopen2(id_, name.c_str(), H5P_DEFAULT), H5Gclose};
+  return g.id >= 0;
 }
 
 std::vector<std::string> File::children(const std::string& group) const {
@@ -227,8 +292,9 @@ std::vector<std::string> File::children(const std::string& group) const {
   H5G_info_t info;
   H5Gget_info(g.id, &info);
   for (hsize_t i = 0; i < info.nlinks; ++i) {
-    const ssize_t len = H5Lget_name_by_idx(g.id, ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0,
-                                           H5P_DEFAULT);
+    const ssize_t len =
+        H5Lget_name_by_idx(g.id, ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
+    if (len < 0) fail(path_, "cannot list group " + group);
     std::string n(static_cast<std::size_t>(len), '\0');
     H5Lget_name_by_idx(g.id, ".", H5_INDEX_NAME, H5_ITER_INC, i, n.data(), n.size() + 1,
                        H5P_DEFAULT);
@@ -237,21 +303,13 @@ std::vector<std::string> File::children(const std::string& group) const {
   return names;
 }
 
-AtomicFile::AtomicFile(const std::string& path) : path_(path), tmp_(path + ".partial") {
-  file_ = std::make_unique<File>(File::create(tmp_));
-}
-
-AtomicFile::~AtomicFile() {
-  file_.reset();
-  if (!committed_) std::remove(tmp_.c_str());
-}
+AtomicFile::AtomicFile(const std::string& path)
+    : path_(path), file_(std::make_unique<File>(File::create_in_memory(path))) {}
 
 void AtomicFile::commit() {
-  file_.reset();  // closes and flushes
-  std::error_code ec;
-  std::filesystem::rename(tmp_, path_, ec);
-  if (ec) throw IoError("cannot move '" + tmp_ + "' to '" + path_ + "': " + ec.message());
-  committed_ = true;
+  const std::string bytes = file_->image();
+  file_.reset();
+  write_atomically(path_, bytes);
 }
 
 }  // namespace bedshear::h5

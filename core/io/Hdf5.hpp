@@ -14,8 +14,9 @@ namespace bedshear::h5 {
 
 class File {
  public:
-  static File create(const std::string& path);  // truncates
-  static File open(const std::string& path);    // read-only
+  // Built in memory (HDF5 itself never writes to the disk); image() gives the file's bytes.
+  static File create_in_memory(const std::string& path);
+  static File open(const std::string& path);  // read-only
   File(File&& o) noexcept : id_(o.id_), path_(std::move(o.path_)) { o.id_ = -1; }
   File& operator=(File&&) = delete;
   File(const File&) = delete;
@@ -33,7 +34,10 @@ class File {
   void attribute(const std::string& object, const std::string& key, const std::string& value);
 
   bool exists(const std::string& name) const;
-  std::vector<double> read_real(const std::string& name) const;
+  // Readers check the dataset's rank and extents before sizing a buffer (IoError otherwise):
+  // read_real takes rank 1, or rank 2 of `columns` columns (0: any) flattened row by row;
+  // read_vec3 takes (N, 3); read_int and read_strings take rank 1.
+  std::vector<double> read_real(const std::string& name, std::size_t columns = 0) const;
   std::vector<Vec3> read_vec3(const std::string& name) const;
   std::vector<std::int64_t> read_int(const std::string& name) const;
   std::vector<std::string> read_strings(const std::string& name) const;
@@ -41,8 +45,10 @@ class File {
   long long attribute_int(const std::string& object, const std::string& key) const;
   std::string attribute_text(const std::string& object, const std::string& key) const;
   std::vector<std::string> children(const std::string& group) const;
+  bool is_group(const std::string& name) const;
 
   const std::string& path() const { return path_; }
+  std::string image() const;
 
  private:
   File(hid_t id, std::string path) : id_(id), path_(std::move(path)) {}
@@ -51,19 +57,18 @@ class File {
   std::string path_;
 };
 
-// Writes through a temporary file renamed into place when `commit()` is called, so that a run
-// killed at any moment leaves either the old file or the complete new one, never half of one.
+// A file built in memory and written to `path` by commit() through write_atomically
+// (io/AtomicWrite.hpp): a run killed at any moment, or a full disk, leaves either the old file
+// or the complete new one, never half of one. Without commit() nothing reaches the disk.
 class AtomicFile {
  public:
   explicit AtomicFile(const std::string& path);
-  ~AtomicFile();  // removes the temporary if commit() was not reached
   File& file() { return *file_; }
   void commit();
 
  private:
-  std::string path_, tmp_;
+  std::string path_;
   std::unique_ptr<File> file_;
-  bool committed_ = false;
 };
 
 }  // namespace bedshear::h5

@@ -3,11 +3,12 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <limits>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "common/Error.hpp"
+#include "io/AtomicWrite.hpp"
 #include "io/Checkpoint.hpp"
 #include "io/Hdf5.hpp"
 #include "io/Snapshot.hpp"
@@ -22,37 +23,108 @@ void prepare_output_folder(const std::string& folder, const std::string& where) 
   const fs::path probe = fs::path(folder) / ".write-test";
   std::ofstream test(probe);
   if (ec || !test)
-    throw InputError(where, "cannot write to output folder '" + folder + "'" +
-                                (ec ? " (" + ec.message() + ")" : ""),
-                     "choose a writable folder with [output] folder = \"...\" or fix its permissions");
+    throw InputError(
+        where,
+        "cannot write to output folder '" + folder + "'" + (ec ? " (" + ec.message() + ")" : ""),
+        "choose a writable folder with [output] folder = \"...\" or fix its permissions");
   test.close();
   fs::remove(probe, ec);
 }
 
-RunOutput::RunOutput(OutputSettings settings, std::string scene_text, const Simulation& sim)
-    : settings_(std::move(settings)), scene_text_(std::move(scene_text)), sim_(sim) {}
+RunOutput::RunOutput(OutputSettings settings, SceneRecord scene, const Simulation& sim)
+    : settings_(std::move(settings)), scene_(std::move(scene)), sim_(sim) {}
+
+namespace {
+
+// The first time of the schedule 0, I, 2I, ... (summed as observe() sums it, so that a
+// restarted run meets the same times as a straight one) that is not before t.
+double first_due(double t, double interval, double eps) {
+  if (!(interval > 0)) return t <= eps ? 0.0 : std::numeric_limits<double>::infinity();
+  if (t / interval > 1e9) return t;  // a schedule this dense is due at every step anyway
+  double next = 0;
+  while (next + eps < t) next += interval;
+  return next;
+}
+
+}  // namespace
 
 void RunOutput::start(const System& sys, const std::vector<std::unique_ptr<Effect>>& effects) {
   prepare_output_folder(settings_.folder, "[output] key 'folder'");
-  // A restarted run continues the numbering and the XDMF index after the snapshots already
-  // there that precede the restart time.
+  const double t = sys.clock.time;
+  const double eps = 0.5 * sys.clock.dt;
+  try {
+    resume_files(t, eps);
+  } catch (const IoError& e) {
+    throw InputError(settings_.folder, e.what(),
+                     "remove the damaged file, or restart into another --output folder");
+  }
+  // What observe() would do at t, but what a restarted run finds already written stays.
+  const double snap = settings_.snapshot_interval, every = settings_.timeseries_interval;
+  next_sample_ = every > 0 ? first_due(t, every, eps) : t;
+  if (t + eps >= next_sample_) {
+    if (series_.empty() || series_.at("time").back() + eps < t) sample(sys, effects);
+    next_sample_ = every > 0 ? next_sample_ + every : t;
+  }
+  next_snapshot_ = first_due(t, snap, eps);
+  if (t + eps >= next_snapshot_) {
+    if (snapshot_times_.empty() || snapshot_times_.back() + eps < t) {
+      write_snapshot(sys, effects);
+      write_timeseries();
+    } else {
+      last_snapshot_step_ = sys.clock.step;
+    }
+    next_snapshot_ = snap > 0 ? next_snapshot_ + snap : std::numeric_limits<double>::infinity();
+  }
+  next_checkpoint_ = settings_.checkpoint_interval > 0
+                         ? first_due(t + 2 * eps, settings_.checkpoint_interval, eps)
+                         : std::numeric_limits<double>::infinity();
+}
+
+void RunOutput::resume_files(double t, double eps) {
+  // A restarted run keeps the snapshots and time-series rows up to its time and continues
+  // their numbering; those after it (written by the run before it was stopped) go.
   for (const auto& file : list_snapshots(settings_.folder)) {
-    const h5::File f = h5::File::open(file);
-    const double t = f.attribute_real("/", "time");
-    if (t > sys.clock.time) continue;
+    double time = 0;
+    std::size_t grains = 0;
+    {
+      const h5::File f = h5::File::open(file);
+      time = f.attribute_real("/", "time");
+      grains = f.read_real("grains/radius", 1).size();
+    }
+    if (time > t + eps) {
+      fs::remove(file);
+      continue;
+    }
     const int index = std::stoi(fs::path(file).stem().string());
-    snapshot_times_.push_back(t);
-    snapshot_grains_.push_back(f.read_real("grains/radius").size());
+    snapshot_times_.push_back(time);
+    snapshot_grains_.push_back(grains);
     snapshot_index_.push_back(index);
     next_index_ = std::max(next_index_, index + 1);
   }
-  if (!snapshot_times_.empty()) last_snapshot_step_ = sys.clock.step;
-  const double t = sys.clock.time;
-  next_snapshot_ = t;
-  next_sample_ = t;
-  next_checkpoint_ = settings_.checkpoint_interval > 0 ? t + settings_.checkpoint_interval
-                                                       : std::numeric_limits<double>::infinity();
-  observe(sys, effects);
+  const fs::path ts = fs::path(settings_.folder) / "timeseries.h5";
+  if (snapshot_times_.empty() || !fs::exists(ts)) return;
+  const h5::File f = h5::File::open(ts.string());
+  const std::vector<double> time = f.read_real("timeseries/time", 1);
+  std::size_t keep = 0;
+  while (keep < time.size() && time[keep] <= t + eps) ++keep;
+  auto read_group = [&](const std::string& group, auto&& self) -> void {
+    for (const auto& child : f.children(group.empty() ? "timeseries" : "timeseries/" + group)) {
+      const std::string name = group.empty() ? child : group + "/" + child;
+      if (f.is_group("timeseries/" + name)) {
+        self(name, self);
+        continue;
+      }
+      std::vector<double> col = f.read_real("timeseries/" + name, 1);
+      if (col.size() != time.size())
+        throw IoError(
+            fmt::format("HDF5 file '{}': dataset timeseries/{} has {} rows, "
+                        "timeseries/time {}",
+                        ts.string(), name, col.size(), time.size()));
+      col.resize(keep);
+      series_[name] = std::move(col);
+    }
+  };
+  read_group("", read_group);
 }
 
 void RunOutput::observe(const System& sys, const std::vector<std::unique_ptr<Effect>>& effects) {
@@ -60,18 +132,17 @@ void RunOutput::observe(const System& sys, const std::vector<std::unique_ptr<Eff
   const double eps = 0.5 * sys.clock.dt;
   if (t + eps >= next_sample_) {
     sample(sys, effects);
-    next_sample_ = settings_.timeseries_interval > 0 ? next_sample_ + settings_.timeseries_interval
-                                                     : t;
+    next_sample_ =
+        settings_.timeseries_interval > 0 ? next_sample_ + settings_.timeseries_interval : t;
   }
   if (t + eps >= next_snapshot_) {
     write_snapshot(sys, effects);
-    next_snapshot_ = settings_.snapshot_interval > 0
-                         ? next_snapshot_ + settings_.snapshot_interval
-                         : std::numeric_limits<double>::infinity();
+    next_snapshot_ = settings_.snapshot_interval > 0 ? next_snapshot_ + settings_.snapshot_interval
+                                                     : std::numeric_limits<double>::infinity();
     write_timeseries();
   }
   if (t + eps >= next_checkpoint_) {
-    write_checkpoint((fs::path(settings_.folder) / "checkpoint.h5").string(), sim_, scene_text_);
+    write_checkpoint((fs::path(settings_.folder) / "checkpoint.h5").string(), sim_, scene_);
     next_checkpoint_ += settings_.checkpoint_interval;
   }
 }
@@ -80,7 +151,7 @@ void RunOutput::finish(const System& sys, const std::vector<std::unique_ptr<Effe
   if (sys.clock.step != last_snapshot_step_) write_snapshot(sys, effects);
   if (series_.empty() || series_.at("time").back() != sys.clock.time) sample(sys, effects);
   write_timeseries();
-  write_checkpoint((fs::path(settings_.folder) / "checkpoint.h5").string(), sim_, scene_text_);
+  write_checkpoint((fs::path(settings_.folder) / "checkpoint.h5").string(), sim_, scene_);
 }
 
 void RunOutput::sample(const System& sys, const std::vector<std::unique_ptr<Effect>>& effects) {
@@ -163,16 +234,14 @@ void RunOutput::write_xdmf() const {
     x += "  <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">\n" +
          item("velocity", 3, "Float") + "  </Attribute>\n";
     x += "  <Attribute Name=\"species\" Center=\"Node\">\n" +
-         fmt::format("  <DataItem Dimensions=\"{}\" NumberType=\"Int\" Precision=\"4\" "
-                     "Format=\"HDF\">{}:/grains/species</DataItem>\n",
-                     n, file) +
+         fmt::format(
+             "  <DataItem Dimensions=\"{}\" NumberType=\"Int\" Precision=\"4\" "
+             "Format=\"HDF\">{}:/grains/species</DataItem>\n",
+             n, file) +
          "  </Attribute>\n </Grid>\n";
   }
   x += "</Grid>\n</Domain>\n</Xdmf>\n";
-  const fs::path path = fs::path(settings_.folder) / "run.xmf";
-  const fs::path tmp = path.string() + ".partial";
-  std::ofstream(tmp) << x;
-  fs::rename(tmp, path);
+  write_atomically((fs::path(settings_.folder) / "run.xmf").string(), x);
 }
 
 }  // namespace bedshear

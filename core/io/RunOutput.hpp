@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "io/Checkpoint.hpp"
 #include "io/OutputSettings.hpp"
 #include "sim/TimeLoop.hpp"
 
@@ -17,7 +18,7 @@ namespace bedshear {
 
 class RunOutput final : public Observer {
  public:
-  RunOutput(OutputSettings settings, std::string scene_text, const Simulation& sim);
+  RunOutput(OutputSettings settings, SceneRecord scene, const Simulation& sim);
 
   void start(const System&, const std::vector<std::unique_ptr<Effect>>&) override;
   void observe(const System&, const std::vector<std::unique_ptr<Effect>>&) override;
@@ -26,13 +27,14 @@ class RunOutput final : public Observer {
   int snapshots_written() const { return static_cast<int>(snapshot_times_.size()); }
 
  private:
+  void resume_files(double t, double eps);
   void write_snapshot(const System&, const std::vector<std::unique_ptr<Effect>>&);
   void sample(const System&, const std::vector<std::unique_ptr<Effect>>&);
   void write_timeseries() const;
   void write_xdmf() const;
 
   OutputSettings settings_;
-  std::string scene_text_;
+  SceneRecord scene_;
   const Simulation& sim_;
   double next_snapshot_ = 0, next_sample_ = 0, next_checkpoint_ = 0;
   double last_snapshot_time_ = -1;

@@ -97,15 +97,25 @@ std::unique_ptr<Simulation> build_simulation(const Scene& scene, const EffectReg
   const StepLimit lim = sim->step_limit();
   const double dt = scene.run.dt;
   if (dt > lim.refuse)
-    throw InputError(scene.file + ": [run] key 'dt'",
-                     fmt::format("dt = {:g} s is above the stability bound {:g} s ({})", dt,
-                                 lim.refuse, lim.reason),
-                     fmt::format("choose dt <= {:.3g} s (recommended <= {:.3g} s)", lim.refuse,
-                                 lim.warn));
+    throw InputError(
+        scene.file + ": [run] key 'dt'",
+        fmt::format("dt = {:g} s is above the stability bound {:g} s ({})", dt, lim.refuse,
+                    lim.reason),
+        fmt::format("choose dt <= {:.3g} s (recommended <= {:.3g} s)", lim.refuse, lim.warn));
+  const double fluid_dt = scene.run.dt * scene.run.coupling_interval;
+  if (fluid_dt > scene.run.end_time * (1 + 1e-12))
+    throw InputError(scene.file + ": [run] key 'coupling_interval'",
+                     fmt::format("the step coupling_interval x dt = {} x {:g} s = {:g} s is "
+                                 "longer than the run (end_time = {:g} s): it would run to {:g} s",
+                                 scene.run.coupling_interval, scene.run.dt, fluid_dt,
+                                 scene.run.end_time, fluid_dt),
+                     fmt::format("choose coupling_interval <= {:.0f}, or a later end_time",
+                                 std::max(1.0, std::floor(scene.run.end_time / scene.run.dt))));
   if (dt > lim.warn)
-    warnings.push_back(fmt::format("[run] dt = {:g} s is above the recommended {:g} s ({}): "
-                                   "results lose accuracy",
-                                   dt, lim.warn, lim.reason));
+    warnings.push_back(
+        fmt::format("[run] dt = {:g} s is above the recommended {:g} s ({}): "
+                    "results lose accuracy",
+                    dt, lim.warn, lim.reason));
   return sim;
 }
 

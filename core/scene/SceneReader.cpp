@@ -15,8 +15,8 @@ namespace bedshear {
 
 namespace {
 
-const std::vector<std::string> kTopLevel = {"domain", "materials", "grains", "run", "output",
-                                            "effects"};
+const std::vector<std::string> kTopLevel = {"domain", "materials", "grains",
+                                            "run",    "output",    "effects"};
 
 Domain make_domain(const Params& p, const std::string& at) {
   Domain d;
@@ -125,7 +125,8 @@ GrainBatch make_batch(const Params& p, const Domain& d, const std::string& at) {
                      "choose diameter_cut < diameter");
   for (int a = 0; a < 3; ++a) {
     if (!(b.region_hi[a] > b.region_lo[a]))
-      throw InputError(at + " key 'region_hi'", "the region is empty along " + std::string(1, "xyz"[a]),
+      throw InputError(at + " key 'region_hi'",
+                       "the region is empty along " + std::string(1, "xyz"[a]),
                        "set region_hi > region_lo in every component");
     if (b.region_lo[a] < d.lo[a] || b.region_hi[a] > d.hi[a])
       throw InputError(at + " key 'region_lo'", "the region reaches outside the box",
@@ -136,12 +137,12 @@ GrainBatch make_batch(const Params& p, const Domain& d, const std::string& at) {
 
 }  // namespace
 
-Scene parse_scene(const std::string& text, const std::string& name, const EffectRegistry& registry) {
+Scene parse_scene(const std::string& text, const std::string& name,
+                  const EffectRegistry& registry) {
   toml::value root;
   try {
-    std::istringstream in(text);
-    root = toml::parse(in, name);
-  } catch (const toml::syntax_error& e) {
+    root = parse_toml(text, name);
+  } catch (const toml::exception& e) {
     std::string at = name;
     if (e.location().line() > 0) at += fmt::format(":{}", e.location().line());
     throw InputError(at, std::string("malformed TOML:\n") + e.what(),
@@ -192,10 +193,10 @@ Scene parse_scene(const std::string& text, const std::string& name, const Effect
       if (mat < 0) {
         std::vector<std::string> names;
         for (const auto& m : s.materials) names.push_back(m.name);
-        throw InputError(at + " key 'material'",
-                         "no material '" + p.text("material") + "'" +
-                             did_you_mean(p.text("material"), names),
-                         "name one of the [[materials]]");
+        throw InputError(
+            at + " key 'material'",
+            "no material '" + p.text("material") + "'" + did_you_mean(p.text("material"), names),
+            "name one of the [[materials]]");
       }
       GrainBatch b = make_batch(p, s.domain, at);
       b.density = s.materials[mat].density;

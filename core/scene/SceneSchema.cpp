@@ -1,26 +1,28 @@
 #include "scene/SceneSchema.hpp"
 
+#include <limits>
+
 namespace bedshear {
 
 SectionSchema domain_schema() {
-  return {"domain",
-          "The box: x streamwise, y spanwise, z vertical; walls on every side that is not "
-          "periodic, the top one a lid moving in +x.",
-          {
-              vector3("origin", "m", "lower corner of the box").def(Vec3{0, 0, 0}),
-              vector3("size", "m", "edge lengths (L, W, H)").def(Vec3{0.1, 0.04, 0.03}).above(0),
-              boolean("periodic_x", "periodic in x (else walls at x = 0 and x = L)").def(true),
-              boolean("periodic_y", "periodic in y (else walls at y = 0 and y = W)").def(false),
-              boolean("lid", "the top wall moves in +x with lid_velocity (else it is fixed)")
-                  .def(true),
-              table("lid_velocity", "s, m/s",
-                    "lid schedule: rows [time, U]; U holds from its time on (see lid_interpolation)")
-                  .def(Table{{0.0, 0.0}}),
-              choice("lid_interpolation", {"step", "linear"},
-                     "step: U jumps at each row's time; linear: interpolated between rows")
-                  .def(std::string("step")),
-          },
-          {}};
+  return {
+      "domain",
+      "The box: x streamwise, y spanwise, z vertical; walls on every side that is not "
+      "periodic, the top one a lid moving in +x.",
+      {
+          vector3("origin", "m", "lower corner of the box").def(Vec3{0, 0, 0}),
+          vector3("size", "m", "edge lengths (L, W, H)").def(Vec3{0.1, 0.04, 0.03}).above(0),
+          boolean("periodic_x", "periodic in x (else walls at x = 0 and x = L)").def(true),
+          boolean("periodic_y", "periodic in y (else walls at y = 0 and y = W)").def(false),
+          boolean("lid", "the top wall moves in +x with lid_velocity (else it is fixed)").def(true),
+          table("lid_velocity", "s, m/s",
+                "lid schedule: rows [time, U]; U holds from its time on (see lid_interpolation)")
+              .def(Table{{0.0, 0.0}}),
+          choice("lid_interpolation", {"step", "linear"},
+                 "step: U jumps at each row's time; linear: interpolated between rows")
+              .def(std::string("step")),
+      },
+      {}};
 }
 
 SectionSchema material_schema() {
@@ -31,7 +33,10 @@ SectionSchema material_schema() {
               real("density", "kg/m^3", "solid density").def(2500.0).above(0),
               real("youngs_modulus", "Pa", "Young's modulus E").def(0.46e9).above(0),
               real("poisson_ratio", "", "Poisson's ratio").def(0.245).range(-1, 0.5).below(0.5),
-              real("restitution", "", "normal coefficient of restitution e").def(0.051).above(0).at_most(1),
+              real("restitution", "", "normal coefficient of restitution e")
+                  .def(0.051)
+                  .above(0)
+                  .at_most(1),
               real("friction", "", "Coulomb sliding friction coefficient").def(0.6).at_least(0),
               real("rolling_friction", "", "rolling resistance coefficient").def(0.0).at_least(0),
           },
@@ -65,7 +70,11 @@ SectionSchema grains_schema() {
               real("diameter_cut", "m", "diameters truncated to mean +- this").def(0.0).at_least(0),
               vector3("region_lo", "m", "lower corner of the generation region").def(Vec3{}),
               vector3("region_hi", "m", "upper corner of the generation region").def(Vec3{}),
-              integer("seed", "random seed of this batch (diameters and places)").def(1LL).at_least(0),
+              integer("seed",
+                      "random seed of this batch (diameters and places; GSL's Mersenne twister "
+                      "takes 32 bits)")
+                  .def(1LL)
+                  .range(0, 4294967295.0),
           },
           {}};
 }
@@ -79,30 +88,33 @@ SectionSchema run_schema() {
                   .above(0),
               integer("coupling_interval", "DEM steps per fluid step (fluid step = this x dt)")
                   .def(1LL)
-                  .at_least(1),
+                  .range(1, std::numeric_limits<int>::max()),  // stored as int
               real("end_time", "s", "simulated time at which the run stops").above(0),
-              integer("max_steps", "stop after this many fluid steps (0: no limit)").def(0LL).at_least(0),
+              integer("max_steps", "stop after this many fluid steps (0: no limit)")
+                  .def(0LL)
+                  .at_least(0),
           },
           {}};
 }
 
 SectionSchema output_schema() {
-  return {"output",
-          "What is written, and where: one HDF5 file (run.h5) with its XDMF sidecar, and checkpoints.",
-          {
-              text("folder", "output folder (created; must be writable)").def(std::string("out")),
-              real("snapshot_interval", "s", "time between snapshots (0: first and last only)")
-                  .def(0.0)
-                  .at_least(0),
-              real("timeseries_interval", "s", "time between time-series rows (0: every fluid step)")
-                  .def(0.0)
-                  .at_least(0),
-              real("checkpoint_interval", "s", "time between checkpoints (0: at the end only)")
-                  .def(0.0)
-                  .at_least(0),
-              real("progress_interval", "s", "wall time between progress reports").def(2.0).above(0),
-          },
-          {}};
+  return {
+      "output",
+      "What is written, and where: one HDF5 file (run.h5) with its XDMF sidecar, and checkpoints.",
+      {
+          text("folder", "output folder (created; must be writable)").def(std::string("out")),
+          real("snapshot_interval", "s", "time between snapshots (0: first and last only)")
+              .def(0.0)
+              .at_least(0),
+          real("timeseries_interval", "s", "time between time-series rows (0: every fluid step)")
+              .def(0.0)
+              .at_least(0),
+          real("checkpoint_interval", "s", "time between checkpoints (0: at the end only)")
+              .def(0.0)
+              .at_least(0),
+          real("progress_interval", "s", "wall time between progress reports").def(2.0).above(0),
+      },
+      {}};
 }
 
 std::vector<SectionSchema> scene_sections() {

@@ -3,11 +3,13 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <sstream>
 
 #include "common/Error.hpp"
 #include "common/Suggest.hpp"
+#include "scene/TomlDepth.hpp"
 
 namespace bedshear {
 
@@ -35,14 +37,22 @@ struct Ctx {
 
 std::string expected_form(const ParamSpec& s) {
   switch (s.kind) {
-    case Kind::Real: return "a number";
-    case Kind::Integer: return "a whole number";
-    case Kind::Boolean: return "true or false";
-    case Kind::Choice: return "one of " + format_bounds(s);
-    case Kind::Text: return "a string in quotes";
-    case Kind::Vector3: return "three numbers, [x, y, z]";
-    case Kind::RealList: return "a list of numbers, [a, b, ...]";
-    case Kind::Table: return "a list of rows of numbers, [[a, b], [c, d], ...]";
+    case Kind::Real:
+      return "a number";
+    case Kind::Integer:
+      return "a whole number";
+    case Kind::Boolean:
+      return "true or false";
+    case Kind::Choice:
+      return "one of " + format_bounds(s);
+    case Kind::Text:
+      return "a string in quotes";
+    case Kind::Vector3:
+      return "three numbers, [x, y, z]";
+    case Kind::RealList:
+      return "a list of numbers, [a, b, ...]";
+    case Kind::Table:
+      return "a list of rows of numbers, [[a, b], [c, d], ...]";
   }
   return "?";
 }
@@ -61,9 +71,8 @@ double number(const toml::value& v, const Ctx& c) {
   if (v.is_floating()) return v.as_floating();
   if (v.is_integer()) return static_cast<double>(v.as_integer());
   c.fail(v, "expected " + expected_form(c.spec) + ", got " + type_of(v),
-         "write " + expected_form(c.spec) + (c.spec.unit.empty() || c.spec.unit == "-"
-                                                 ? ""
-                                                 : " in " + c.spec.unit));
+         "write " + expected_form(c.spec) +
+             (c.spec.unit.empty() || c.spec.unit == "-" ? "" : " in " + c.spec.unit));
 }
 
 void check_bounds(double x, const toml::value& v, const Ctx& c) {
@@ -74,6 +83,27 @@ void check_bounds(double x, const toml::value& v, const Ctx& c) {
     c.fail(v, fmt::format("value {:g} is out of bounds {}", x, format_bounds(s)),
            fmt::format("choose a value in {}{}", format_bounds(s),
                        s.unit.empty() || s.unit == "-" ? "" : " (" + s.unit + ")"));
+}
+
+// toml11 reads a decimal integer too large for 64 bits as the largest one, silently; the
+// source token tells whether it fit.
+bool integer_token_fits(const toml::value& v) {
+  const auto loc = v.location();
+  const std::string& line = loc.line_str();
+  if (loc.line() == 0 || loc.column() == 0 || loc.column() - 1 + loc.region() > line.size())
+    return true;
+  std::string token;
+  for (char ch : line.substr(loc.column() - 1, loc.region()))
+    if (ch != '_' && ch != '+') token += ch;
+  int base = 10;
+  if (token.size() > 2 && token[0] == '0' &&
+      (token[1] == 'x' || token[1] == 'o' || token[1] == 'b')) {
+    base = token[1] == 'x' ? 16 : token[1] == 'o' ? 8 : 2;
+    token = token.substr(2);
+  }
+  long long out = 0;
+  const auto r = std::from_chars(token.data(), token.data() + token.size(), out, base);
+  return r.ec != std::errc::result_out_of_range;
 }
 
 std::vector<double> numbers(const toml::value& v, const Ctx& c) {
@@ -101,8 +131,16 @@ Value convert(const toml::value& v, const Ctx& c) {
     }
     case Kind::Integer: {
       if (!v.is_integer()) wrong();
+      if (!integer_token_fits(v))
+        c.fail(v, "the integer does not fit in 64 bits",
+               fmt::format("choose a value in {}", format_bounds(s)));
       const auto i = static_cast<long long>(v.as_integer());
-      check_bounds(static_cast<double>(i), v, c);
+      const double x = static_cast<double>(i);  // exact for every bound a schema sets
+      const bool low = s.min_exclusive ? !(x > s.min) : !(x >= s.min);
+      const bool high = s.max_exclusive ? !(x < s.max) : !(x <= s.max);
+      if (low || high)
+        c.fail(v, fmt::format("value {} is out of bounds {}", i, format_bounds(s)),
+               fmt::format("choose a value in {}", format_bounds(s)));
       return i;
     }
     case Kind::Boolean:
@@ -121,7 +159,8 @@ Value convert(const toml::value& v, const Ctx& c) {
       return std::string(v.as_string().str);
     case Kind::Vector3: {
       const auto n = numbers(v, c);
-      if (n.size() != 3) c.fail(v, fmt::format("expected 3 numbers, got {}", n.size()), "write [x, y, z]");
+      if (n.size() != 3)
+        c.fail(v, fmt::format("expected 3 numbers, got {}", n.size()), "write [x, y, z]");
       return Vec3{n[0], n[1], n[2]};
     }
     case Kind::RealList:
@@ -173,13 +212,25 @@ Params validate_table(const toml::value& table, const SectionSchema& schema,
   return p;
 }
 
+toml::value parse_toml(const std::string& text, const std::string& name) {
+  const TomlDepth d = toml_depth(text);
+  if (d.depth > kMaxTomlDepth)
+    throw InputError(
+        fmt::format("{}:{}", name, d.line),
+        fmt::format(
+            "arrays, inline tables or dotted keys nest {} levels deep (at most {} are read)",
+            d.depth, kMaxTomlDepth),
+        "check the brackets and dots: scenes nest three levels at most");
+  std::istringstream in(text);
+  return toml::parse(in, name);
+}
+
 Params parse_params_text(const std::string& text, const SectionSchema& schema,
                          const std::string& label, const std::string& name) {
   toml::value root;
   try {
-    std::istringstream in(text);
-    root = toml::parse(in, name);
-  } catch (const toml::syntax_error& e) {
+    root = parse_toml(text, name);
+  } catch (const toml::exception& e) {
     throw InputError(name, std::string("malformed value:\n") + e.what(),
                      "check the quoting and brackets of the values given");
   }

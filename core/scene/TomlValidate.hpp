@@ -12,6 +12,10 @@ namespace bedshear {
 // "file:line" of a value, or the file alone when toml11 has no location for it.
 std::string where(const toml::value& v, const std::string& file);
 
+// Parses TOML text after refusing nesting deeper than kMaxTomlDepth (InputError naming `name`
+// and the line); toml::syntax_error passes through for the caller to word.
+toml::value parse_toml(const std::string& text, const std::string& name);
+
 // Converts and checks every key of `table` (unknown keys, types, bounds) and fills defaults.
 // `label` names the table in messages, e.g. "[effects.contacts]" or "[[grains]] #2".
 Params validate_table(const toml::value& table, const SectionSchema& schema,

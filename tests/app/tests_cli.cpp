@@ -13,49 +13,12 @@
 #include <thread>
 
 #include "io/Snapshot.hpp"
+#include "tests/app/Cli.hpp"
 
+using namespace bedshear::test;
 namespace fs = std::filesystem;
 
 namespace {
-
-const std::string kBin = BEDSHEAR_BINARY;
-
-// Scratch paths of this test process: ctest runs the tests of this file in parallel.
-fs::path scratch(const std::string& name) {
-  return fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
-}
-
-struct Result {
-  int status;
-  std::string out;
-};
-
-Result run(const std::string& args) {
-  const fs::path log = scratch("bedshear_cli_log.txt");
-  const int rc = std::system((kBin + " " + args + " > " + log.string() + " 2>&1").c_str());
-  std::ifstream in(log);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, ss.str()};
-}
-
-fs::path write_scene(const std::string& name, const std::string& text) {
-  const fs::path dir = scratch("bedshear_cli");
-  fs::create_directories(dir);
-  const fs::path p = dir / name;
-  std::ofstream(p) << text;
-  return p;
-}
-
-std::string scene(const std::string& out, const std::string& material_extra = "", double dt = 1e-6,
-                  double end = 2e-4) {
-  return "[domain]\nsize = [0.01, 0.01, 0.02]\n[[materials]]\nname = \"glass\"\n" + material_extra +
-         "\n[[grains]]\nspecies = \"s\"\nmaterial = \"glass\"\n"
-         "positions = [[0.005, 0.005, 0.0016], [0.005, 0.005, 0.0047]]\ndiameters = [3e-3]\n"
-         "[effects.gravity]\n[effects.contacts]\n[effects.walls]\n[run]\ndt = " +
-         std::to_string(dt) + "\ncoupling_interval = 10\nend_time = " + std::to_string(end) +
-         "\n[output]\nfolder = \"" + out + "\"\nsnapshot_interval = 1e-4\n";
-}
 
 void expect_input_error(const std::string& text, const std::string& needle) {
   const fs::path out = scratch("bedshear_cli_out_bad");

@@ -1,15 +1,24 @@
-// Restart continues bit-for-bit: 2N steps in one go equal N steps, a checkpoint, a fresh
-// Simulation from the same scene restored from it, and N more steps.
+// Restart continues bit-for-bit: 2N fluid steps in one go equal N steps, an HDF5 checkpoint, a
+// fresh Simulation from the same scene restored from it and N more steps: grains, liquid and
+// every effect's saved state, to the bit. It is checked for the DEM scene below and, with the
+// liquid added, for each effect of the registry (with the effects it needs) and for all of them
+// together: an effect added to the registry is tested without a line more, and one that forgets
+// part of its state in save() fails.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cstring>
 #include <filesystem>
+
+#include <map>
+#include <set>
 #include <string>
 
 #include "common/Error.hpp"
 #include "effects/Registry.hpp"
 #include "io/Checkpoint.hpp"
 #include "scene/Build.hpp"
+#include "scene/Fingerprint.hpp"
 #include "scene/SceneReader.hpp"
 
 using namespace bedshear;
@@ -48,47 +57,132 @@ coupling_interval = 10
 end_time = 1.0
 )";
 
-std::unique_ptr<Simulation> build() {
+std::unique_ptr<Simulation> build(const std::string& text = kScene) {
   std::vector<std::string> warnings;
   const auto reg = builtin_effects();
-  return build_simulation(parse_scene(kScene, "scene.toml", reg), reg, warnings);
+  return build_simulation(parse_scene(text, "scene.toml", reg), reg, warnings);
 }
 
-bool same_bits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
+SceneRecord record(const std::string& text) {
+  return scene_record(parse_scene(text, "scene.toml", builtin_effects()));
+}
+
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+// kScene with `wanted` and, transitively, the effects they need, on a coarse grid.
+std::string scene_with(const std::set<std::string>& wanted, const EffectRegistry& reg) {
+  std::set<std::string> all = wanted;
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (const auto& name : std::set<std::string>(all))
+      for (const auto& req : reg.find(name)->schema.requires_effects)
+        grew |= all.insert(req).second;
+  }
+  std::string tables;
+  for (const auto& name : all) {
+    if (name == "gravity" || name == "contacts" || name == "walls") continue;  // in kScene
+    tables += "[effects." + name + "]\n" + (name == "fluid" ? "cells = [4, 4, 8]\n" : "");
+  }
+  std::string text = kScene;
+  return text.insert(text.find("[run]"), tables);
+}
+
+class Recorder final : public StateWriter {
+ public:
+  std::map<std::string, std::pair<std::vector<double>, std::vector<std::int64_t>>> all;
+  std::string prefix;
+  void put(const std::string& n, const std::vector<double>& d) override {
+    all[prefix + n].first = d;
+  }
+  void put(const std::string& n, const std::vector<std::int64_t>& d) override {
+    all[prefix + n].second = d;
+  }
+};
+
+// Every effect's saved state, as save() gives it, for comparing two runs.
+std::map<std::string, std::pair<std::vector<double>, std::vector<std::int64_t>>> saved(
+    const Simulation& sim) {
+  Recorder r;
+  for (const auto& e : sim.effects()) {
+    r.prefix = std::string(e->name()) + "/";
+    e->save(r);
+  }
+  return r.all;
+}
+
+// Runs the comparison; returns the straight run for further checks.
+std::unique_ptr<Simulation> expect_restart_bit_for_bit(const std::string& text, int n) {
+  auto straight = build(text);
+  for (int i = 0; i < 2 * n; ++i) straight->step();
+
+  const auto path = (std::filesystem::temp_directory_path() /
+                     ("bedshear_test_every_effect_" + std::to_string(::getpid()) + ".h5"))
+                        .string();
+  {
+    auto first = build(text);
+    for (int i = 0; i < n; ++i) first->step();
+    write_checkpoint(path, *first, record(text));
+  }
+  auto resumed = build(text);
+  read_checkpoint(path, record(text), *resumed);
+  resumed->resume();
+  for (int i = 0; i < n; ++i) resumed->step();
+  std::filesystem::remove(path);
+
+  const System& a = straight->system();
+  const System& b = resumed->system();
+  EXPECT_EQ(a.clock.step, b.clock.step);
+  EXPECT_TRUE(same_bits(a.grains.position, b.grains.position));
+  EXPECT_TRUE(same_bits(a.grains.velocity, b.grains.velocity));
+  EXPECT_TRUE(same_bits(a.grains.omega, b.grains.omega));
+  EXPECT_TRUE(same_bits(a.grains.force, b.grains.force));
+  EXPECT_EQ(a.fluid == nullptr, b.fluid == nullptr);
+  if (a.fluid && b.fluid) {
+    EXPECT_TRUE(same_bits(a.fluid->u, b.fluid->u));
+    EXPECT_TRUE(same_bits(a.fluid->alpha, b.fluid->alpha));
+  }
+  const auto sa = saved(*straight), sb = saved(*resumed);
+  for (const auto& [name, value] : sa) {
+    const auto other = sb.find(name);
+    EXPECT_TRUE(other != sb.end()) << name;
+    if (other == sb.end()) continue;
+    EXPECT_TRUE(same_bits(value.first, other->second.first)) << name;
+    EXPECT_TRUE(same_bits(value.second, other->second.second)) << name;
+  }
+  // The grains must have moved for the comparison to mean something.
+  double max_speed = 0;
+  for (const auto& v : a.grains.velocity) max_speed = std::max(max_speed, norm(v));
+  EXPECT_GT(max_speed, 1e-3);
+  return straight;
 }
 
 }  // namespace
 
 TEST(Checkpoint, RestartContinuesBitForBit) {
-  const int n = 1000;  // fluid steps of 10 DEM steps of 2 us: the grains land and pile up within 2n
-  auto straight = build();
-  for (int i = 0; i < 2 * n; ++i) straight->step();
-
-  const auto path = (std::filesystem::temp_directory_path() / "bedshear_test_checkpoint.h5").string();
-  {
-    auto first = build();
-    for (int i = 0; i < n; ++i) first->step();
-    write_checkpoint(path, *first, kScene);
-  }
-  auto resumed = build();
-  read_checkpoint(path, *resumed);
-  resumed->resume();
-  for (int i = 0; i < n; ++i) resumed->step();
-  std::filesystem::remove(path);
-
-  const GrainSet& a = straight->system().grains;
-  const GrainSet& b = resumed->system().grains;
-  ASSERT_EQ(a.size(), 40u);
-  EXPECT_EQ(straight->system().clock.step, resumed->system().clock.step);
-  EXPECT_TRUE(same_bits(a.position, b.position));
-  EXPECT_TRUE(same_bits(a.velocity, b.velocity));
-  EXPECT_TRUE(same_bits(a.omega, b.omega));
-  EXPECT_TRUE(same_bits(a.force, b.force));
+  // 1000 fluid steps of 10 DEM steps of 2 us: the grains land and pile up within 2n.
+  const auto straight = expect_restart_bit_for_bit(kScene, 1000);
   // The run must actually have contacts for the test to mean something.
   std::map<std::string, double> probe;
   for (const auto& e : straight->effects()) e->probe(straight->system(), probe);
   EXPECT_GT(probe["contacts/count"], 10);
+}
+
+TEST(Checkpoint, RestartContinuesBitForBitWithEachEffect) {
+  const auto reg = builtin_effects();
+  ASSERT_GE(reg.names().size(), 9u);
+  for (const auto& name : reg.names()) {
+    SCOPED_TRACE("effect " + name);
+    expect_restart_bit_for_bit(scene_with({name}, reg), 150);
+  }
+}
+
+TEST(Checkpoint, RestartContinuesBitForBitWithAllEffects) {
+  const auto reg = builtin_effects();
+  const auto names = reg.names();
+  expect_restart_bit_for_bit(scene_with({names.begin(), names.end()}, reg), 150);
 }
 
 TEST(Checkpoint, SameSceneGivesTheSameBits) {
@@ -105,12 +199,12 @@ TEST(Checkpoint, SameSceneGivesTheSameBits) {
 TEST(Checkpoint, MismatchedSceneIsRefused) {
   auto a = build();
   const auto path = (std::filesystem::temp_directory_path() / "bedshear_test_mismatch.h5").string();
-  write_checkpoint(path, *a, kScene);
+  write_checkpoint(path, *a, record(kScene));
   std::string other = kScene;
   other.replace(other.find("count = 40"), 10, "count = 50");
   std::vector<std::string> warnings;
   const auto reg = builtin_effects();
   auto b = build_simulation(parse_scene(other, "other.toml", reg), reg, warnings);
-  EXPECT_THROW(read_checkpoint(path, *b), IoError);
+  EXPECT_THROW(read_checkpoint(path, record(other), *b), InputError);
   std::filesystem::remove(path);
 }

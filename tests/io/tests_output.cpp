@@ -9,6 +9,7 @@
 #include "io/RunOutput.hpp"
 #include "io/Snapshot.hpp"
 #include "scene/Build.hpp"
+#include "scene/Fingerprint.hpp"
 #include "scene/SceneReader.hpp"
 
 using namespace bedshear;
@@ -50,7 +51,7 @@ TEST(Output, SnapshotsRoundTripTheGrains) {
   Scene scene = parse_scene(kScene, "scene.toml", reg);
   scene.output.folder = dir.string();
   auto sim = build_simulation(scene, reg, warnings);
-  RunOutput out(scene.output, scene.text, *sim);
+  RunOutput out(scene.output, scene_record(scene), *sim);
   sim->run(scene.run.end_time, 1000000, {&out});
 
   const auto files = list_snapshots(dir.string());
@@ -75,7 +76,8 @@ TEST(Output, SnapshotsRoundTripTheGrains) {
   ss << x.rdbuf();
   const std::string xmf = ss.str();
   std::size_t grids = 0;
-  for (std::size_t p = 0; (p = xmf.find("GridType=\"Uniform\"", p)) != std::string::npos; ++p) ++grids;
+  for (std::size_t p = 0; (p = xmf.find("GridType=\"Uniform\"", p)) != std::string::npos; ++p)
+    ++grids;
   EXPECT_EQ(grids, 5u);
   EXPECT_NE(xmf.find("snapshots/000004.h5:/grains/position"), std::string::npos);
   EXPECT_TRUE(fs::exists(dir / "timeseries.h5"));

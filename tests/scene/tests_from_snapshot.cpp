@@ -8,6 +8,7 @@
 #include "io/RunOutput.hpp"
 #include "io/Snapshot.hpp"
 #include "scene/Build.hpp"
+#include "scene/Fingerprint.hpp"
 #include "scene/SceneReader.hpp"
 
 using namespace bedshear;
@@ -37,7 +38,7 @@ end_time = 1e-3
   Scene first = parse_scene(tall, "tall.toml", reg);
   first.output.folder = dir.string();
   auto sim = build_simulation(first, reg, warnings);
-  RunOutput out(first.output, first.text, *sim);
+  RunOutput out(first.output, scene_record(first), *sim);
   sim->run(first.run.end_time, 1000000, {&out});
   const auto files = list_snapshots(dir.string());
   ASSERT_FALSE(files.empty());
@@ -50,7 +51,8 @@ name = "glass"
 [[grains]]
 species = "a"
 material = "glass"
-from_snapshot = ")" + files.back() + R"("
+from_snapshot = ")" + files.back() +
+                          R"("
 [effects.gravity]
 [run]
 dt = 1e-5

@@ -1,0 +1,203 @@
+// Runs as a user starts them: one run per output folder, command-line values checked, a
+// restarted run writing exactly what the straight run writes, a full disk ending in a message
+// with every file written before it intact.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <cstring>
+#include <thread>
+
+#include "io/Hdf5.hpp"
+#include "io/Snapshot.hpp"
+#include "tests/app/Cli.hpp"
+
+using namespace bedshear::test;
+
+namespace {
+
+bool has(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
+
+std::string text_of(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Two grains settling through a liquid with drag, snapshots every 1e-4 s.
+std::string fluid_scene(const std::string& out, double end) {
+  std::string s = scene(out, "", 1e-6, end);
+  const std::string fluid =
+      "[effects.fluid]\ncells = [4, 4, 8]\n[effects.void_fraction]\n[effects.drag]\n[run]";
+  return s.replace(s.find("[run]"), 5, fluid);
+}
+
+std::vector<double> series(const fs::path& folder, const std::string& name) {
+  return bedshear::h5::File::open((folder / "timeseries.h5").string())
+      .read_real("timeseries/" + name);
+}
+
+}  // namespace
+
+TEST(CliRuns, RestartedRunWritesWhatTheStraightRunWrites) {
+  const fs::path a = scratch("bedshear_cli_straight"), b = scratch("bedshear_cli_restarted");
+  fs::remove_all(a);
+  fs::remove_all(b);
+  const Result ra =
+      run("run " + write_scene("a.toml", fluid_scene(a.string(), 4e-4)).string() + " --quiet");
+  ASSERT_EQ(ra.status, 0) << ra.out;
+  const fs::path sb = write_scene("b.toml", fluid_scene(b.string(), 4e-4));
+  const Result half = run("run " + sb.string() + " --quiet --end-time 2e-4");
+  ASSERT_EQ(half.status, 0) << half.out;
+  const Result rest =
+      run("run " + sb.string() + " --quiet --restart " + (b / "checkpoint.h5").string());
+  ASSERT_EQ(rest.status, 0) << rest.out;
+
+  const auto fa = bedshear::list_snapshots(a.string()), fb = bedshear::list_snapshots(b.string());
+  ASSERT_EQ(fa.size(), 5u);  // t = 0, 1, 2, 3, 4 x 1e-4 s
+  ASSERT_EQ(fb.size(), fa.size());
+  for (std::size_t k = 0; k < fa.size(); ++k) {
+    const auto sa = bedshear::read_snapshot(fa[k]), sb2 = bedshear::read_snapshot(fb[k]);
+    EXPECT_EQ(sa.time, sb2.time) << k;
+    ASSERT_EQ(sa.grains.position.size(), sb2.grains.position.size());
+    EXPECT_EQ(0, std::memcmp(sa.grains.position.data(), sb2.grains.position.data(),
+                             sa.grains.position.size() * sizeof(bedshear::Vec3)))
+        << "snapshot " << k;
+    EXPECT_EQ(0, std::memcmp(sa.grains.velocity.data(), sb2.grains.velocity.data(),
+                             sa.grains.velocity.size() * sizeof(bedshear::Vec3)))
+        << "snapshot " << k;
+  }
+  // The same index (the paths are relative) and the same time series, row for row.
+  EXPECT_EQ(text_of(a / "run.xmf"), text_of(b / "run.xmf"));
+  for (const char* col : {"time", "step", "grains/kinetic_energy", "drag/force_z"}) {
+    const auto x = series(a, col), y = series(b, col);
+    ASSERT_EQ(x.size(), y.size()) << col;
+    EXPECT_EQ(0, std::memcmp(x.data(), y.data(), x.size() * sizeof(double))) << col;
+  }
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
+TEST(CliRuns, SecondRunIntoAFolderIsRefusedUnlessOverwritten) {
+  const fs::path out = scratch("bedshear_cli_twice");
+  fs::remove_all(out);
+  const fs::path p = write_scene("twice.toml", scene(out.string()));
+  ASSERT_EQ(run("run " + p.string() + " --quiet").status, 0);
+  const auto first = bedshear::list_snapshots(out.string());
+  const Result again = run("run " + p.string() + " --quiet");
+  EXPECT_EQ(again.status, 2) << again.out;
+  EXPECT_TRUE(has(again.out, "holds the output of another run")) << again.out;
+  EXPECT_TRUE(has(again.out, "--overwrite")) << again.out;
+  const Result over = run("run " + p.string() + " --quiet --overwrite");
+  EXPECT_EQ(over.status, 0) << over.out;
+  EXPECT_EQ(bedshear::list_snapshots(out.string()), first);
+  const std::string xmf = text_of(out / "run.xmf");
+  EXPECT_EQ(xmf.find("<Time Value=\"0\"/>"), xmf.rfind("<Time Value=\"0\"/>")) << "t = 0 once";
+  fs::remove_all(out);
+}
+
+TEST(CliRuns, FolderThatIsNoFolderOfItsOwnIsRefused) {
+  for (const std::string folder : {"", "/"}) {
+    const Result r = run("run " + write_scene("root.toml", scene(folder)).string() + " --quiet");
+    EXPECT_EQ(r.status, 2) << folder << ": " << r.out;
+    EXPECT_TRUE(has(r.out, "key 'folder'")) << r.out;
+    EXPECT_TRUE(has(r.out, "is not a folder a run may write into")) << r.out;
+  }
+}
+
+TEST(CliRuns, TwoRunsAtOnceIntoOneFolderAreRefused) {
+  const fs::path out = scratch("bedshear_cli_locked");
+  fs::remove_all(out);
+  const fs::path p = write_scene("locked.toml", scene(out.string(), "", 1e-6, 10.0));
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const std::string path = p.string();
+    execl(kBin.c_str(), kBin.c_str(), "run", path.c_str(), "--quiet", nullptr);
+    _exit(127);
+  }
+  for (int i = 0; i < 100 && bedshear::list_snapshots(out.string()).empty(); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  const Result second = run("run " + p.string() + " --quiet --overwrite");
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  EXPECT_EQ(second.status, 2) << second.out;
+  EXPECT_TRUE(has(second.out, "another run is writing into")) << second.out;
+  // The lock goes with the killed process: the folder can be taken over now.
+  EXPECT_EQ(
+      run("run " + write_scene("short.toml", scene(out.string())).string() + " --quiet --overwrite")
+          .status,
+      0);
+  fs::remove_all(out);
+}
+
+TEST(CliRuns, EndTimeOptionIsChecked) {
+  const fs::path out = scratch("bedshear_cli_end_time");
+  fs::remove_all(out);
+  const fs::path p = write_scene("end.toml", scene(out.string()));
+  for (const char* v : {"nan", "-1", "0", "inf"}) {
+    const Result r = run("run " + p.string() + " --quiet --end-time " + v);
+    EXPECT_EQ(r.status, 2) << v << ": " << r.out;
+    EXPECT_TRUE(has(r.out, "--end-time")) << r.out;
+    EXPECT_FALSE(fs::exists(out)) << v << ": nothing is written for bad input";
+  }
+}
+
+TEST(CliRuns, StepLongerThanTheRunIsRefused) {
+  // A fluid step of 10^6 DEM steps of 1e-6 s = 1 s for a run of 1e-3 s.
+  std::string s = scene(scratch("bedshear_cli_long_step").string(), "", 1e-6, 1e-3);
+  s.replace(s.find("coupling_interval = 10"), 22, "coupling_interval = 1000000");
+  const Result r = run("run " + write_scene("step.toml", s).string() + " --quiet");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_TRUE(has(r.out, "[run] key 'coupling_interval'")) << r.out;
+  EXPECT_TRUE(has(r.out, "= 1 s is longer than the run (end_time = 0.001 s)")) << r.out;
+}
+
+TEST(CliRuns, BoxTooSmallForTheGrainsIsRefusedBeforeAnyFile) {
+  const fs::path out = scratch("bedshear_cli_small_box");
+  fs::remove_all(out);
+  std::string s = scene(out.string());
+  // 3 mm grains need a periodic side of at least 2 x (3 mm + skin).
+  s.replace(s.find("size = [0.01, 0.01, 0.02]"), 25, "size = [0.005, 0.01, 0.02]");
+  s.replace(s.find("[0.005, 0.005, 0.0016], [0.005, 0.005, 0.0047]"), 46,
+            "[0.0025, 0.005, 0.0016], [0.0025, 0.005, 0.0047]");
+  const Result r = run("run " + write_scene("small.toml", s).string() + " --quiet");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_TRUE(has(r.out, "[domain] key 'size'")) << r.out;
+  EXPECT_TRUE(has(r.out, "the periodic side x = 0.005 m")) << r.out;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(CliRuns, FullDiskEndsWithAMessageAndEveryFileWrittenBeforeIsWhole) {
+  // /dev/full fails every write with ENOSPC: a temporary name linked to it is a full disk for
+  // that one file, on any Linux machine, without mounting anything.
+  for (const std::string full : {"snapshots/000002.h5.partial", "run.xmf.partial",
+                                 "timeseries.h5.partial", "checkpoint.h5.partial"}) {
+    SCOPED_TRACE(full);
+    const fs::path out = scratch("bedshear_cli_full");
+    fs::remove_all(out);
+    fs::create_directories(out / "snapshots");
+    fs::create_symlink("/dev/full", out / full);
+    const Result r =
+        run("run " + write_scene("full.toml", scene(out.string())).string() + " --quiet");
+    EXPECT_EQ(r.status, 1) << r.out;
+    EXPECT_TRUE(has(r.out, "the disk is full")) << r.out;
+    for (const auto& f : bedshear::list_snapshots(out.string()))
+      EXPECT_NO_THROW(bedshear::read_snapshot(f)) << f;
+    if (fs::exists(out / "timeseries.h5")) {
+      EXPECT_NO_THROW(series(out, "time"));
+    }
+    if (fs::exists(out / "checkpoint.h5")) {
+      EXPECT_NO_THROW(bedshear::h5::File::open((out / "checkpoint.h5").string()));
+    }
+    if (fs::exists(out / "run.xmf")) {
+      EXPECT_TRUE(text_of(out / "run.xmf").ends_with("</Xdmf>\n"));
+    }
+    fs::remove_all(out);
+  }
+}
