@@ -28,6 +28,15 @@ std::string as_toml(const std::vector<std::pair<std::string, std::string>>& give
   return text;
 }
 
+// A damaged or crafted snapshot is the user's input: exit status 2, naming file and dataset.
+Snapshot read_input(const std::string& file) {
+  try {
+    return read_snapshot(file);
+  } catch (const IoError& e) {
+    throw InputError(file, e.what(), "render another snapshot, or the run's folder");
+  }
+}
+
 }  // namespace
 
 int render(const RenderArgs& args) {
@@ -46,7 +55,8 @@ int render(const RenderArgs& args) {
     files = {args.input};
     folder = fs::path(args.input).parent_path().parent_path().string();
   } else {
-    throw InputError(args.input, "no such file or folder", "give a run's output folder or a snapshot");
+    throw InputError(args.input, "no such file or folder",
+                     "give a run's output folder or a snapshot");
   }
   const std::string view = render::view_name(opt.view);
 
@@ -54,25 +64,25 @@ int render(const RenderArgs& args) {
     const std::string dir =
         args.out.empty() ? (fs::path(folder) / "frames" / view).string() : args.out;
     const auto result = render::render_frames(
-        files.size(), [&](std::size_t i) { return read_snapshot(files[i]); }, opt, dir,
+        files.size(), [&](std::size_t i) { return read_input(files[i]); }, opt, dir,
         [](const std::string& f) { std::cerr << "bedshear: wrote " << f << "\n"; });
     std::cout << fmt::format("{} frames in {}\n{}\n", result.frames.size(), dir, result.message);
     return 0;
   }
 
-  long long k = args.snapshot < 0 ? static_cast<long long>(files.size()) + args.snapshot
-                                  : args.snapshot;
+  long long k =
+      args.snapshot < 0 ? static_cast<long long>(files.size()) + args.snapshot : args.snapshot;
   if (k < 0 || k >= static_cast<long long>(files.size()))
     throw InputError("--snapshot " + std::to_string(args.snapshot),
                      fmt::format("there are {} snapshots", files.size()),
                      fmt::format("choose 0 .. {} (or -1 for the last)", files.size() - 1));
-  const Snapshot snap = read_snapshot(files[static_cast<std::size_t>(k)]);
+  const Snapshot snap = read_input(files[static_cast<std::size_t>(k)]);
   const std::string out =
-      args.out.empty()
-          ? (fs::path(folder) / "images" /
-             fmt::format("{}_{}.png", view, fs::path(files[static_cast<std::size_t>(k)]).stem().string()))
-                .string()
-          : args.out;
+      args.out.empty() ? (fs::path(folder) / "images" /
+                          fmt::format("{}_{}.png", view,
+                                      fs::path(files[static_cast<std::size_t>(k)]).stem().string()))
+                             .string()
+                       : args.out;
   if (!fs::path(out).parent_path().empty()) fs::create_directories(fs::path(out).parent_path());
   render::write_png(render::render_snapshot(snap, opt), out);
   std::cout << fmt::format("wrote {} ({} x {}, t = {:g} s, {} grains, {} contacts)\n", out,

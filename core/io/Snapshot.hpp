@@ -40,7 +40,8 @@ struct Snapshot {
 
 // Paths of the snapshot files of a run's output folder, in order ("" list when none).
 std::vector<std::string> list_snapshots(const std::string& folder);
-// Reads one snapshot file. Throws IoError naming the file and the missing dataset.
+// Reads one snapshot file and checks every array against grains/id (rows, finite values,
+// species and contact ends that exist). Throws IoError naming the file and the dataset.
 Snapshot read_snapshot(const std::string& file);
 
 }  // namespace bedshear

@@ -201,3 +201,43 @@ TEST(CliRuns, FullDiskEndsWithAMessageAndEveryFileWrittenBeforeIsWhole) {
     fs::remove_all(out);
   }
 }
+
+TEST(CliRuns, RestartErrorsExitTwoAndCreateNothing) {
+  const fs::path done = scratch("bedshear_cli_done"), fresh = scratch("bedshear_cli_fresh");
+  fs::remove_all(done);
+  fs::remove_all(fresh);
+  const fs::path p = write_scene("done.toml", scene(done.string()));
+  ASSERT_EQ(run("run " + p.string() + " --quiet").status, 0);
+  const std::string cp = (done / "checkpoint.h5").string();
+  // Other materials: refused, the key named.
+  const fs::path other = write_scene("other.toml", scene(done.string(), "friction = 0.3"));
+  const Result r1 =
+      run("run " + other.string() + " --quiet --output " + fresh.string() + " --restart " + cp);
+  EXPECT_EQ(r1.status, 2) << r1.out;
+  EXPECT_TRUE(has(r1.out, "[[materials]] #1 friction")) << r1.out;
+  // A clock past the end.
+  const Result r2 = run("run " + p.string() + " --quiet --output " + fresh.string() +
+                        " --end-time 1e-4 --restart " + cp);
+  EXPECT_EQ(r2.status, 2) << r2.out;
+  EXPECT_TRUE(has(r2.out, "past end_time = 0.0001 s")) << r2.out;
+  // A file that is no checkpoint.
+  const Result r3 =
+      run("run " + p.string() + " --quiet --output " + fresh.string() + " --restart " + p.string());
+  EXPECT_EQ(r3.status, 2) << r3.out;
+  EXPECT_FALSE(fs::exists(fresh));
+  fs::remove_all(done);
+}
+
+TEST(CliRuns, DamagedSnapshotIsAnInputErrorForRender) {
+  const fs::path out = scratch("bedshear_cli_render_damaged");
+  fs::remove_all(out);
+  ASSERT_EQ(run("run " + write_scene("r.toml", scene(out.string())).string() + " --quiet").status,
+            0);
+  const std::string snap = bedshear::list_snapshots(out.string()).back();
+  // The same file cut short: HDF5 cannot open it.
+  fs::resize_file(snap, fs::file_size(snap) / 2);
+  const Result r = run("render " + snap + " --out " + (out / "x.png").string());
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_TRUE(has(r.out, snap)) << r.out;
+  fs::remove_all(out);
+}

@@ -1,1 +1,1 @@
-bedshear_test(io tests_checkpoint.cpp tests_output.cpp)
+bedshear_test(io tests_checkpoint.cpp tests_output.cpp tests_damaged_files.cpp)

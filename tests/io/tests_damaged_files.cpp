@@ -1,0 +1,224 @@
+// Damaged or crafted HDF5 files never corrupt memory: the readers check every rank and extent
+// against the dataset it must match and name the file and the dataset in their error.
+#include <gtest/gtest.h>
+#include <hdf5.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+#include "common/Error.hpp"
+#include "effects/Registry.hpp"
+#include "io/Checkpoint.hpp"
+#include "io/RunOutput.hpp"
+#include "io/Snapshot.hpp"
+#include "scene/Build.hpp"
+#include "scene/Fingerprint.hpp"
+#include "scene/SceneReader.hpp"
+
+using namespace bedshear;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kScene = R"(
+[domain]
+size = [0.01, 0.01, 0.02]
+[[materials]]
+name = "glass"
+[[grains]]
+species = "s"
+material = "glass"
+positions = [[0.005, 0.005, 0.0015], [0.005, 0.005, 0.0044]]
+diameters = [3e-3]
+[effects.gravity]
+[effects.contacts]
+[effects.walls]
+[run]
+dt = 1e-6
+coupling_interval = 10
+end_time = 1e-4
+)";
+
+fs::path scratch(const std::string& name) {
+  return fs::temp_directory_path() / ("bedshear_damaged_" + std::to_string(::getpid())) / name;
+}
+
+std::unique_ptr<Simulation> build(const std::string& text = kScene) {
+  std::vector<std::string> warnings;
+  const auto reg = builtin_effects();
+  return build_simulation(parse_scene(text, "scene.toml", reg), reg, warnings);
+}
+
+// A complete run's folder, written once for all tests of this file.
+const fs::path& good_run() {
+  static const fs::path dir = [] {
+    const fs::path d = scratch("run");
+    fs::remove_all(d);
+    Scene scene = parse_scene(kScene, "scene.toml", builtin_effects());
+    scene.output.folder = d.string();
+    auto sim = build();
+    RunOutput out(scene.output, scene_record(scene), *sim);
+    sim->run(scene.run.end_time, 1000, {&out});
+    return d;
+  }();
+  return dir;
+}
+
+fs::path copy_of(const fs::path& from, const std::string& name) {
+  const fs::path to = scratch(name);
+  fs::copy_file(from, to, fs::copy_options::overwrite_existing);
+  return to;
+}
+
+// Replaces dataset `name` by one of the given extents, every value `fill`.
+void replace_dataset(const fs::path& file, const std::string& name, std::vector<hsize_t> dims,
+                     double fill) {
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  H5Ldelete(f, name.c_str(), H5P_DEFAULT);
+  const hid_t space = H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr);
+  const hid_t set =
+      H5Dcreate2(f, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  std::size_t n = 1;
+  for (hsize_t d : dims) n *= d;
+  const std::vector<double> data(n, fill);
+  H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data());
+  H5Dclose(set);
+  H5Sclose(space);
+  H5Fclose(f);
+}
+
+// The IoError's message of reading `file` as a snapshot, or "" when it reads.
+std::string snapshot_error(const fs::path& file) {
+  try {
+    read_snapshot(file.string());
+  } catch (const IoError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// The InputError's message of restarting kScene (or `text`) from `file`.
+std::string restart_error(const fs::path& file, const std::string& text = kScene) {
+  try {
+    auto sim = build(text);
+    read_checkpoint(file.string(), scene_record(parse_scene(text, "scene.toml", builtin_effects())),
+                    *sim);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+bool has(const std::string& m, const std::string& part) {
+  return m.find(part) != std::string::npos;
+}
+
+}  // namespace
+
+TEST(DamagedFiles, GoodFilesRead) {
+  const auto files = list_snapshots(good_run().string());
+  ASSERT_GE(files.size(), 2u);
+  EXPECT_EQ(snapshot_error(files.back()), "");
+  EXPECT_EQ(restart_error(good_run() / "checkpoint.h5"), "");
+}
+
+TEST(DamagedFiles, SnapshotOfWrongRankOrExtentIsNamed) {
+  const fs::path snap = list_snapshots(good_run().string()).back();
+  struct Case {
+    std::string dataset;
+    std::vector<hsize_t> dims;
+    std::string expected;
+  };
+  for (const Case& c : std::vector<Case>{
+           {"box/lo", {1, 1, 1, 1, 1, 1, 1, 3}, "dataset box/lo has 8 dimensions, expected 1"},
+           {"grains/radius", {2, 5000, 1}, "dataset grains/radius has 3 dimensions, expected 1"},
+           {"grains/radius", {5000}, "dataset grains/radius has 5000 rows, grains/id has 2"},
+           {"grains/position", {1, 3}, "dataset grains/position has 1 rows, grains/id has 2"},
+           {"grains/position", {2, 5}, "dataset grains/position is shaped (2, 5), expected (N, 3)"},
+           {"grains/velocity", {2, 3, 1}, "dataset grains/velocity has 3 dimensions"},
+           {"grains/species", {2}, ""},  // species 0 of one: still a valid file
+       }) {
+    SCOPED_TRACE(c.dataset);
+    const fs::path bad = copy_of(snap, "bad.h5");
+    replace_dataset(bad, c.dataset, c.dims, 0.0);
+    const std::string m = snapshot_error(bad);
+    if (c.expected.empty()) {
+      EXPECT_EQ(m, "");
+      continue;
+    }
+    EXPECT_TRUE(has(m, c.expected)) << m;
+    EXPECT_TRUE(has(m, bad.string())) << m;
+  }
+}
+
+TEST(DamagedFiles, SnapshotValuesAreChecked) {
+  const fs::path snap = list_snapshots(good_run().string()).back();
+  const fs::path nan_pos = copy_of(snap, "nan.h5");
+  replace_dataset(nan_pos, "grains/position", {2, 3}, std::nan(""));
+  EXPECT_TRUE(has(snapshot_error(nan_pos), "dataset grains/position row 0 is not finite"));
+  const fs::path species = copy_of(snap, "species.h5");
+  replace_dataset(species, "grains/species", {2}, 7.0);
+  EXPECT_TRUE(has(snapshot_error(species), "grains/species row 0 is 7, the file names 1 species"));
+  const fs::path radius = copy_of(snap, "radius.h5");
+  replace_dataset(radius, "grains/radius", {2}, -1.0);
+  EXPECT_TRUE(has(snapshot_error(radius), "grains/radius row 0 is -1"));
+}
+
+TEST(DamagedFiles, ArrayAttributeIsRefusedNotReadIntoOneValue) {
+  const fs::path bad = copy_of(list_snapshots(good_run().string()).back(), "attr.h5");
+  const hid_t f = H5Fopen(bad.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  H5Adelete(f, "time");
+  const hsize_t n = 1000;
+  const hid_t space = H5Screate_simple(1, &n, nullptr);
+  const hid_t a = H5Acreate2(f, "time", H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT);
+  const std::vector<double> v(n, 1.0);
+  H5Awrite(a, H5T_NATIVE_DOUBLE, v.data());
+  H5Aclose(a);
+  H5Sclose(space);
+  H5Fclose(f);
+  EXPECT_TRUE(has(snapshot_error(bad), "attribute /@time holds more than one value"));
+}
+
+TEST(DamagedFiles, CheckpointArraysAreCheckedAgainstTheIds) {
+  const fs::path cp = good_run() / "checkpoint.h5";
+  struct Case {
+    std::string dataset;
+    std::vector<hsize_t> dims;
+    double fill;
+    std::string expected;
+  };
+  for (const Case& c : std::vector<Case>{
+           {"grains/position", {1, 3}, 0.005, "dataset grains/position has 1 rows for 2 grains"},
+           {"grains/position", {2, 3}, std::nan(""), "dataset grains/position row 0 is not finite"},
+           {"grains/radius", {2, 5000, 1}, 1e-3, "dataset grains/radius has 3 dimensions"},
+           {"grains/mass", {2}, 0.0, "dataset grains/mass row 0 is 0"},
+           {"clock/time", {1}, std::nan(""), "clock/time = nan s does not match clock/step"},
+           {"clock/time", {1}, 1e-3, "clock/time = 0.001 s does not match clock/step"},
+           {"grains/species", {2}, 3.0, "dataset grains/species row 0 is 3"},
+       }) {
+    SCOPED_TRACE(c.dataset);
+    const fs::path bad = copy_of(cp, "checkpoint.h5");
+    replace_dataset(bad, c.dataset, c.dims, c.fill);
+    const std::string m = restart_error(bad);
+    EXPECT_TRUE(has(m, c.expected)) << m;
+    EXPECT_TRUE(has(m, bad.string())) << m;
+  }
+}
+
+TEST(DamagedFiles, CheckpointOfAnotherSceneNamesTheDifference) {
+  const fs::path cp = good_run() / "checkpoint.h5";
+  std::string other = kScene;
+  other.replace(other.find("name = \"glass\""), 14, "name = \"glass\"\nyoungs_modulus = 5e9");
+  const std::string m = restart_error(cp, other);
+  EXPECT_TRUE(has(m,
+                  "[[materials]] #1 youngs_modulus: the checkpoint's scene has 460000000, "
+                  "this one 5000000000"))
+      << m;
+  // What may change on restart does not count.
+  std::string later = kScene;
+  later.replace(later.find("end_time = 1e-4"), 15, "end_time = 1e-3\nmax_steps = 5");
+  EXPECT_EQ(restart_error(cp, later + "[output]\nsnapshot_interval = 1e-5\n"), "");
+}
