@@ -1,6 +1,7 @@
 #pragma once
 // Running the `bedshear` executable from tests: scratch paths, scene files, exit status and
 // output of one command.
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -52,5 +53,29 @@ inline std::string scene(const std::string& out, const std::string& material_ext
          std::to_string(dt) + "\ncoupling_interval = 10\nend_time = " + std::to_string(end) +
          "\n[output]\nfolder = \"" + out + "\"\nsnapshot_interval = 1e-4\n";
 }
+
+// `bedshear run scene --quiet` in the background, until stop() kills it.
+class Background {
+ public:
+  explicit Background(const fs::path& scene) : pid_(fork()) {
+    if (pid_ == 0) {
+      const std::string path = scene.string();
+      execl(kBin.c_str(), kBin.c_str(), "run", path.c_str(), "--quiet", nullptr);
+      _exit(127);
+    }
+  }
+  ~Background() { stop(); }
+  bool started() const { return pid_ > 0; }
+  void stop() {
+    if (pid_ <= 0) return;
+    kill(pid_, SIGKILL);
+    int status = 0;
+    waitpid(pid_, &status, 0);
+    pid_ = -1;
+  }
+
+ private:
+  pid_t pid_;
+};
 
 }  // namespace bedshear::test

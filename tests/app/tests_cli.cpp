@@ -74,19 +74,12 @@ TEST(Cli, KilledRunLeavesEverySnapshotReadable) {
   const fs::path out = scratch("bedshear_cli_killed");
   fs::remove_all(out);
   const fs::path p = write_scene("long.toml", scene(out.string(), "", 1e-6, 10.0));
-  const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const std::string scene_path = p.string();
-    execl(kBin.c_str(), kBin.c_str(), "run", scene_path.c_str(), "--quiet", nullptr);
-    _exit(127);
-  }
+  Background long_run(p);
+  ASSERT_TRUE(long_run.started());
   // Kill it at several moments while it writes snapshots every 100 steps.
   for (int i = 0; i < 40 && bedshear::list_snapshots(out.string()).size() < 8; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  kill(pid, SIGKILL);
-  int status = 0;
-  waitpid(pid, &status, 0);
+  long_run.stop();
   const auto files = bedshear::list_snapshots(out.string());
   ASSERT_GE(files.size(), 2u);
   for (const auto& f : files) EXPECT_NO_THROW(bedshear::read_snapshot(f)) << f;

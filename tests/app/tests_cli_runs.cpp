@@ -11,15 +11,12 @@
 
 #include "io/Hdf5.hpp"
 #include "io/Snapshot.hpp"
+#include "tests/Messages.hpp"
 #include "tests/app/Cli.hpp"
 
 using namespace bedshear::test;
 
 namespace {
-
-bool has(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
 
 std::string text_of(const fs::path& p) {
   std::ifstream in(p);
@@ -113,19 +110,12 @@ TEST(CliRuns, TwoRunsAtOnceIntoOneFolderAreRefused) {
   const fs::path out = scratch("bedshear_cli_locked");
   fs::remove_all(out);
   const fs::path p = write_scene("locked.toml", scene(out.string(), "", 1e-6, 10.0));
-  const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const std::string path = p.string();
-    execl(kBin.c_str(), kBin.c_str(), "run", path.c_str(), "--quiet", nullptr);
-    _exit(127);
-  }
+  Background first(p);
+  ASSERT_TRUE(first.started());
   for (int i = 0; i < 100 && bedshear::list_snapshots(out.string()).empty(); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   const Result second = run("run " + p.string() + " --quiet --overwrite");
-  kill(pid, SIGKILL);
-  int status = 0;
-  waitpid(pid, &status, 0);
+  first.stop();
   EXPECT_EQ(second.status, 2) << second.out;
   EXPECT_TRUE(has(second.out, "another run is writing into")) << second.out;
   // The lock goes with the killed process: the folder can be taken over now.

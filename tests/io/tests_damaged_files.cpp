@@ -16,8 +16,10 @@
 #include "scene/Build.hpp"
 #include "scene/Fingerprint.hpp"
 #include "scene/SceneReader.hpp"
+#include "tests/Messages.hpp"
 
 using namespace bedshear;
+using test::has;
 namespace fs = std::filesystem;
 
 namespace {
@@ -92,28 +94,16 @@ void replace_dataset(const fs::path& file, const std::string& name, std::vector<
 
 // The IoError's message of reading `file` as a snapshot, or "" when it reads.
 std::string snapshot_error(const fs::path& file) {
-  try {
-    read_snapshot(file.string());
-  } catch (const IoError& e) {
-    return e.what();
-  }
-  return "";
+  return test::message_of<IoError>([&] { read_snapshot(file.string()); });
 }
 
 // The InputError's message of restarting kScene (or `text`) from `file`.
 std::string restart_error(const fs::path& file, const std::string& text = kScene) {
-  try {
+  return test::message_of([&] {
     auto sim = build(text);
     read_checkpoint(file.string(), scene_record(parse_scene(text, "scene.toml", builtin_effects())),
                     *sim);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-bool has(const std::string& m, const std::string& part) {
-  return m.find(part) != std::string::npos;
+  });
 }
 
 }  // namespace

@@ -11,8 +11,10 @@
 #include "effects/Registry.hpp"
 #include "scene/Build.hpp"
 #include "scene/SceneReader.hpp"
+#include "tests/Messages.hpp"
 
 using namespace bedshear;
+using test::has;
 
 namespace {
 
@@ -50,18 +52,11 @@ std::string replaced(std::string s, const std::string& from, const std::string& 
 
 // The InputError's message of reading and building `text`, or "" when it builds.
 std::string error_of(const std::string& text) {
-  try {
+  return test::message_of([&] {
     const auto reg = builtin_effects();
     std::vector<std::string> warnings;
     build_simulation(parse_scene(text, "scene.toml", reg), reg, warnings);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-bool has(const std::string& m, const std::string& part) {
-  return m.find(part) != std::string::npos;
+  });
 }
 
 }  // namespace
