@@ -47,15 +47,10 @@ Walls::Walls(const Params& p, System& sys)
   if (!wall_material_.empty() && index_of(sys.materials, wall_material_) < 0)
     throw InputError("walls.material", "no material named '" + wall_material_ + "'",
                      "name one of the scene's materials or leave it empty");
+  build_laws(sys);  // step_limit() is asked before setup()
 }
 
-void Walls::setup(System& sys) {
-  planes_.clear();
-  for (int a = 0; a < 3; ++a) {
-    if (sys.domain.periodic[a]) continue;
-    planes_.push_back({a, false, false});
-    planes_.push_back({a, true, a == 2 && sys.domain.lid});
-  }
+void Walls::build_laws(const System& sys) {
   const int wm = wall_material_.empty() ? -1 : index_of(sys.materials, wall_material_);
   laws_.assign(sys.materials.size(), {});
   std::map<double, double> beta_of;
@@ -79,6 +74,16 @@ void Walls::setup(System& sys) {
     l.mu_roll = m.rolling_friction;
     l.clip = clip_;
   }
+}
+
+void Walls::setup(System& sys) {
+  planes_.clear();
+  for (int a = 0; a < 3; ++a) {
+    if (sys.domain.periodic[a]) continue;
+    planes_.push_back({a, false, false});
+    planes_.push_back({a, true, a == 2 && sys.domain.lid});
+  }
+  build_laws(sys);
   coef_.clear();
   for (const PairLaw& l : laws_) coef_.push_back(coefficients(l));
   batch_.reset();  // it may hold the constants of the old laws

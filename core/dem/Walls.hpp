@@ -57,6 +57,7 @@ class Walls final : public Effect {
   std::size_t contact_count() const;
 
  private:
+  void build_laws(const System& sys);  // laws_ from the materials
   bool rigid_;
   bool clip_;
   std::string wall_material_;

@@ -7,6 +7,7 @@
 
 #include "common/Error.hpp"
 #include "io/Snapshot.hpp"
+#include "scene/InitialOverlaps.hpp"
 
 namespace bedshear {
 
@@ -79,6 +80,8 @@ std::unique_ptr<Simulation> build_simulation(const Scene& scene, const EffectReg
   sys.clock.dt = scene.run.dt;
   sys.clock.coupling_interval = scene.run.coupling_interval;
   place_grains(scene, sys);
+  check_initial_overlaps(sys, scene.has_effect("contacts"), scene.has_effect("walls"),
+                         scene.file + ": [[grains]]");
 
   std::vector<std::unique_ptr<Effect>> effects;
   for (const auto& cfg : scene.effects) {
@@ -96,6 +99,16 @@ std::unique_ptr<Simulation> build_simulation(const Scene& scene, const EffectReg
 
   const StepLimit lim = sim->step_limit();
   const double dt = scene.run.dt;
+  // Inputs at the edge of double precision overflow the bound to inf, NaN or 0.
+  if (std::isnan(lim.refuse) || std::isnan(lim.warn) || !(lim.warn > 0) || !(lim.refuse > 0) ||
+      (std::isfinite(lim.warn) && !std::isfinite(lim.refuse)))
+    throw InputError(scene.file + ": [[materials]]",
+                     fmt::format("the stability bound of the time step is not a number one can "
+                                 "step with (recommended {:g} s, unstable above {:g} s: {})",
+                                 lim.warn, lim.refuse, lim.reason),
+                     "give physical values: youngs_modulus, density and the diameters of real "
+                     "grains, poisson_ratio in (-1, 0.5), [effects.walls] max_impact_speed "
+                     "below the grains' speed of sound");
   if (dt > lim.refuse)
     throw InputError(
         scene.file + ": [run] key 'dt'",

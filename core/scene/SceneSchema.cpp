@@ -32,7 +32,7 @@ SectionSchema material_schema() {
               text("name", "name that [[grains]] refer to"),
               real("density", "kg/m^3", "solid density").def(2500.0).above(0),
               real("youngs_modulus", "Pa", "Young's modulus E").def(0.46e9).above(0),
-              real("poisson_ratio", "", "Poisson's ratio").def(0.245).range(-1, 0.5).below(0.5),
+              real("poisson_ratio", "", "Poisson's ratio").def(0.245).above(-1).below(0.5),
               real("restitution", "", "normal coefficient of restitution e")
                   .def(0.051)
                   .above(0)

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "sim/Integrator.hpp"
+#include "sim/StateCheck.hpp"
 
 namespace bedshear {
 
@@ -20,8 +21,9 @@ StepLimit Simulation::step_limit() const {
   StepLimit all;
   for (const auto& e : effects_) {
     const StepLimit l = e->step_limit(sys_);
-    if (l.refuse < all.refuse) all.refuse = l.refuse;
-    if (l.warn < all.warn) {
+    // A NaN bound (from inputs that overflow) wins, so that the caller sees and refuses it.
+    if (!(l.refuse >= all.refuse)) all.refuse = l.refuse;
+    if (!(l.warn >= all.warn)) {
       all.warn = l.warn;
       all.reason = l.reason;
     }
@@ -80,6 +82,7 @@ void Simulation::run(double end_time, long long max_steps,
   while (sys_.clock.time + tol < end_time && n < max_steps) {
     step();
     ++n;
+    check_state(sys_);  // before any observer writes it
     for (auto* o : observers) o->observe(sys_, effects_);
   }
   for (auto* o : observers) o->finish(sys_, effects_);

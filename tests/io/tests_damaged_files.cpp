@@ -17,6 +17,7 @@
 #include "scene/Fingerprint.hpp"
 #include "scene/SceneReader.hpp"
 #include "tests/Messages.hpp"
+#include "tests/TwoGrains.hpp"
 
 using namespace bedshear;
 using test::has;
@@ -24,33 +25,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kScene = R"(
-[domain]
-size = [0.01, 0.01, 0.02]
-[[materials]]
-name = "glass"
-[[grains]]
-species = "s"
-material = "glass"
-positions = [[0.005, 0.005, 0.0015], [0.005, 0.005, 0.0044]]
-diameters = [3e-3]
-[effects.gravity]
-[effects.contacts]
-[effects.walls]
-[run]
-dt = 1e-6
-coupling_interval = 10
-end_time = 1e-4
-)";
-
 fs::path scratch(const std::string& name) {
   return fs::temp_directory_path() / ("bedshear_damaged_" + std::to_string(::getpid())) / name;
-}
-
-std::unique_ptr<Simulation> build(const std::string& text = kScene) {
-  std::vector<std::string> warnings;
-  const auto reg = builtin_effects();
-  return build_simulation(parse_scene(text, "scene.toml", reg), reg, warnings);
 }
 
 // A complete run's folder, written once for all tests of this file.
@@ -58,9 +34,9 @@ const fs::path& good_run() {
   static const fs::path dir = [] {
     const fs::path d = scratch("run");
     fs::remove_all(d);
-    Scene scene = parse_scene(kScene, "scene.toml", builtin_effects());
+    Scene scene = parse_scene(test::kTwoGrains, "scene.toml", builtin_effects());
     scene.output.folder = d.string();
-    auto sim = build();
+    auto sim = test::build_scene(test::kTwoGrains);
     RunOutput out(scene.output, scene_record(scene), *sim);
     sim->run(scene.run.end_time, 1000, {&out});
     return d;
@@ -97,10 +73,10 @@ std::string snapshot_error(const fs::path& file) {
   return test::message_of<IoError>([&] { read_snapshot(file.string()); });
 }
 
-// The InputError's message of restarting kScene (or `text`) from `file`.
-std::string restart_error(const fs::path& file, const std::string& text = kScene) {
+// The InputError's message of restarting the two-grain scene (or `text`) from `file`.
+std::string restart_error(const fs::path& file, const std::string& text = test::kTwoGrains) {
   return test::message_of([&] {
-    auto sim = build(text);
+    auto sim = test::build_scene(text);
     read_checkpoint(file.string(), scene_record(parse_scene(text, "scene.toml", builtin_effects())),
                     *sim);
   });
@@ -200,7 +176,7 @@ TEST(DamagedFiles, CheckpointArraysAreCheckedAgainstTheIds) {
 
 TEST(DamagedFiles, CheckpointOfAnotherSceneNamesTheDifference) {
   const fs::path cp = good_run() / "checkpoint.h5";
-  std::string other = kScene;
+  std::string other = test::kTwoGrains;
   other.replace(other.find("name = \"glass\""), 14, "name = \"glass\"\nyoungs_modulus = 5e9");
   const std::string m = restart_error(cp, other);
   EXPECT_TRUE(has(m,
@@ -208,7 +184,7 @@ TEST(DamagedFiles, CheckpointOfAnotherSceneNamesTheDifference) {
                   "this one 5000000000"))
       << m;
   // What may change on restart does not count.
-  std::string later = kScene;
-  later.replace(later.find("end_time = 1e-4"), 15, "end_time = 1e-3\nmax_steps = 5");
+  std::string later = test::kTwoGrains;
+  later.replace(later.find("end_time = 2e-4"), 15, "end_time = 1e-3\nmax_steps = 5");
   EXPECT_EQ(restart_error(cp, later + "[output]\nsnapshot_interval = 1e-5\n"), "");
 }

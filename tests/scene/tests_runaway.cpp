@@ -1,0 +1,114 @@
+// NaN and runaway are detected, not written: starting states that would produce them are
+// refused when the scene is built, and a run that produces them stops with a NumericalError
+// naming the grain and the time before any observer writes the state.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+
+#include "effects/Registry.hpp"
+#include "io/RunOutput.hpp"
+#include "io/Snapshot.hpp"
+#include "scene/Build.hpp"
+#include "scene/Fingerprint.hpp"
+#include "scene/SceneReader.hpp"
+#include "tests/Messages.hpp"
+#include "tests/TwoGrains.hpp"
+
+using namespace bedshear;
+using test::has;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string replaced(std::string s, const std::string& from, const std::string& to) {
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return s.replace(at, from.size(), to);
+}
+
+std::string build_error(const std::string& text) {
+  return test::message_of([&] { test::build_scene(text); });
+}
+
+const std::string kPositions = "[[0.005, 0.005, 0.0015], [0.005, 0.005, 0.0045]]";
+
+}  // namespace
+
+TEST(Runaway, TouchingGrainsBuild) {
+  EXPECT_EQ(build_error(test::kTwoGrains), "");
+}
+
+TEST(Runaway, CoincidentCentresAreRefused) {
+  const std::string m = build_error(
+      replaced(test::kTwoGrains, kPositions, "[[0.005, 0.005, 0.005], [0.005, 0.005, 0.005]]"));
+  EXPECT_TRUE(has(m, "grains 0 and 1 are at the same centre")) << m;
+  // x = 0 and x = L are one place on the periodic axis.
+  const std::string p = build_error(
+      replaced(test::kTwoGrains, kPositions, "[[0.0, 0.005, 0.005], [0.01, 0.005, 0.005]]"));
+  EXPECT_TRUE(has(p, "grains 0 and 1 are at the same centre")) << p;
+}
+
+TEST(Runaway, LargeOverlapsAreRefused) {
+  // Centres 0.03 mm apart: 99 % of the contact distance, (3 - 0.03) / 1.5 = 1.98 radii.
+  const std::string m = build_error(
+      replaced(test::kTwoGrains, kPositions, "[[0.005, 0.005, 0.005], [0.005, 0.005, 0.00503]]"));
+  EXPECT_TRUE(has(m, "grains 0 and 1 overlap by 1.98 of the smaller radius")) << m;
+  // 5 % of the radius (centres 2.925 mm apart) is a contact like any other.
+  EXPECT_EQ(build_error(replaced(test::kTwoGrains, kPositions,
+                                 "[[0.005, 0.005, 0.005], [0.005, 0.005, 0.007925]]")),
+            "");
+  // A grain centred on the floor.
+  const std::string w = build_error(
+      replaced(test::kTwoGrains, kPositions, "[[0.005, 0.005, 0.0], [0.005, 0.005, 0.01]]"));
+  EXPECT_TRUE(has(w, "grain 0 (radius 0.0015 m) overlaps the wall along z by 1 of its radius"))
+      << w;
+}
+
+TEST(Runaway, StabilityBoundThatOverflowsIsRefused) {
+  for (const char* extra : {"youngs_modulus = 1e308", "density = 5e-324"}) {
+    const std::string m = build_error(
+        replaced(test::kTwoGrains, "name = \"glass\"", std::string("name = \"glass\"\n") + extra));
+    EXPECT_TRUE(has(m, "the stability bound of the time step is not a number one can step with"))
+        << extra << ": " << m;
+  }
+  const std::string v = build_error(
+      replaced(test::kTwoGrains, "[effects.walls]", "[effects.walls]\nmax_impact_speed = 1e300"));
+  EXPECT_TRUE(has(v, "not a number one can step with")) << v;
+  // Poisson's ratio -1 makes the shear modulus infinite: outside the bounds now.
+  const std::string p = build_error(
+      replaced(test::kTwoGrains, "name = \"glass\"", "name = \"glass\"\npoisson_ratio = -1"));
+  EXPECT_TRUE(has(p, "out of bounds (-1, 0.5)")) << p;
+}
+
+TEST(Runaway, RunStopsBeforeWritingANonFiniteOrEscapedState) {
+  struct Case {
+    std::string gravity;
+    std::string expected;
+  };
+  for (const Case& c :
+       std::vector<Case>{{"-1e12", "grain 0 left the box through the lower wall along z"},
+                         {"-1e300", "grain 0 is no longer finite"}}) {
+    SCOPED_TRACE(c.gravity);
+    const fs::path dir =
+        fs::temp_directory_path() / ("bedshear_runaway_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    const std::string text = replaced(test::kTwoGrains, "[effects.gravity]",
+                                      "[effects.gravity]\ng = [0.0, 0.0, " + c.gravity + "]");
+    Scene scene = parse_scene(text, "scene.toml", builtin_effects());
+    scene.output.folder = dir.string();
+    auto sim = test::build_scene(text);
+    RunOutput out(scene.output, scene_record(scene), *sim);
+    const std::string m =
+        test::message_of<NumericalError>([&] { sim->run(scene.run.end_time, 1000, {&out}); });
+    EXPECT_TRUE(has(m, c.expected)) << m;
+    EXPECT_TRUE(has(m, "at t = 1e-05 s (step 10)")) << m;
+    // Only the good state at t = 0 was written, and it reads (finite values are checked).
+    const auto files = list_snapshots(dir.string());
+    ASSERT_EQ(files.size(), 1u);
+    EXPECT_NO_THROW(read_snapshot(files[0]));
+    EXPECT_FALSE(fs::exists(dir / "checkpoint.h5"));
+    fs::remove_all(dir);
+  }
+}
