@@ -2,7 +2,7 @@
 # (ArkodeIntegrator.cpp and its vector operations, SundialsEigenOps.cpp).
 add_library(bedshear_fluid MacLayout.cpp PeriodicXSolver.cpp MacOperators.cpp Projection.cpp
             Convection.cpp ViscousStencil.cpp ArkodeIntegrator.cpp SundialsEigenOps.cpp
-            VansSolver.cpp
+            VansSolver.cpp SolverFailure.cpp
             FluidEffect.cpp)
 add_library(bedshear::fluid ALIAS bedshear_fluid)
 target_link_libraries(bedshear_fluid PUBLIC bedshear::sim Eigen3::Eigen

@@ -81,6 +81,7 @@ FluidEffect::FluidEffect(const Params& p, System& sys) {
   field->gravity = sys.gravity;
   field->allocate();
 
+  names_ = {p.text("method"), p.text("integrator")};
   VansSettings s;
   s.integrator.adaptive = p.text("integrator") == "adaptive";
   s.integrator.method = p.text("method") == "euler" ? Method::euler : Method::ark324;
@@ -107,7 +108,11 @@ void FluidEffect::setup(System& sys) {
 
 void FluidEffect::advance_fluid(System& sys, double dt) {
   solver_->set_lid(lid_of(sys.domain));
-  solver_->advance(sys.clock.time, dt, sys.fluid.get());
+  try {
+    solver_->advance(sys.clock.time, dt, sys.fluid.get());
+  } catch (const NumericalError& e) {
+    report_solver_failure(sys, dt, names_, e.what());
+  }
   solver_->write_views(*sys.fluid, sys.fluid->gravity);
   max_residual_run_ = std::max(max_residual_run_, solver_->max_mass_residual());
 }

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "common/Params.hpp"
+#include "fluid/SolverFailure.hpp"
 #include "fluid/VansSolver.hpp"
 #include "sim/Effect.hpp"
 
@@ -27,6 +28,7 @@ class FluidEffect final : public Effect {
 
  private:
   std::unique_ptr<VansSolver> solver_;
+  FluidSettingsNames names_;  // for the message of a solver failure
   double max_residual_run_ = 0;
 };
 

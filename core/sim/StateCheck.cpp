@@ -28,10 +28,11 @@ std::string vec(const Vec3& v) {
 
 const char* kNonFinite =
     "a force no double holds: grains at the same centre, a time step too large for the contact "
-    "stiffness (lower [run] dt), or extreme inputs (gravity, density, diameters)";
+    "stiffness (lower [run] dt), or extreme inputs (gravity, density, diameters, viscosity)";
 const char* kEscaped =
     "a force the walls cannot hold within one step: a time step too large for the contact "
-    "stiffness (lower [run] dt), or extreme inputs (gravity, lid velocity)";
+    "stiffness (lower [run] dt), or extreme inputs (gravity, lid velocity, the drag of a very "
+    "viscous liquid)";
 
 }  // namespace
 

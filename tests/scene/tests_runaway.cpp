@@ -8,6 +8,7 @@
 #include <string>
 
 #include "effects/Registry.hpp"
+#include "fluid/SolverFailure.hpp"
 #include "io/RunOutput.hpp"
 #include "io/Snapshot.hpp"
 #include "scene/Build.hpp"
@@ -111,4 +112,31 @@ TEST(Runaway, RunStopsBeforeWritingANonFiniteOrEscapedState) {
     EXPECT_FALSE(fs::exists(dir / "checkpoint.h5"));
     fs::remove_all(dir);
   }
+}
+
+TEST(Runaway, SolverFailureNamesTheStepAndWhatToTry) {
+  // The lid at 1e6 m/s crosses 4000 cells of 2.5 mm per fluid step of 1e-5 s: ARKODE's Newton
+  // iteration fails, and the message names lid_velocity (an input error).
+  std::string text = replaced(test::kTwoGrains, "size = [0.01, 0.01, 0.02]",
+                              "size = [0.01, 0.01, 0.02]\nlid_velocity = [[0.0, 1e6]]");
+  text = replaced(text, "[run]", "[effects.fluid]\ncells = [4, 4, 8]\n[run]");
+  auto sim = test::build_scene(text);
+  const std::string m = test::message_of([&] { sim->run(2e-4, 1000, {}); });
+  EXPECT_TRUE(
+      has(m, "[domain] key 'lid_velocity': the liquid solver failed in the fluid step from t ="))
+      << m;
+  EXPECT_TRUE(has(m, "crosses 4e+03 cells of 0.0025 m in one fluid step of 1e-05 s")) << m;
+  EXPECT_TRUE(has(m, "remedy: lower the lid velocity")) << m;
+
+  // The same failure with a lid that crosses less than one cell: a numerical error with the
+  // settings to try.
+  System& sys = sim->system();
+  sys.domain.lid_schedule.u = {0.1};
+  const std::string n = test::message_of<NumericalError>([&] {
+    report_solver_failure(sys, 1e-5, {"euler", "fixed"}, "ARKODE's words");
+  });
+  EXPECT_TRUE(has(n, "try: a smaller [run] coupling_interval or dt")) << n;
+  EXPECT_TRUE(has(n, "integrator = \"adaptive\" (now \"fixed\")")) << n;
+  EXPECT_TRUE(has(n, "method = \"ark324\" (now \"euler\")")) << n;
+  EXPECT_TRUE(has(n, "solver: ARKODE's words")) << n;
 }
