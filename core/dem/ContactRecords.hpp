@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "common/Error.hpp"
 #include "dem/ContactBatch.hpp"
 #include "dem/StateArrays.hpp"
 
@@ -79,6 +80,9 @@ inline void load_contact_history(const StateReader& r, const std::string& prefix
   const auto t = r.get_int(prefix + "touch");
   h.touch.assign(t.begin(), t.end());
   started = r.get_int(prefix + "started").at(0) != 0;
+  if (h.xi.size() != h.size() || h.ft.size() != h.size() || h.fn.size() != h.size())
+    throw InputError(prefix + "xi, ft, fn, touch", "the saved contact history differs in length",
+                     "restart from a checkpoint written by a run of this scene");
 }
 
 }  // namespace bedshear

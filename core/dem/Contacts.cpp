@@ -341,6 +341,10 @@ void Contacts::load(const StateReader& r) {
     list_.reset();
   }
   load_contact_history(r, "contacts/", slots_, started_);
+  if (list_ &&
+      (slots_.size() != list_->pairs() || ids_at_build_.size() != list_->built_positions().size()))
+    throw InputError("contacts/ids_at_build", "the saved contacts do not match the saved list",
+                     "restart from a checkpoint written by a run of this scene");
   row_of_.clear();
   loaded_ = true;
 }

@@ -114,6 +114,17 @@ bool NeighbourList::needs_rebuild(const GrainSet& g, const Domain& d) const {
 
 void NeighbourList::restore(std::vector<std::int32_t> row_start, std::vector<std::int32_t> nbr,
                             std::vector<Vec3> x_built, long long builds) {
+  // A crafted checkpoint must not index outside the arrays: rows in order, neighbours that exist.
+  const std::size_t n = x_built.size();
+  bool ok = row_start.size() == n + 1 && row_start.front() == 0 &&
+            static_cast<std::size_t>(row_start.back()) == nbr.size();
+  for (std::size_t i = 0; ok && i < n; ++i) ok = row_start[i] <= row_start[i + 1];
+  for (std::size_t k = 0; ok && k < nbr.size(); ++k)
+    ok = nbr[k] >= 0 && static_cast<std::size_t>(nbr[k]) < n;
+  if (!ok)
+    throw InputError("contacts/list_row_start, list_nbr",
+                     "the saved neighbour list is inconsistent",
+                     "restart from a checkpoint written by a run of this scene");
   row_start_ = std::move(row_start);
   nbr_ = std::move(nbr);
   x_built_ = std::move(x_built);

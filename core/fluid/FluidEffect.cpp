@@ -10,7 +10,8 @@
 namespace bedshear {
 
 namespace {
-// Memory of a run per fluid cell, measured (peak RSS of fluid-only runs over their cell count).
+// Memory of a run per fluid cell, a lower bound: peak RSS of a fluid-only run (ark324, fixed
+// steps) was 342 MB at 64 x 64 x 16 cells and 73 MB at 4 x 4 x 4, 4.2 kB per cell.
 constexpr double kBytesPerCell = 4000;
 }  // namespace
 

@@ -164,6 +164,15 @@ TEST(DamagedFiles, CheckpointArraysAreCheckedAgainstTheIds) {
            {"clock/time", {1}, std::nan(""), "clock/time = nan s does not match clock/step"},
            {"clock/time", {1}, 1e-3, "clock/time = 0.001 s does not match clock/step"},
            {"grains/species", {2}, 3.0, "dataset grains/species row 0 is 3"},
+           {"effects/contacts/contacts/list_nbr",
+            {1},
+            7.0,
+            "the saved neighbour list is inconsistent"},
+           {"effects/contacts/contacts/xi",
+            {9},
+            0.0,
+            "the saved contact history differs in length"},
+           {"effects/walls/walls/fn", {3}, 0.0, "the saved contact history differs in length"},
        }) {
     SCOPED_TRACE(c.dataset);
     const fs::path bad = copy_of(cp, "checkpoint.h5");
