@@ -185,6 +185,19 @@ TEST(Checkpoint, RestartContinuesBitForBitWithAllEffects) {
   expect_restart_bit_for_bit(scene_with({names.begin(), names.end()}, reg), 150);
 }
 
+TEST(Checkpoint, RestartContinuesBitForBitInTheShearedScenesSetUp) {
+  // As cases/sheared_reduced.toml: every coupling effect, the Gaussian kernel, and a lid that
+  // starts during the run (here at 4 ms, after the restart at 3 ms).
+  const auto reg = builtin_effects();
+  const auto names = reg.names();
+  std::string text = scene_with({names.begin(), names.end()}, reg);
+  text.replace(text.find("[effects.void_fraction]"), 23,
+               "[effects.void_fraction]\nkernel = \"gaussian\"");
+  text.replace(text.find("lid_velocity = [[0.0, 0.05]]"), 28,
+               "lid_velocity = [[0.0, 0.0], [0.004, 0.106]]");
+  expect_restart_bit_for_bit(text, 150);
+}
+
 TEST(Checkpoint, SameSceneGivesTheSameBits) {
   auto a = build();
   auto b = build();
