@@ -79,6 +79,41 @@ TEST(CliRuns, RestartedRunWritesWhatTheStraightRunWrites) {
   fs::remove_all(b);
 }
 
+TEST(CliRuns, KilledAndRestartedRunWritesWhatTheStraightRunWrites) {
+  // Killed at whatever moment after its first periodic checkpoint, then restarted from it.
+  const fs::path a = scratch("bedshear_cli_whole"), b = scratch("bedshear_cli_killed_restarted");
+  fs::remove_all(a);
+  fs::remove_all(b);
+  auto with_checkpoints = [](const fs::path& out) {
+    return fluid_scene(out.string(), 3e-3) + "checkpoint_interval = 5e-4\n";
+  };
+  ASSERT_EQ(
+      run("run " + write_scene("whole.toml", with_checkpoints(a)).string() + " --quiet").status, 0);
+  const fs::path sb = write_scene("killed.toml", with_checkpoints(b));
+  {
+    Background first(sb);
+    ASSERT_TRUE(first.started());
+    for (int i = 0; i < 2000 && !fs::exists(b / "checkpoint.h5"); ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  ASSERT_TRUE(fs::exists(b / "checkpoint.h5"));
+  const Result rest =
+      run("run " + sb.string() + " --quiet --restart " + (b / "checkpoint.h5").string());
+  ASSERT_EQ(rest.status, 0) << rest.out;
+  const auto fa = bedshear::list_snapshots(a.string()), fb = bedshear::list_snapshots(b.string());
+  ASSERT_EQ(fa.size(), fb.size());
+  const auto sa = bedshear::read_snapshot(fa.back()), sb2 = bedshear::read_snapshot(fb.back());
+  ASSERT_EQ(sa.grains.position.size(), sb2.grains.position.size());
+  EXPECT_EQ(0, std::memcmp(sa.grains.position.data(), sb2.grains.position.data(),
+                           sa.grains.position.size() * sizeof(bedshear::Vec3)));
+  EXPECT_EQ(text_of(a / "run.xmf"), text_of(b / "run.xmf"));
+  const auto x = series(a, "grains/kinetic_energy"), y = series(b, "grains/kinetic_energy");
+  ASSERT_EQ(x.size(), y.size());
+  EXPECT_EQ(0, std::memcmp(x.data(), y.data(), x.size() * sizeof(double)));
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
 TEST(CliRuns, SecondRunIntoAFolderIsRefusedUnlessOverwritten) {
   const fs::path out = scratch("bedshear_cli_twice");
   fs::remove_all(out);
