@@ -1,6 +1,9 @@
 #include "coupling/Drag.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <limits>
 
 #include "common/Error.hpp"
 #include "coupling/CouplingState.hpp"
@@ -89,6 +92,31 @@ void Drag::add_grain_forces(System& sys) {
     if (!g.fixed[i]) ledger_[i] += h * F;  // fixed grains pass their drag to their support
   }
   eval_weight_ = 1.0;
+}
+
+StepLimit Drag::step_limit(const System& sys) const {
+  const GrainSet& g = sys.grains;
+  if (!sys.fluid || g.empty()) return {};
+  // The grains take the drag explicitly: a velocity relaxing to the liquid's in m/K overshoots
+  // and grows with a step above 2 m/K. K is smallest for a grain alone and at rest (alpha = 1,
+  // no slip), so this bound holds in any bed.
+  double relax = std::numeric_limits<double>::infinity();
+  std::size_t s = 0;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    const double K =
+        law_->coefficient({2 * g.radius[i], 1.0, 0.0, sys.fluid->density, sys.fluid->viscosity});
+    if (g.mass[i] / K < relax) {
+      relax = g.mass[i] / K;
+      s = i;
+    }
+  }
+  StepLimit lim;
+  lim.refuse = lim.warn = 2 * relax;
+  lim.reason = fmt::format(
+      "drag: a grain of d = {:.3g} mm relaxes to the liquid's velocity in m/K = {:.3g} s "
+      "(viscosity {:g} Pa s); the explicit step is unstable above 2 m/K",
+      2e3 * g.radius[s], relax, sys.fluid->viscosity);
+  return lim;
 }
 
 Vec3 Drag::pending_impulse(const System& sys) const {

@@ -28,6 +28,7 @@ class Drag final : public Effect {
   void advance_fluid(System& sys, double dt) override;
   void after_fluid(System& sys) override;
   void add_grain_forces(System& sys) override;
+  StepLimit step_limit(const System& sys) const override;
   void probe(const System& sys, std::map<std::string, double>& out) const override;
   void publish(const System& sys, std::vector<Dataset>& out) const override;
   void save(StateWriter& w) const override;

@@ -140,3 +140,15 @@ TEST(Runaway, SolverFailureNamesTheStepAndWhatToTry) {
   EXPECT_TRUE(has(n, "method = \"ark324\" (now \"euler\")")) << n;
   EXPECT_TRUE(has(n, "solver: ARKODE's words")) << n;
 }
+
+TEST(Runaway, DragTooStiffForTheStepIsRefused) {
+  // viscosity = 1e9 Pa s: K = 3 pi mu d = 2.83e7 N s/m for a 3 mm grain of m = 3.53e-5 kg, so
+  // m/K = 1.25e-12 s and the explicit step is unstable above 2.5e-12 s.
+  const std::string text = replaced(test::kTwoGrains, "[run]",
+                                    "[effects.fluid]\ncells = [4, 4, 8]\nviscosity = "
+                                    "1e9\n[effects.drag]\nlaw = \"stokes\"\n[run]");
+  const std::string m = build_error(text);
+  EXPECT_TRUE(has(m, "[run] key 'dt'")) << m;
+  EXPECT_TRUE(has(m, "above the stability bound 2.5e-12 s (drag:")) << m;
+  EXPECT_TRUE(has(m, "viscosity 1e+09 Pa s")) << m;
+}
