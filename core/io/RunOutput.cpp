@@ -40,7 +40,7 @@ namespace {
 // restarted run meets the same times as a straight one) that is not before t.
 double first_due(double t, double interval, double eps) {
   if (!(interval > 0)) return t <= eps ? 0.0 : std::numeric_limits<double>::infinity();
-  if (t / interval > 1e9) return t;  // a schedule this dense is due at every step anyway
+  if (t / interval > 1e7) return t;  // a schedule this dense is due at every step anyway
   double next = 0;
   while (next + eps < t) next += interval;
   return next;

@@ -198,6 +198,21 @@ TEST(CliRuns, BoxTooSmallForTheGrainsIsRefusedBeforeAnyFile) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// Every file the run left in `out` reads back whole.
+void expect_whole_files(const fs::path& out) {
+  for (const auto& f : bedshear::list_snapshots(out.string()))
+    EXPECT_NO_THROW(bedshear::read_snapshot(f)) << f;
+  if (fs::exists(out / "timeseries.h5")) {
+    EXPECT_NO_THROW(series(out, "time"));
+  }
+  if (fs::exists(out / "checkpoint.h5")) {
+    EXPECT_NO_THROW(bedshear::h5::File::open((out / "checkpoint.h5").string()));
+  }
+  if (fs::exists(out / "run.xmf")) {
+    EXPECT_TRUE(text_of(out / "run.xmf").ends_with("</Xdmf>\n"));
+  }
+}
+
 TEST(CliRuns, FullDiskEndsWithAMessageAndEveryFileWrittenBeforeIsWhole) {
   // /dev/full fails every write with ENOSPC: a temporary name linked to it is a full disk for
   // that one file, on any Linux machine, without mounting anything.
@@ -212,17 +227,7 @@ TEST(CliRuns, FullDiskEndsWithAMessageAndEveryFileWrittenBeforeIsWhole) {
         run("run " + write_scene("full.toml", scene(out.string())).string() + " --quiet");
     EXPECT_EQ(r.status, 1) << r.out;
     EXPECT_TRUE(has(r.out, "the disk is full")) << r.out;
-    for (const auto& f : bedshear::list_snapshots(out.string()))
-      EXPECT_NO_THROW(bedshear::read_snapshot(f)) << f;
-    if (fs::exists(out / "timeseries.h5")) {
-      EXPECT_NO_THROW(series(out, "time"));
-    }
-    if (fs::exists(out / "checkpoint.h5")) {
-      EXPECT_NO_THROW(bedshear::h5::File::open((out / "checkpoint.h5").string()));
-    }
-    if (fs::exists(out / "run.xmf")) {
-      EXPECT_TRUE(text_of(out / "run.xmf").ends_with("</Xdmf>\n"));
-    }
+    expect_whole_files(out);
     fs::remove_all(out);
   }
 }
@@ -265,4 +270,27 @@ TEST(CliRuns, DamagedSnapshotIsAnInputErrorForRender) {
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_TRUE(has(r.out, snap)) << r.out;
   fs::remove_all(out);
+}
+
+TEST(CliRuns, SmallTmpfsFillsUpWithAMessageAndWholeFiles) {
+  // The same on a real 64 KiB file system, where the machine allows mounting one.
+  const fs::path mnt = scratch("bedshear_cli_tmpfs");
+  fs::create_directories(mnt);
+  if (std::system(("mount -t tmpfs -o size=64k tmpfs " + mnt.string() + " 2>/dev/null").c_str()) !=
+      0)
+    GTEST_SKIP() << "cannot mount a tmpfs here";
+  struct Unmount {
+    fs::path at;
+    ~Unmount() {
+      if (std::system(("umount " + at.string()).c_str()) == 0) fs::remove(at);
+    }
+  } unmount{mnt};
+  const fs::path out = mnt / "out";
+  std::string s = scene(out.string(), "", 1e-6, 2e-3);
+  s.replace(s.find("snapshot_interval = 1e-4"), 24, "snapshot_interval = 1e-5");
+  const Result r = run("run " + write_scene("tmpfs.toml", s).string() + " --quiet");
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_TRUE(has(r.out, "the disk is full")) << r.out;
+  EXPECT_GE(bedshear::list_snapshots(out.string()).size(), 1u);
+  expect_whole_files(out);
 }
