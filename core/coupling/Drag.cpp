@@ -1,7 +1,11 @@
 #include "coupling/Drag.hpp"
 
-#include <algorithm>
+#include <fmt/format.h>
 
+#include <algorithm>
+#include <limits>
+
+#include "common/Error.hpp"
 #include "coupling/CouplingState.hpp"
 #include "coupling/Flatten.hpp"
 
@@ -90,6 +94,31 @@ void Drag::add_grain_forces(System& sys) {
   eval_weight_ = 1.0;
 }
 
+StepLimit Drag::step_limit(const System& sys) const {
+  const GrainSet& g = sys.grains;
+  if (!sys.fluid || g.empty()) return {};
+  // The grains take the drag explicitly: a velocity relaxing to the liquid's in m/K overshoots
+  // and grows with a step above 2 m/K. K is smallest for a grain alone and at rest (alpha = 1,
+  // no slip), so this bound holds in any bed.
+  double relax = std::numeric_limits<double>::infinity();
+  std::size_t s = 0;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    const double K =
+        law_->coefficient({2 * g.radius[i], 1.0, 0.0, sys.fluid->density, sys.fluid->viscosity});
+    if (g.mass[i] / K < relax) {
+      relax = g.mass[i] / K;
+      s = i;
+    }
+  }
+  StepLimit lim;
+  lim.refuse = lim.warn = 2 * relax;
+  lim.reason = fmt::format(
+      "drag: a grain of d = {:.3g} mm relaxes to the liquid's velocity in m/K = {:.3g} s "
+      "(viscosity {:g} Pa s); the explicit step is unstable above 2 m/K",
+      2e3 * g.radius[s], relax, sys.fluid->viscosity);
+  return lim;
+}
+
 Vec3 Drag::pending_impulse(const System& sys) const {
   Vec3 s;
   for (std::size_t i = 0; i < k_.size() && i < sys.grains.size(); ++i)
@@ -119,6 +148,7 @@ void Drag::save(StateWriter& w) const {
   w.put("drag/ledger", flatten(ledger_));
   w.put("drag/pending", flatten(pending_));
   w.put("drag/promised_dt", std::vector<double>{promised_dt_});
+  w.put("drag/eval_weight", std::vector<double>{eval_weight_});
 }
 
 void Drag::load(const StateReader& r) {
@@ -129,9 +159,12 @@ void Drag::load(const StateReader& r) {
   ledger_ = unflatten(r.get_real("drag/ledger"));
   pending_ = unflatten(r.get_real("drag/pending"));
   promised_dt_ = r.get_real("drag/promised_dt").at(0);
-  // The saved last evaluation was counted whole; its second half-kick comes from the
-  // re-evaluation at restart, which must therefore not be counted again.
-  eval_weight_ = 0.0;
+  // A restart evaluates no forces before its first step: the weight goes on as it was.
+  eval_weight_ = r.get_real("drag/eval_weight").at(0);
+  const std::size_t n = k_.size();
+  if (uf_.size() != n || vref_.size() != n || ledger_.size() != n || pending_.size() != n)
+    throw InputError("drag", "the saved drag arrays differ in length",
+                     "restart from a checkpoint written by a run of this scene");
 }
 
 }  // namespace bedshear

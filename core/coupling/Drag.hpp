@@ -29,6 +29,7 @@ class Drag final : public Effect {
   void advance_fluid(System& sys, double dt) override;
   void after_fluid(System& sys) override;
   void add_grain_forces(System& sys) override;
+  StepLimit step_limit(const System& sys) const override;
   void probe(const System& sys, std::map<std::string, double>& out) const override;
   GrainForce grain_force() const override {
     return {"force_drag", "fluid", "drag on each grain, K (u_f - v_p)"};

@@ -1,5 +1,7 @@
 #include "dem/NeighbourList.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -20,10 +22,12 @@ void NeighbourList::build(const GrainSet& g, const Domain& d) {
   const Vec3 L = d.size();
   for (int a = 0; a < 3; ++a) {
     if (d.periodic[a] && L[a] < 2 * cut)
-      throw InputError("domain",
-                       "a periodic side is shorter than two neighbour cut-offs (" +
-                           std::to_string(2 * cut) + " m)",
-                       "enlarge the box along its periodic axes");
+      throw InputError("[domain] key 'size'",
+                       fmt::format("the periodic side {} = {:g} m is shorter than two neighbour "
+                                   "cut-offs, 2 x (largest diameter {:g} m + skin {:g} m) = {:g} m",
+                                   "xyz"[a], L[a], 2 * r_max, skin_, 2 * cut),
+                       fmt::format("make size along {} at least {:g} m, or the grains smaller",
+                                   "xyz"[a], 2 * cut));
     nc[a] = std::max(1, static_cast<int>(std::floor(L[a] / cut)));
   }
   while (static_cast<double>(nc[0]) * nc[1] * nc[2] > 8.0 * static_cast<double>(n) + 1000)
@@ -110,6 +114,17 @@ bool NeighbourList::needs_rebuild(const GrainSet& g, const Domain& d) const {
 
 void NeighbourList::restore(std::vector<std::int32_t> row_start, std::vector<std::int32_t> nbr,
                             std::vector<Vec3> x_built, long long builds) {
+  // A crafted checkpoint must not index outside the arrays: rows in order, neighbours that exist.
+  const std::size_t n = x_built.size();
+  bool ok = row_start.size() == n + 1 && row_start.front() == 0 &&
+            static_cast<std::size_t>(row_start.back()) == nbr.size();
+  for (std::size_t i = 0; ok && i < n; ++i) ok = row_start[i] <= row_start[i + 1];
+  for (std::size_t k = 0; ok && k < nbr.size(); ++k)
+    ok = nbr[k] >= 0 && static_cast<std::size_t>(nbr[k]) < n;
+  if (!ok)
+    throw InputError("contacts/list_row_start, list_nbr",
+                     "the saved neighbour list is inconsistent",
+                     "restart from a checkpoint written by a run of this scene");
   row_start_ = std::move(row_start);
   nbr_ = std::move(nbr);
   x_built_ = std::move(x_built);

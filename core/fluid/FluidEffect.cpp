@@ -1,10 +1,19 @@
 #include "fluid/FluidEffect.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 
 #include "common/Error.hpp"
+#include "common/MemoryBudget.hpp"
 
 namespace bedshear {
+
+namespace {
+// Memory of a run per fluid cell, a lower bound: peak RSS of a fluid-only run (ark324, fixed
+// steps) was 342 MB at 64 x 64 x 16 cells and 73 MB at 4 x 4 x 4, 4.2 kB per cell.
+constexpr double kBytesPerCell = 4000;
+}  // namespace
 
 SectionSchema FluidEffect::schema() {
   return {
@@ -55,6 +64,9 @@ FluidEffect::FluidEffect(const Params& p, System& sys) {
                        "write e.g. cells = [42, 16, 15]");
     n[a] = static_cast<int>(cells[a]);
   }
+  const double n_cells = static_cast<double>(n[0]) * n[1] * n[2];
+  check_memory(n_cells * kBytesPerCell, "fluid.cells",
+               fmt::format("a grid of {} x {} x {} cells", n[0], n[1], n[2]), "use fewer cells");
   const Domain& d = sys.domain;
   if (!d.periodic[0] || d.periodic[2])
     throw InputError("fluid", "the liquid needs a domain periodic in x and walled in z",
@@ -70,6 +82,7 @@ FluidEffect::FluidEffect(const Params& p, System& sys) {
   field->gravity = sys.gravity;
   field->allocate();
 
+  names_ = {p.text("method"), p.text("integrator")};
   VansSettings s;
   s.integrator.adaptive = p.text("integrator") == "adaptive";
   s.integrator.method = p.text("method") == "euler" ? Method::euler : Method::ark324;
@@ -96,7 +109,11 @@ void FluidEffect::setup(System& sys) {
 
 void FluidEffect::advance_fluid(System& sys, double dt) {
   solver_->set_lid(lid_of(sys.domain));
-  solver_->advance(sys.clock.time, dt, sys.fluid.get());
+  try {
+    solver_->advance(sys.clock.time, dt, sys.fluid.get());
+  } catch (const NumericalError& e) {
+    report_solver_failure(sys, dt, names_, e.what());
+  }
   solver_->write_views(*sys.fluid, sys.fluid->gravity);
   max_residual_run_ = std::max(max_residual_run_, solver_->max_mass_residual());
 }

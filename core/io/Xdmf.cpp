@@ -1,5 +1,7 @@
 #include "io/Xdmf.hpp"
 
+#include "io/AtomicWrite.hpp"
+
 #include <fmt/format.h>
 
 #include <filesystem>
@@ -77,9 +79,7 @@ void write_xdmf_file(const std::string& path, const std::vector<XdmfSnapshot>& s
   if (!points.empty()) x += collection("grains", points);
   if (grid) x += collection("liquid", cells);
   x += "</Domain>\n</Xdmf>\n";
-  const std::string tmp = path + ".partial";
-  std::ofstream(tmp) << x;
-  std::filesystem::rename(tmp, path);
+  write_atomically(path, x);
 }
 
 }  // namespace bedshear

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "sim/Integrator.hpp"
+#include "sim/StateCheck.hpp"
 
 namespace bedshear {
 
@@ -23,8 +24,9 @@ StepLimit Simulation::step_limit() const {
   StepLimit all;
   for (const auto& e : effects_) {
     const StepLimit l = e->step_limit(sys_);
-    if (l.refuse < all.refuse) all.refuse = l.refuse;
-    if (l.warn < all.warn) {
+    // A NaN bound (from inputs that overflow) wins, so that the caller sees and refuses it.
+    if (!(l.refuse >= all.refuse)) all.refuse = l.refuse;
+    if (!(l.warn >= all.warn)) {
       all.warn = l.warn;
       all.reason = l.reason;
     }
@@ -140,6 +142,7 @@ void Simulation::run(double end_time, long long max_steps,
     for (auto* o : observers) record_next_ = record_next_ || o->wants_grain_forces(sys_);
     step();
     ++n;
+    check_state(sys_);  // before any observer writes it
     for (auto* o : observers) o->observe(sys_, effects_);
   }
   for (auto* o : observers) o->finish(sys_, effects_);

@@ -8,6 +8,7 @@
 #include "effects/Registry.hpp"
 #include "io/RunOutput.hpp"
 #include "scene/Build.hpp"
+#include "scene/Fingerprint.hpp"
 #include "scene/SceneReader.hpp"
 
 namespace bedshear::test {
@@ -25,7 +26,7 @@ inline FinishedRun run_scene(const std::string& text, const std::string& folder)
   Scene scene = parse_scene(text, "scene.toml", reg);
   scene.output.folder = r.dir.string();
   r.sim = build_simulation(scene, reg, warnings);
-  RunOutput out(scene.output, scene.text, *r.sim);
+  RunOutput out(scene.output, scene_record(scene), *r.sim);
   r.sim->run(scene.run.end_time, 1000000, {&out});
   return r;
 }

@@ -15,6 +15,7 @@
 #include "io/Snapshot.hpp"
 #include "io/Trajectories.hpp"
 #include "scene/Build.hpp"
+#include "scene/Fingerprint.hpp"
 #include "scene/SceneReader.hpp"
 
 using namespace bedshear;
@@ -53,7 +54,7 @@ struct Output {
 };
 
 Output outputs(const Scene& scene, const Simulation& sim) {
-  return {std::make_unique<RunOutput>(scene.output, scene.text, sim),
+  return {std::make_unique<RunOutput>(scene.output, scene_record(scene), sim),
           std::make_unique<TrajectoryOutput>(scene.output.trajectories, scene.output.folder,
                                              scene.output.snapshot_interval, sim.system(),
                                              "[trajectories]")};
@@ -138,7 +139,7 @@ TEST(Trajectories, RestartContinuesTheFileBitForBit) {
     const Scene scene = scene_in(text, two);
     auto sim = build(scene);
     Output out = outputs(scene, *sim);
-    read_checkpoint((two / "checkpoint.h5").string(), *sim);
+    read_checkpoint((two / "checkpoint.h5").string(), scene_record(scene), *sim);
     sim->resume();
     sim->run(1.2e-4, 1000000000, out.observers());
   }

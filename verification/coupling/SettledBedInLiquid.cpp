@@ -19,6 +19,7 @@
 #include "io/RunOutput.hpp"
 #include "io/Snapshot.hpp"
 #include "scene/Build.hpp"
+#include "scene/Fingerprint.hpp"
 #include "scene/SceneReader.hpp"
 #include "verification/Report.hpp"
 #include "verification/Timer.hpp"
@@ -143,7 +144,7 @@ std::map<std::string, double> run_scene(const std::string& text, const std::stri
   std::vector<std::string> warnings;
   auto sim = build_simulation(scene, registry, warnings);
   prepare_output_folder(scene.output.folder, name);
-  RunOutput output(scene.output, scene.text, *sim);
+  RunOutput output(scene.output, scene_record(scene), *sim);
   struct Peaks final : Observer {
     std::map<std::string, double> max;
     void observe(const System& sys, const std::vector<std::unique_ptr<Effect>>& effects) override {
