@@ -196,7 +196,7 @@ CaseResult settled_bed_in_liquid(const Options& opt) {
       {"euler", "euler", "fixed", "divided", 2, true},
   };
   Table t(fmt::format("{} grains under the liquid, lid 106 mm/s, {:g} s", grains, t_end),
-          {"fluid integrator", "kernel", "cells", "completed", "solid volume error",
+          {"fluid integrator", "kernel", "cells", "completed", "solid volume off by (relative)",
            "mass residual [1/s]", "linear its / step", "bound sweeps", "weights / grain",
            "wall per simulated s [s]"});
   double worst_solid = 0, worst_mass = 0, worst_weights = 0;
