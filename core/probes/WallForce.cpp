@@ -11,7 +11,8 @@ SectionSchema WallForce::schema() {
           "(wall_force/<wall>/x|y|z, N) and its impulse since the start "
           "(wall_force/<wall>/impulse_x|y|z, N s), walls named x_low, x_high, y_low, y_high, "
           "floor, lid; with the fluid also the liquid's shear on the floor and the lid "
-          "(wall_force/<wall>/liquid_x|y, liquid_impulse_x|y).",
+          "(wall_force/<wall>/liquid_x|y, liquid_impulse_x|y) and on the side walls "
+          "(wall_force/y_low|y_high/liquid_x|z).",
           {},
           {"walls"}};
 }
@@ -35,6 +36,21 @@ Vec3 WallForce::liquid_shear(const System& sys, bool lid) {
       // On the floor the liquid above drags it along u; on the lid it holds the lid back.
       const Vec3 slip = lid ? Vec3{u.x - u_wall, u.y, 0} : Vec3{u.x, u.y, 0};
       F += (f.viscosity * area / h) * slip;
+    }
+  return F;
+}
+
+Vec3 WallForce::liquid_side_shear(const System& sys, bool high) {
+  const FluidField& f = *sys.fluid;
+  const Grid& g = f.grid;
+  if (g.periodic_y) return {};
+  const int j = high ? g.ny - 1 : 0;
+  const double h = 0.5 * g.dy();
+  Vec3 F;
+  for (int k = 0; k < g.nz; ++k)
+    for (int i = 0; i < g.nx; ++i) {
+      const Vec3& u = f.u[g.index(i, j, k)];
+      F += (f.viscosity * g.dx() * g.dz(k) / h) * Vec3{u.x, 0, u.z};
     }
   return F;
 }
@@ -74,6 +90,13 @@ void WallForce::probe(const System& sys, std::map<std::string, double>& out) con
       out[at + "liquid_" + xyz[a]] = F[a];
       out[at + "liquid_impulse_" + xyz[a]] = liquid_impulse_[lid][a];
     }
+  }
+  if (sys.fluid->grid.periodic_y) return;
+  for (int high = 0; high < 2; ++high) {
+    const std::string at = std::string("wall_force/") + (high ? "y_high" : "y_low") + "/";
+    const Vec3 F = liquid_side_shear(sys, high == 1);
+    out[at + "liquid_x"] = F.x;
+    out[at + "liquid_z"] = F.z;
   }
 }
 

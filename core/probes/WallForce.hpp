@@ -4,7 +4,7 @@
 // evaluation count half a step, every other one a whole step): the grains' momentum changes by
 // minus the sum of these impulses plus the other forces' impulses. With the liquid, also the
 // liquid's shear on the floor and the lid, mu du/dz from the cell centres next to the wall
-// (half a cell away), and its impulse over the fluid steps.
+// (half a cell away), and its impulse over the fluid steps, and on the side walls.
 #include <string>
 #include <vector>
 
@@ -27,6 +27,9 @@ class WallForce final : public Effect {
 
   // The liquid's shear force on the floor (0) and the lid (1), N.
   static Vec3 liquid_shear(const System& sys, bool lid);
+  // On the side wall y = 0 (low) or y = W (high), mu u / (dy/2) over the cells next to it; none
+  // when y is periodic.
+  static Vec3 liquid_side_shear(const System& sys, bool high);
 
  private:
   std::vector<std::string> names_;

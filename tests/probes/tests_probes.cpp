@@ -146,6 +146,34 @@ end_time = 0.5
   EXPECT_NEAR(p.at("momentum/liquid_x"), 931 * U / 2 * L * W * H, 1e-9 * 931 * U * L * W * H);
 }
 
+// A lid-driven duct (walls at y = 0, W and z = 0, lid at z = H; periodic in x) at steady state,
+// 40 diffusion times H^2 / nu: the liquid's momentum in x no longer changes, so the shear forces
+// of the floor, the two side walls and the lid on it balance, to round-off of the steady state.
+TEST(Probes, DuctWallShearsBalanceAtSteadyState) {
+  auto sim = build(R"(
+[domain]
+size = [0.004, 0.004, 0.003]
+lid_velocity = [[0.0, 0.01]]
+[effects.fluid]
+cells = [1, 8, 6]
+[effects.walls]
+[probes.wall_force]
+[run]
+dt = 1e-3
+end_time = 0.5
+)");
+  run_to(*sim, 0.5);
+  const auto p = probes(*sim);
+  const double lid = p.at("wall_force/lid/liquid_x");
+  const double others = p.at("wall_force/floor/liquid_x") + p.at("wall_force/y_low/liquid_x") +
+                        p.at("wall_force/y_high/liquid_x");
+  EXPECT_LT(lid, 0.0);
+  EXPECT_GT(p.at("wall_force/y_low/liquid_x"), 0.0);
+  EXPECT_NEAR(p.at("wall_force/y_low/liquid_x"), p.at("wall_force/y_high/liquid_x"),
+              1e-10 * -lid);  // the duct is symmetric in y (round-off of the solves)
+  EXPECT_NEAR(lid + others, 0.0, 1e-9 * -lid);
+}
+
 TEST(Probes, ProbeWithoutTheEffectItNeedsIsRefused) {
   const std::string grains =
       "[[grains]]\nspecies = \"s\"\nmaterial = \"glass\"\n"
