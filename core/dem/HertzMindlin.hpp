@@ -31,7 +31,7 @@ struct PairLaw {
   bool clip = false;   // true: the normal force is clipped at zero (no attraction at the end)
 };
 
-// E* and G* of two materials (LIGGGHTS's mixing rules, DESIGN section 1).
+// E* and G* of two materials (LIGGGHTS's mixing rules, docs/dem.md).
 inline double effective_youngs(double E1, double nu1, double E2, double nu2) {
   return 1.0 / ((1 - nu1 * nu1) / E1 + (1 - nu2 * nu2) / E2);
 }

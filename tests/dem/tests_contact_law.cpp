@@ -20,7 +20,7 @@ TEST(RestitutionDamping, KeptMappingIsExactForHertz) {
 }
 
 TEST(RestitutionDamping, ClippedWithTsujiBetaGivesLiggghtsValue) {
-  // LIGGGHTS limitForce on, e = 0.051 requested: 0.214 obtained (DESIGN section 1).
+  // LIGGGHTS limitForce on, e = 0.051 requested: 0.214 obtained (docs/dem.md).
   EXPECT_NEAR(impact_restitution(restitution_beta(0.051), true), 0.214, 0.005);
 }
 

@@ -1,4 +1,4 @@
-// Hard cases that must stay stable (DESIGN section 5): heavy damping at high speed, a step near
+// Hard cases that must stay stable: heavy damping at high speed, a step near
 // the stability bound, overlapping insertion, grains dragged by the moving lid.
 #include <gtest/gtest.h>
 

@@ -4,7 +4,7 @@
 
 namespace bedshear::verify {
 
-// The paper's glass (DESIGN section 2).
+// The paper's glass: E = 0.46 GPa, nu = 0.245, rho = 2500 kg/m^3 (Gonzalez & Franklin 2024).
 inline Material paper_glass(double e = 1.0) {
   Material m;
   m.name = "glass";

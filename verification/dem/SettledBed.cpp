@@ -3,7 +3,7 @@
 // no fluid: x periodic, side walls in y, bottom wall and a fixed top wall. Checks: the kinetic
 // energy decays by orders of magnitude and no grain leaves the box. The packing fraction of the
 // bed core (whole footprint) and the coordination number are reported beside LIGGGHTS's 0.60 and
-// 4.7 (DESIGN section 7, a bed poured at 0.5 m/s: another protocol, so not a check).
+// 4.7 (measured with LIGGGHTS on a bed poured at 0.5 m/s: another protocol, so not a check).
 // Full: about 1 000 grains on a 30 x 15 mm footprint, dt = 1e-6 s. Quick (the test suite): a
 // quarter of the footprint (about 250 grains) at dt = 2e-6 s (18 % of the Rayleigh time).
 #include <algorithm>
