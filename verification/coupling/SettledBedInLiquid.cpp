@@ -3,10 +3,12 @@
 // settled dry, its last snapshot loaded with `from_snapshot` under the full liquid (Di Felice
 // drag, pressure gradient, viscous force, virtual mass) with the lid at 106 mm/s from t = 0.
 // Every fluid integrator (ark324 fixed and adaptive, euler) with the Gaussian and the divided
-// kernel, at the paper's cell size (2.3 x 2.5 x 2 mm) and at half of it. Checks on every run:
-// it completes, the solid volume on the grid and the liquid's mass residual stay at round-off,
-// and the bound on alpha keeps each grain's weights to a bounded number of cells. Reported: the
-// integrator's linear iterations per step, the bound's sweeps, and the cost per simulated second.
+// kernel, at the paper's cell size (2.3 x 2.5 x 2 mm, fluid step 1e-4 s) and at half of it
+// (fluid step 5e-5 s: at 1e-4 s euler's run of the full variant blows up after 6 ms). Checks on
+// every run: it completes, the solid volume on the grid and the liquid's mass residual stay at
+// round-off, and the bound on alpha keeps each grain's weights to a bounded number of cells.
+// Reported: the integrator's linear iterations per step, the bound's sweeps, and the cost per
+// simulated second.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -86,7 +88,10 @@ snapshot_interval = 0.25
 
 struct Config {
   std::string label, method, integrator, kernel;
-  int refine;            // 1: the paper's cell size, 2: half of it
+  int refine;  // 1: the paper's cell size, 2: half of it
+  // DEM steps per fluid step: the paper's 100, and 50 in the finer cells, whose larger local
+  // drag tightens the coupling bound of a dense bed (docs/cases.md, "The paper's step 2").
+  int coupling() const { return 100 / refine; }
   bool refused = false;  // the scene is refused with a message naming the key
 };
 
@@ -123,7 +128,7 @@ law = "difelice"
 [effects.virtual_mass]
 [run]
 dt = 1e-6
-coupling_interval = 100
+coupling_interval = {13}
 end_time = {11}
 [output]
 folder = "{12}"
@@ -133,7 +138,7 @@ timeseries_interval = {11}
                      fp.lx, fp.ly, kGlass, fmt::format(fmt::runtime(batch), "large", snapshot),
                      fmt::format(fmt::runtime(batch), "small", snapshot), fp.nx * c.refine,
                      fp.ny * c.refine, 15 * c.refine, c.method, c.integrator, c.kernel, t_end,
-                     folder);
+                     folder, c.coupling());
 }
 
 // Runs a scene as `bedshear run` does, keeping the largest value of each probe.
@@ -196,9 +201,9 @@ CaseResult settled_bed_in_liquid(const Options& opt) {
       {"euler", "euler", "fixed", "divided", 2, true},
   };
   Table t(fmt::format("{} grains under the liquid, lid 106 mm/s, {:g} s", grains, t_end),
-          {"fluid integrator", "kernel", "cells", "completed", "solid volume off by (relative)",
-           "mass residual [1/s]", "linear its / step", "bound sweeps", "weights / grain",
-           "wall per simulated s [s]"});
+          {"fluid integrator", "kernel", "cells", "fluid step [s]", "completed",
+           "solid volume off by (relative)", "mass residual [1/s]", "linear its / step",
+           "bound sweeps", "weights / grain", "wall per simulated s [s]"});
   double worst_solid = 0, worst_mass = 0, worst_weights = 0;
   long long failed = 0;
   for (std::size_t k = 0; k < configs.size(); ++k) {
@@ -222,11 +227,11 @@ CaseResult settled_bed_in_liquid(const Options& opt) {
       ++failed;
     }
     const double wall = run_timer.seconds();
-    const double steps = t_end / 1e-4;
+    const double fluid_dt = 1e-6 * c.coupling(), steps = t_end / fluid_dt;
     worst_solid = std::max(worst_solid, p["void_fraction/solid_volume_error"]);
     worst_mass = std::max(worst_mass, p["fluid/max_mass_residual"]);
     worst_weights = std::max(worst_weights, p["void_fraction/bound_growth"]);
-    t.add_row({c.label, c.kernel, cells, done, p["void_fraction/solid_volume_error"],
+    t.add_row({c.label, c.kernel, cells, fluid_dt, done, p["void_fraction/solid_volume_error"],
                p["fluid/max_mass_residual"], p["fluid/sundials_linear_iterations"] / steps,
                static_cast<long long>(p["void_fraction/bound_sweeps"]),
                p["void_fraction/weights_per_grain"], wall / t_end});
