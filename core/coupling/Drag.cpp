@@ -6,8 +6,8 @@
 #include <limits>
 
 #include "common/Error.hpp"
+#include "common/Flatten.hpp"
 #include "coupling/CouplingState.hpp"
-#include "coupling/Flatten.hpp"
 
 namespace bedshear {
 

@@ -3,8 +3,8 @@
 #include <algorithm>
 
 #include "common/Error.hpp"
+#include "common/Flatten.hpp"
 #include "coupling/CouplingState.hpp"
-#include "coupling/Flatten.hpp"
 #include "coupling/FluidSample.hpp"
 
 namespace bedshear {

@@ -1,20 +1,36 @@
 #pragma once
-// Many Hertz-Mindlin contacts evaluated at once, one array per quantity, for speed.
-//
-// One at a time, a contact is a chain of dependent square roots and divisions behind an
-// unpredictable branch (touching or not), and the core waits. Here the caller first collects
-// the contacts of many neighbour pairs (geometry and contact-point velocities); evaluate() then
-// runs the law over all of them in loops without branches, whose iterations are independent (the
-// compiler vectorises them and the core overlaps them). The few contacts the loops cannot finish
-// exactly (start and end of a contact, a frame that turned far, a window-only pair) are flagged
-// and redone by hertz_mindlin() itself. The arithmetic is that of hertz_mindlin(),
-// operation for operation, so a contact gets the same bits either way (tested).
+// Many Hertz-Mindlin contacts evaluated at once, one array per quantity, for speed (why and how:
+// docs/dem.md, "Performance"). The caller collects the contacts of many neighbour pairs;
+// evaluate() runs the law over all of them in branch-free loops, and the few contacts the loops
+// cannot finish exactly (start and end of a contact, a frame that turned far, a window-only pair)
+// are redone by hertz_mindlin() itself. The arithmetic is that of hertz_mindlin(), operation for
+// operation, so a contact gets the same bits either way (tested).
 #include <cstdint>
 
 #include "common/Vec3.hpp"
 #include "dem/HertzMindlin.hpp"
 
 namespace bedshear {
+
+// What a batch needs of a grain pair beyond its separation (set_pair()).
+struct PairInput {
+  double ri = 0, rj = 0;                 // radii, m
+  double r_eff = 0, m_eff = 0;           // R* and m*, constants of the pair its caller keeps
+  Vec3 dv, dv_est;                       // v_i - v_j: mid-step and full-step estimate
+  Vec3 wi, wj, wi_est, wj_est;           // spins: mid-step and full-step estimate
+  Vec3 xi;                               // the tangential spring
+  const LawCoefficients* law = nullptr;  // the pair's law, unless the batch has set_law()
+};
+
+// What a batch needs of a contact whose geometry the caller knows (set_contact()).
+struct ContactInput {
+  Vec3 n;                                // unit normal towards grain i
+  double li = 0;                         // lever arm of i, m
+  Vec3 v_step, v_est;                    // contact-point velocity of i relative to the other body
+  double r_eff = 0, m_eff = 0;           // R*, m*
+  Vec3 xi;                               // the tangential spring
+  const LawCoefficients* law = nullptr;  // unless the batch has set_law()
+};
 
 class ContactBatch {
  public:
@@ -30,11 +46,8 @@ class ContactBatch {
 
   // A pair of grains i and j in two steps. offer_pair() writes the caller's label `slot` and the
   // separation s = x_i - x_j (minimum image) at the end of the batch, and grows it only if
-  // `keep` (a neighbour loop offers every pair without a branch); set_pair() completes pair m:
-  // radii, R* and m* (constants of the pair, which its caller keeps), velocity differences
-  // v_i - v_j (mid-step and full-step estimate), the spins (same two), the spring and (without
-  // set_law) the pair's law. Pairs further apart than the sum of the radii only see the damping
-  // window.
+  // `keep` (a neighbour loop offers every pair without a branch); set_pair() completes pair m.
+  // Pairs further apart than the sum of the radii only see the damping window.
   void offer_pair(std::int32_t slot, std::int32_t i, std::int32_t j, const Vec3& s, bool keep) {
     const long m = n_;
     slot_[m] = slot;
@@ -43,29 +56,25 @@ class ContactBatch {
     put(n_v_, m, s);
     n_ += keep;
   }
-  void set_pair(int m, double ri, double rj, double r_eff, double m_eff, const Vec3& dv,
-                const Vec3& dv_est, const Vec3& wi, const Vec3& wj, const Vec3& wi_est,
-                const Vec3& wj_est, const Vec3& xi, const LawCoefficients* law = nullptr) {
+  void set_pair(int m, const PairInput& p) {
     pairs_ = true;
-    ri_[m] = ri;
-    rj_[m] = rj;
-    r_eff_[m] = r_eff;
-    m_eff_[m] = m_eff;
-    put(vs_, m, dv);
-    put(ve_, m, dv_est);
-    put(wi_, m, wi);
-    put(wj_, m, wj);
-    put(wie_, m, wi_est);
-    put(wje_, m, wj_est);
-    put(xi_, m, xi);
-    law_[m] = law;
+    ri_[m] = p.ri;
+    rj_[m] = p.rj;
+    r_eff_[m] = p.r_eff;
+    m_eff_[m] = p.m_eff;
+    put(vs_, m, p.dv);
+    put(ve_, m, p.dv_est);
+    put(wi_, m, p.wi);
+    put(wj_, m, p.wj);
+    put(wie_, m, p.wi_est);
+    put(wje_, m, p.wj_est);
+    put(xi_, m, p.xi);
+    law_[m] = p.law;
   }
-  void add_pair(std::int32_t slot, std::int32_t i, std::int32_t j, const Vec3& s, double ri,
-                double rj, double r_eff, double m_eff, const Vec3& dv, const Vec3& dv_est,
-                const Vec3& wi, const Vec3& wj, const Vec3& wi_est, const Vec3& wj_est,
-                const Vec3& xi, const LawCoefficients* law = nullptr) {
+  void add_pair(std::int32_t slot, std::int32_t i, std::int32_t j, const Vec3& s,
+                const PairInput& p) {
     offer_pair(slot, i, j, s, true);
-    set_pair(size() - 1, ri, rj, r_eff, m_eff, dv, dv_est, wi, wj, wi_est, wj_est, xi, law);
+    set_pair(size() - 1, p);
   }
   std::int32_t i(int m) const { return i_[m]; }
   std::int32_t j(int m) const { return j_[m]; }
@@ -73,9 +82,7 @@ class ContactBatch {
 
   // A contact whose geometry the caller knows (walls), in two steps as pairs: offer_contact()
   // writes the label, grain i and the overlap d (<= 0: only the damping window); set_contact()
-  // completes contact m: unit normal towards i, lever arm, contact-point velocities of i relative
-  // to the other body (mid-step and estimate), R*, m*, the spring and (without set_law) the law.
-  // A batch holds pairs or contacts, not both.
+  // completes contact m. A batch holds pairs or contacts, not both.
   void offer_contact(std::int32_t slot, std::int32_t i, double d, bool keep) {
     const long m = n_;
     slot_[m] = slot;
@@ -83,26 +90,22 @@ class ContactBatch {
     d_[m] = d;
     n_ += keep;
   }
-  void set_contact(int m, const Vec3& n, double li, const Vec3& v_step, const Vec3& v_est,
-                   double r_eff, double m_eff, const Vec3& xi,
-                   const LawCoefficients* law = nullptr) {
+  void set_contact(int m, const ContactInput& c) {
     pairs_ = false;
     j_[m] = -1;
-    put(n_v_, m, n);
-    li_[m] = li;
+    put(n_v_, m, c.n);
+    li_[m] = c.li;
     lj_[m] = 0;
-    put(vs_, m, v_step);
-    put(ve_, m, v_est);
-    r_eff_[m] = r_eff;
-    m_eff_[m] = m_eff;
-    put(xi_, m, xi);
-    law_[m] = law;
+    put(vs_, m, c.v_step);
+    put(ve_, m, c.v_est);
+    r_eff_[m] = c.r_eff;
+    m_eff_[m] = c.m_eff;
+    put(xi_, m, c.xi);
+    law_[m] = c.law;
   }
-  void add_contact(std::int32_t slot, std::int32_t i, const Vec3& n, double d, double li,
-                   const Vec3& v_step, const Vec3& v_est, double r_eff, double m_eff,
-                   const Vec3& xi, const LawCoefficients* law = nullptr) {
+  void add_contact(std::int32_t slot, std::int32_t i, double d, const ContactInput& c) {
     offer_contact(slot, i, d, true);
-    set_contact(size() - 1, n, li, v_step, v_est, r_eff, m_eff, xi, law);
+    set_contact(size() - 1, c);
   }
   double overlap(int m) const { return d_[m]; }
 
@@ -152,7 +155,7 @@ class ContactBatch {
     tj_.z[m] = -(lj * cz);
   }
 
-  // long, not int: the int32 label stores cannot alias the count, which stays in a register.
+  // long, not int (aliasing: docs/dem.md, "Performance").
   long n_ = 0;
   bool pairs_ = true;  // entries are grain pairs still to be resolved into contacts
   const LawCoefficients* uniform_ = nullptr;  // see set_law()

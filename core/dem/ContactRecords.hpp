@@ -34,8 +34,7 @@ struct ContactSlots {
   std::vector<Vec3> xi;    // tangential spring
   std::vector<Vec3> ft;    // last tangential force on grain i
   std::vector<double> fn;  // last normal force (signed, > 0 repulsive)
-  // 1: in contact at the last evaluation. Not a char type: a char store may alias anything,
-  // and the contact loops' counters and pointers would be reloaded after each.
+  // 1: in contact at the last evaluation. Not a char type (aliasing: docs/dem.md, "Performance").
   std::vector<std::int32_t> touch;
 
   void assign(std::size_t n) {

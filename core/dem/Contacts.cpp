@@ -9,7 +9,6 @@
 #include "common/Error.hpp"
 #include "dem/ContactRecords.hpp"
 #include "dem/RayleighTime.hpp"
-#include "dem/RestitutionDamping.hpp"
 
 namespace bedshear {
 
@@ -30,41 +29,15 @@ SectionSchema Contacts::schema() {
           {}};
 }
 
-Contacts::Contacts(const Params& p, System&)
+Contacts::Contacts(const Params& p, System& sys)
     : clip_(p.text("tensile") == "clipped"),
       skin_(p.real("skin")),
-      max_impact_speed_(p.real("max_impact_speed")) {}
-
-void Contacts::build_laws(const System& sys) {
-  n_materials_ = static_cast<int>(sys.materials.size());
-  laws_.assign(static_cast<std::size_t>(n_materials_ * n_materials_), {});
-  std::map<double, double> beta_of;  // one calibration per restitution value
-  for (int a = 0; a < n_materials_; ++a)
-    for (int b = 0; b < n_materials_; ++b) {
-      const Material &ma = sys.materials[a], &mb = sys.materials[b];
-      PairLaw& l = laws_[a * n_materials_ + b];
-      l.E_star = effective_youngs(ma.youngs_modulus, ma.poisson_ratio, mb.youngs_modulus,
-                                  mb.poisson_ratio);
-      l.G_star =
-          effective_shear(ma.youngs_modulus, ma.poisson_ratio, mb.youngs_modulus, mb.poisson_ratio);
-      const double e = 0.5 * (ma.restitution + mb.restitution);
-      if (!beta_of.count(e)) beta_of[e] = calibrated_beta(e, clip_);
-      l.damp = -2 * std::sqrt(5.0 / 6.0) * beta_of[e];
-      l.mu = 0.5 * (ma.friction + mb.friction);
-      l.mu_roll = 0.5 * (ma.rolling_friction + mb.rolling_friction);
-      l.clip = clip_;
-    }
-  coef_.clear();
-  batch_.reset();  // it may hold the constants of the old laws
-  rolling_ = false;
-  for (const PairLaw& l : laws_) {
-    coef_.push_back(coefficients(l));
-    rolling_ = rolling_ || l.mu_roll > 0;
-  }
-}
+      max_impact_speed_(p.real("max_impact_speed")),
+      n_materials_(static_cast<int>(sys.materials.size())),
+      laws_(ContactLawTable::grain_pairs(sys.materials, clip_)),
+      rolling_(laws_.any_rolling()) {}
 
 void Contacts::setup(System& sys) {
-  build_laws(sys);
   const GrainSet& g = sys.grains;
   material_.resize(g.size());
   for (std::size_t i = 0; i < g.size(); ++i) material_[i] = sys.species[g.species[i]].material;
@@ -174,14 +147,14 @@ void Contacts::add_grain_forces(System& sys) {
   const double* reach = reach_.data();
   ContactBatch& b = *batch_;
   b.clear();
-  b.set_law(n_materials_ == 1 ? &coef_[0] : nullptr);
-  // One flat loop over the pairs (the row of each from row_of_): a loop per row would end at an
-  // unpredictable point for every grain.
+  b.set_law(n_materials_ == 1 ? &laws_.coefficients(0) : nullptr);
+  // One flat loop over the pairs (the row of each from row_of_), without data-dependent
+  // branches (docs/dem.md, "Performance").
   if (row_of_.size() != list_->pairs()) describe_pairs(g);
   const std::int32_t* row = row_of_.data();
   const std::size_t pairs = list_->pairs();
-  // The inner loop offers no more pairs than the batch has room for, so that it has no call and
-  // the batch's count stays in a register. A box periodic along x alone has its own copy.
+  // The inner loop offers no more pairs than the batch has room for, so that it has no call. A
+  // box periodic along x alone has its own copy.
   auto offer_all = [&](const auto& separation) {
     for (std::size_t k = 0; k < pairs;) {
       const std::size_t end =
@@ -191,8 +164,7 @@ void Contacts::add_grain_forces(System& sys) {
         const Vec3 d = separation(x[i], x[j]);
         const double rsum = rad[i] + rad[j], far = rsum + (reach[i] + reach[j]);
         const double dist2 = norm2(d);
-        // Just separated: the spring is forgotten. One test of a combined state: the flag alone
-        // is unpredictable and the distance arrives late, so two branches would mispredict.
+        // Just separated: the spring is forgotten. One test of a combined state, not two branches.
         if (2 * slots_.touch[k] + (dist2 >= rsum * rsum ? 1 : 0) == 3) slots_.forget(k);
         b.offer_pair(static_cast<std::int32_t>(k), i, j, d, dist2 < far * far);
       }
@@ -233,9 +205,19 @@ void Contacts::evaluate_batch(System& sys, double dt, double h) {
   ContactBatch& b = *batch_;
   for (int m = 0; m < b.size(); ++m) {
     const std::int32_t i = b.i(m), j = b.j(m), k = b.slot(m);
-    b.set_pair(m, rad[i], rad[j], pair_r_eff_[k], pair_m_eff_[k], v[i] - v[j], ve[i] - ve[j], w[i],
-               w[j], we[i], we[j], slots_.xi[k],
-               n_materials_ == 1 ? nullptr : &coef_[mat[i] * n_materials_ + mat[j]]);
+    b.set_pair(m, {.ri = rad[i],
+                   .rj = rad[j],
+                   .r_eff = pair_r_eff_[k],
+                   .m_eff = pair_m_eff_[k],
+                   .dv = v[i] - v[j],
+                   .dv_est = ve[i] - ve[j],
+                   .wi = w[i],
+                   .wj = w[j],
+                   .wi_est = we[i],
+                   .wj_est = we[j],
+                   .xi = slots_.xi[k],
+                   .law = n_materials_ == 1 ? nullptr
+                                            : &laws_.coefficients(mat[i] * n_materials_ + mat[j])});
   }
   b.evaluate(dt, h);
 
@@ -267,11 +249,10 @@ StepLimit Contacts::step_limit(const System& sys) const {
   const Material& m = sys.material_of(s);
   StepLimit l;
   l.warn = 0.2 * rayleigh_time(g.radius[s], g.mass[s] / g.volume(s), m);
-  const double E =
-      effective_youngs(m.youngs_modulus, m.poisson_ratio, m.youngs_modulus, m.poisson_ratio);
-  const double e = m.restitution;
-  const double damp = -2 * std::sqrt(5.0 / 6.0) * calibrated_beta(e, clip_);
-  l.refuse = hertz_stable_step(E, 0.5 * g.radius[s], 0.5 * g.mass[s], damp, max_impact_speed_);
+  const int k = sys.species[g.species[s]].material;
+  const PairLaw& law = this->law(k, k);
+  l.refuse = hertz_stable_step(law.E_star, 0.5 * g.radius[s], 0.5 * g.mass[s], law.damp,
+                               max_impact_speed_);
   l.reason = fmt::format(
       "contacts: 20 % of the Rayleigh time of the smallest grain (d = {:.3g} mm) is {:.3g} s; "
       "the explicit step is unstable above {:.3g} s for a head-on impact of two such grains at "

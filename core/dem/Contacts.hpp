@@ -12,6 +12,7 @@
 
 #include "common/Params.hpp"
 #include "dem/ContactBatch.hpp"
+#include "dem/ContactLawTable.hpp"
 #include "dem/ContactRecords.hpp"
 #include "dem/HertzMindlin.hpp"
 #include "dem/NeighbourList.hpp"
@@ -40,11 +41,10 @@ class Contacts final : public Effect {
   const NeighbourList* neighbour_list() const { return list_.get(); }
   std::size_t contact_count() const;
   const PairLaw& law(int material_a, int material_b) const {
-    return laws_[material_a * n_materials_ + material_b];
+    return laws_.law(material_a * n_materials_ + material_b);
   }
 
  private:
-  void build_laws(const System& sys);
   void rebuild(const System& sys);
   void evaluate_batch(System& sys, double dt, double h);  // and adds its forces
   // Fills row_of_, pair_r_eff_ and pair_m_eff_ for the list as it is (after a build or a load).
@@ -55,10 +55,9 @@ class Contacts final : public Effect {
   double max_impact_speed_;
 
   int n_materials_ = 0;
-  std::vector<PairLaw> laws_;
-  std::vector<LawCoefficients> coef_;  // aligned with laws_
-  bool rolling_ = false;               // some pair has rolling resistance
-  std::vector<int> material_;          // per grain
+  ContactLawTable laws_;
+  bool rolling_ = false;       // some pair has rolling resistance
+  std::vector<int> material_;  // per grain
 
   std::unique_ptr<NeighbourList> list_;
   ContactSlots slots_;  // per neighbour-list slot

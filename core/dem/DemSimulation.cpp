@@ -7,16 +7,27 @@
 
 namespace bedshear {
 
+namespace {
+// `key` = *value in `set` when the option is given.
+template <class T>
+void put(std::map<std::string, Value>& set, const std::string& key, const std::optional<T>& value) {
+  if (value) set[key] = *value;
+}
+}  // namespace
+
 Simulation make_dem_simulation(System sys, const DemOptions& opt) {
   std::vector<std::unique_ptr<Effect>> effects;
-  if (opt.gravity) effects.push_back(make_effect<Gravity>(sys, {{"g", opt.g}}));
-  effects.push_back(make_effect<Contacts>(
-      sys,
-      {{"tensile", opt.tensile}, {"skin", opt.skin}, {"max_impact_speed", opt.max_impact_speed}}));
-  if (opt.walls)
-    effects.push_back(make_effect<Walls>(sys, {{"tensile", opt.tensile},
-                                               {"convention", opt.wall_convention},
-                                               {"max_impact_speed", opt.max_impact_speed}}));
+  std::map<std::string, Value> gravity, contacts, walls;
+  put(gravity, "g", opt.g);
+  put(contacts, "tensile", opt.tensile);
+  put(contacts, "skin", opt.skin);
+  put(contacts, "max_impact_speed", opt.max_impact_speed);
+  put(walls, "tensile", opt.tensile);
+  put(walls, "convention", opt.wall_convention);
+  put(walls, "max_impact_speed", opt.max_impact_speed);
+  if (opt.gravity) effects.push_back(make_effect<Gravity>(sys, gravity));
+  effects.push_back(make_effect<Contacts>(sys, contacts));
+  if (opt.walls) effects.push_back(make_effect<Walls>(sys, walls));
   return Simulation(std::move(sys), std::move(effects));
 }
 

@@ -1,7 +1,10 @@
 #pragma once
 // A DEM run built directly in C++ (no scene file): the contacts effect, optionally walls and
-// gravity, with the schema defaults except the options given. Used by verification cases, tests
-// and benchmarks.
+// gravity, with the schemas' defaults except the options given (an option left unset is the
+// schema's default, so no default is written twice). Used by verification cases, tests and
+// benchmarks.
+#include <map>
+#include <optional>
 #include <string>
 
 #include "common/Vec3.hpp"
@@ -10,13 +13,13 @@
 namespace bedshear {
 
 struct DemOptions {
-  std::string tensile = "kept";  // contacts.tensile and walls.tensile
   bool walls = true;
-  std::string wall_convention = "half_space";  // walls.convention
   bool gravity = false;
-  Vec3 g{0, 0, -9.81};
-  double skin = 2e-4;
-  double max_impact_speed = 1.0;
+  std::optional<std::string> tensile;          // contacts.tensile and walls.tensile
+  std::optional<std::string> wall_convention;  // walls.convention
+  std::optional<Vec3> g;                       // gravity.g
+  std::optional<double> skin;                  // contacts.skin
+  std::optional<double> max_impact_speed;      // contacts and walls.max_impact_speed
 };
 
 // Effects in order: gravity (if on), contacts, walls (if on).

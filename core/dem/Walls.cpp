@@ -10,7 +10,6 @@
 #include "dem/ContactRecords.hpp"
 #include "dem/NeighbourList.hpp"
 #include "dem/RayleighTime.hpp"
-#include "dem/RestitutionDamping.hpp"
 
 namespace bedshear {
 
@@ -47,33 +46,10 @@ Walls::Walls(const Params& p, System& sys)
   if (!wall_material_.empty() && index_of(sys.materials, wall_material_) < 0)
     throw InputError("walls.material", "no material named '" + wall_material_ + "'",
                      "name one of the scene's materials or leave it empty");
-  build_laws(sys);  // step_limit() is asked before setup()
-}
-
-void Walls::build_laws(const System& sys) {
-  const int wm = wall_material_.empty() ? -1 : index_of(sys.materials, wall_material_);
-  laws_.assign(sys.materials.size(), {});
-  std::map<double, double> beta_of;
-  for (std::size_t k = 0; k < sys.materials.size(); ++k) {
-    const Material& m = sys.materials[k];
-    const Material& w = wm >= 0 ? sys.materials[wm] : m;
-    PairLaw& l = laws_[k];
-    if (rigid_) {
-      l.E_star = m.youngs_modulus / (1 - m.poisson_ratio * m.poisson_ratio);
-      l.G_star = m.youngs_modulus / (2 * (2 - m.poisson_ratio) * (1 + m.poisson_ratio));
-    } else {
-      l.E_star =
-          effective_youngs(m.youngs_modulus, m.poisson_ratio, w.youngs_modulus, w.poisson_ratio);
-      l.G_star =
-          effective_shear(m.youngs_modulus, m.poisson_ratio, w.youngs_modulus, w.poisson_ratio);
-    }
-    if (!beta_of.count(m.restitution))
-      beta_of[m.restitution] = calibrated_beta(m.restitution, clip_);
-    l.damp = -2 * std::sqrt(5.0 / 6.0) * beta_of[m.restitution];
-    l.mu = m.friction;
-    l.mu_roll = m.rolling_friction;
-    l.clip = clip_;
-  }
+  // Built here, not at setup(): step_limit() is asked before.
+  laws_ =
+      ContactLawTable::walls(sys.materials, clip_, rigid_,
+                             wall_material_.empty() ? -1 : index_of(sys.materials, wall_material_));
 }
 
 void Walls::setup(System& sys) {
@@ -83,10 +59,6 @@ void Walls::setup(System& sys) {
     planes_.push_back({a, false, false});
     planes_.push_back({a, true, a == 2 && sys.domain.lid});
   }
-  build_laws(sys);
-  coef_.clear();
-  for (const PairLaw& l : laws_) coef_.push_back(coefficients(l));
-  batch_.reset();  // it may hold the constants of the old laws
   const GrainSet& g = sys.grains;
   material_.resize(g.size());
   for (std::size_t i = 0; i < g.size(); ++i) material_[i] = sys.species[g.species[i]].material;
@@ -120,7 +92,7 @@ void Walls::add_grain_forces(System& sys) {
   if (!batch_) batch_ = std::make_unique<ContactBatch>();
   ContactBatch& b = *batch_;
   b.clear();
-  b.set_law(coef_.size() == 1 ? &coef_[0] : nullptr);
+  b.set_law(laws_.size() == 1 ? &laws_.coefficients(0) : nullptr);
   // How far the damping window of a contact of a grain reaches: h/2 (|v*| + |v_wall|), bounded
   // here over all grains, and computed below for each grain offered.
   double speed2_max = 0;
@@ -183,8 +155,14 @@ void Walls::flush(System& sys, double dt, double h) {
     const double lever = g.radius[i] - 0.5 * b.overlap(m);  // to the middle of the overlap
     const Vec3 v_step = contact_velocity(g.velocity[i], vw, g.omega[i], {}, lever, 0, nrm);
     const Vec3 v_est = contact_velocity(ve_[i], vw, we_[i], {}, lever, 0, nrm);
-    b.set_contact(m, nrm, lever, v_step, v_est, g.radius[i], g.mass[i], slots_.xi[s],
-                  coef_.size() == 1 ? nullptr : &coef_[material_[i]]);
+    b.set_contact(m, {.n = nrm,
+                      .li = lever,
+                      .v_step = v_step,
+                      .v_est = v_est,
+                      .r_eff = g.radius[i],
+                      .m_eff = g.mass[i],
+                      .xi = slots_.xi[s],
+                      .law = laws_.size() == 1 ? nullptr : &laws_.coefficients(material_[i])});
   }
   b.evaluate(dt, h);
   const Vec3* we = we_;
@@ -207,7 +185,7 @@ StepLimit Walls::step_limit(const System& sys) const {
   for (std::size_t i = 1; i < g.size(); ++i)
     if (g.radius[i] < g.radius[s]) s = i;
   const Material& m = sys.material_of(s);
-  const PairLaw& l = laws_[sys.species[g.species[s]].material];
+  const PairLaw& l = laws_.law(sys.species[g.species[s]].material);
   StepLimit lim;
   lim.warn = 0.2 * rayleigh_time(g.radius[s], g.mass[s] / g.volume(s), m);
   lim.refuse = hertz_stable_step(l.E_star, g.radius[s], g.mass[s], l.damp, max_impact_speed_);

@@ -15,6 +15,7 @@
 
 #include "common/Params.hpp"
 #include "dem/ContactBatch.hpp"
+#include "dem/ContactLawTable.hpp"
 #include "dem/ContactRecords.hpp"
 #include "dem/HertzMindlin.hpp"
 #include "sim/Domain.hpp"
@@ -56,11 +57,10 @@ class Walls final : public Effect {
   void load(const StateReader& r) override;
 
   const std::vector<WallPlane>& planes() const { return planes_; }
-  const PairLaw& law(int material) const { return laws_[material]; }
+  const PairLaw& law(int material) const { return laws_.law(material); }
   std::size_t contact_count() const;
 
  private:
-  void build_laws(const System& sys);  // laws_ from the materials
   bool rigid_;
   bool clip_;
   std::string wall_material_;
@@ -70,8 +70,7 @@ class Walls final : public Effect {
   std::vector<std::vector<std::int32_t>> near_;
   std::vector<Vec3> x_built_;
   std::vector<WallPlane> planes_;
-  std::vector<PairLaw> laws_;  // per grain material
-  std::vector<LawCoefficients> coef_;
+  ContactLawTable laws_;       // per grain material
   std::vector<int> material_;  // per grain
   ContactSlots slots_;         // per (grain, plane): slot i * planes + plane
   std::unique_ptr<ContactBatch> batch_;

@@ -70,7 +70,7 @@ FluidEffect::FluidEffect(const Params& p, System& sys) {
   const Domain& d = sys.domain;
   if (!d.periodic[0] || d.periodic[2])
     throw InputError("fluid", "the liquid needs a domain periodic in x and walled in z",
-                     "set domain periodic = [true, false|true, false]");
+                     "set [domain] periodic_x = true (periodic_y may be either)");
   if (n[2] < 2 || (!d.periodic[1] && n[1] < 2))
     throw InputError("fluid.cells", "needs at least 2 cells across each walled direction",
                      "raise ny and nz");
@@ -103,12 +103,11 @@ VansSolver::LidVelocity lid_of(const Domain& d) {
 
 void FluidEffect::setup(System& sys) {
   sys.fluid->gravity = sys.gravity;
-  solver_->set_lid(lid_of(sys.domain));
+  solver_->set_lid(lid_of(sys.domain));  // once: the schedule is the scene's, fixed for the run
   solver_->write_views(*sys.fluid, sys.fluid->gravity);
 }
 
 void FluidEffect::advance_fluid(System& sys, double dt) {
-  solver_->set_lid(lid_of(sys.domain));
   try {
     solver_->advance(sys.clock.time, dt, sys.fluid.get());
   } catch (const NumericalError& e) {

@@ -28,8 +28,8 @@
 namespace bedshear {
 
 struct VansProperties {
-  double density = 931;      // kg/m^3
-  double viscosity = 0.651;  // Pa s
+  double density;    // kg/m^3
+  double viscosity;  // Pa s
 };
 
 struct VansSettings {

@@ -14,7 +14,7 @@ struct GrainSet {
   std::vector<Vec3> velocity;    // m/s
   std::vector<Vec3> omega;       // rad/s
   // Full-step estimates of v and omega at the force evaluation, for velocity-dependent forces
-  // (the integrator sets them, see sim/Integrator.hpp); not part of the state.
+  // (the integrator sets them, see sim/VelocityVerlet.hpp); not part of the state.
   std::vector<Vec3> velocity_estimate, omega_estimate;
   std::vector<Vec3> force;      // N, total force of the current step
   std::vector<Vec3> torque;     // N m

@@ -12,9 +12,9 @@ namespace bedshear {
 
 struct FluidField {
   Grid grid;
-  double density = 931;      // kg/m^3
-  double viscosity = 0.651;  // dynamic, Pa s
-  Vec3 gravity{};            // m/s^2, set when the scene has gravity
+  double density = 0;    // kg/m^3, set by the fluid effect (its schema holds the default)
+  double viscosity = 0;  // dynamic, Pa s, likewise
+  Vec3 gravity{};        // m/s^2, set when the scene has gravity
 
   // Written by the coupling (uniform 1 without grains); size grid.cells().
   std::vector<double> alpha;       // void fraction at the new time level

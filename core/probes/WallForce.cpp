@@ -1,6 +1,6 @@
 #include "probes/WallForce.hpp"
 
-#include "coupling/Flatten.hpp"
+#include "common/Flatten.hpp"
 #include "probes/WallNames.hpp"
 
 namespace bedshear {

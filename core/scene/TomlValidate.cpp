@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "common/Error.hpp"
+#include "common/ParamCheck.hpp"
 #include "common/Suggest.hpp"
 #include "scene/TomlDepth.hpp"
 
@@ -77,9 +78,7 @@ double number(const toml::value& v, const Ctx& c) {
 
 void check_bounds(double x, const toml::value& v, const Ctx& c) {
   const ParamSpec& s = c.spec;
-  const bool low = s.min_exclusive ? !(x > s.min) : !(x >= s.min);
-  const bool high = s.max_exclusive ? !(x < s.max) : !(x <= s.max);
-  if (!std::isfinite(x) || low || high)
+  if (!within_bounds(s, x))
     c.fail(v, fmt::format("value {:g} is out of bounds {}", x, format_bounds(s)),
            fmt::format("choose a value in {}{}", format_bounds(s),
                        s.unit.empty() || s.unit == "-" ? "" : " (" + s.unit + ")"));
@@ -136,9 +135,7 @@ Value convert(const toml::value& v, const Ctx& c) {
                fmt::format("choose a value in {}", format_bounds(s)));
       const auto i = static_cast<long long>(v.as_integer());
       const double x = static_cast<double>(i);  // exact for every bound a schema sets
-      const bool low = s.min_exclusive ? !(x > s.min) : !(x >= s.min);
-      const bool high = s.max_exclusive ? !(x < s.max) : !(x <= s.max);
-      if (low || high)
+      if (!within_bounds(s, x))
         c.fail(v, fmt::format("value {} is out of bounds {}", i, format_bounds(s)),
                fmt::format("choose a value in {}", format_bounds(s)));
       return i;

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <limits>
 
-#include "sim/Integrator.hpp"
 #include "sim/StateCheck.hpp"
+#include "sim/VelocityVerlet.hpp"
 
 namespace bedshear {
 
@@ -92,7 +92,7 @@ void Simulation::initialise() {
     for (auto& e : effects_) e->before_fluid(sys_);
     for (auto& e : effects_) e->after_fluid(sys_);
   }
-  sys_.grains.clear_forces();  // in a step, the first half of the integrator clears them
+  sys_.grains.clear_forces();  // as after the first half of every step
   compute_grain_forces(true);
   initialised_ = true;
 }
@@ -119,7 +119,10 @@ void Simulation::step() {
   }
   for (int s = 0; s < c.coupling_interval; ++s) {
     if (!sys_.grains.empty()) {
-      timed(cost_.integrator, [&] { verlet_first_half(sys_); });
+      timed(cost_.integrator, [&] {
+        verlet_first_half(sys_);
+        sys_.grains.clear_forces();
+      });
       compute_grain_forces(record_next_ && s + 1 == c.coupling_interval);
       timed(cost_.integrator, [&] { verlet_second_half(sys_); });
     }

@@ -5,6 +5,8 @@
 //   grad p),
 // and a prescribed pressure gradient (hydrostatic by default). Its momentum sum rho alpha u dV
 // therefore changes only by the exchange terms, which is what the coupling tests check.
+#include "common/Params.hpp"
+#include "fluid/FluidEffect.hpp"
 #include "sim/Effect.hpp"
 
 namespace bedshear::test {
@@ -13,6 +15,9 @@ class MockLiquid final : public Effect {
  public:
   MockLiquid(System& sys, const Grid& grid, bool hydrostatic = true) : hydrostatic_(hydrostatic) {
     sys.fluid = std::make_unique<FluidField>();
+    const Params liquid = Params::defaults(FluidEffect::schema());  // the scene's default liquid
+    sys.fluid->density = liquid.real("density");
+    sys.fluid->viscosity = liquid.real("viscosity");
     sys.fluid->grid = grid;
     sys.fluid->allocate();
   }

@@ -140,9 +140,10 @@ TEST(ContactBatch, GivesTheBitsOfSingleContacts) {
           const Vec3 vs = contact_velocity(dv, {}, wi, wj, li, lj, nrm);
           const Vec3 vest = contact_velocity(dve, {}, wie, wje, li, lj, nrm);
           if (pairs)
-            batch.add_pair(m, 0, 1, sep, ri, rj, r_eff, m_eff, dv, dve, wi, wj, wie, wje, xi, own);
+            batch.add_pair(m, 0, 1, sep,
+                           {ri, rj, r_eff, m_eff, dv, dve, wi, wj, wie, wje, xi, own});
           else
-            batch.add_contact(m, 0, nrm, ov, li, vs, vest, r_eff, m_eff, xi, own);
+            batch.add_contact(m, 0, ov, {nrm, li, vs, vest, r_eff, m_eff, xi, own});
           Vec3 x = xi;
           if (ov > 0) {
             want.push_back(hertz_mindlin(law, ov, nrm, r_eff, m_eff, vs, vest, dt, h, x));

@@ -4,9 +4,9 @@
 
 #include <cmath>
 
+#include "dem/ContactLawTable.hpp"
 #include "dem/DemSimulation.hpp"
 #include "dem/RayleighTime.hpp"
-#include "dem/RestitutionDamping.hpp"
 #include "dem/Walls.hpp"
 
 namespace bedshear {
@@ -61,7 +61,7 @@ TEST(HardCases, StepNearTheStabilityBound) {
     const double E =
         effective_youngs(m.youngs_modulus, m.poisson_ratio, m.youngs_modulus, m.poisson_ratio);
     const double mass = 2500 * 4.0 / 3.0 * std::numbers::pi * 1e-9;
-    const double damp = -2 * std::sqrt(5.0 / 6.0) * restitution_beta(e);
+    const double damp = restitution_damping(e, false);
     const double bound = hertz_stable_step(E, 1e-3, mass, damp, 1.0);
     // At 80 % of the refused step the impact takes only a few steps and is not accurate, but
     // it must be stable: the energy sampled at the steps departs from Verlet's conserved shadow

@@ -152,3 +152,28 @@ TEST(Runaway, DragTooStiffForTheStepIsRefused) {
   EXPECT_TRUE(has(m, "above the stability bound 2.5e-12 s (drag:")) << m;
   EXPECT_TRUE(has(m, "viscosity 1e+09 Pa s")) << m;
 }
+
+TEST(Runaway, WallsAloneRefuseTooLargeAStep) {
+  // One grain on the floor, walls and no grain-grain contacts: the walls' bound alone decides. A
+  // 3 mm glass grain hitting a wall at 1 m/s is unstable above a few 1e-7 s, far below 1e-4 s.
+  for (const std::string convention : {"half_space", "rigid"}) {
+    std::string text = replaced(test::kTwoGrains, kPositions, "[[0.005, 0.005, 0.0015]]");
+    text = replaced(text, "[effects.contacts]\n", "");
+    text =
+        replaced(text, "[effects.walls]", "[effects.walls]\nconvention = \"" + convention + "\"");
+    EXPECT_NO_THROW(test::build_scene(text)) << convention;
+    const std::string m = build_error(replaced(text, "dt = 1e-6", "dt = 1e-4"));
+    EXPECT_TRUE(has(m, "[run] key 'dt': dt = 0.0001 s is above the stability bound")) << m;
+    EXPECT_TRUE(has(m, "(walls: 20 % of the Rayleigh time of the smallest grain (d = 3 mm)")) << m;
+    EXPECT_TRUE(has(m, "remedy: choose dt <=")) << m;
+  }
+}
+
+TEST(Runaway, LiquidInABoxWalledInXNamesTheKey) {
+  std::string text = replaced(test::kTwoGrains, "size = [0.01, 0.01, 0.02]",
+                              "size = [0.01, 0.01, 0.02]\nperiodic_x = false");
+  text = replaced(text, "[run]", "[effects.fluid]\ncells = [4, 4, 8]\n[run]");
+  const std::string m = build_error(text);
+  EXPECT_TRUE(has(m, "the liquid needs a domain periodic in x and walled in z")) << m;
+  EXPECT_TRUE(has(m, "remedy: set [domain] periodic_x = true")) << m;
+}

@@ -1,4 +1,4 @@
-#include "sim/Integrator.hpp"
+#include "sim/VelocityVerlet.hpp"
 
 #include <cstdint>
 
@@ -10,21 +10,18 @@ void verlet_first_half(System& sys) {
   const std::size_t n = g.size();
   g.velocity_estimate.resize(n);
   g.omega_estimate.resize(n);
-  // Raw pointers, so that the loop does not reload the arrays' addresses after every store.
+  // Raw pointers and a local box: see docs/dem.md, "Performance".
   Vec3 *x = g.position.data(), *v = g.velocity.data(), *w = g.omega.data();
   Vec3 *ve = g.velocity_estimate.data(), *we = g.omega_estimate.data();
-  Vec3 *force = g.force.data(), *torque = g.torque.data();
+  const Vec3 *force = g.force.data(), *torque = g.torque.data();
   const double *mass = g.mass.data(), *added = g.added_mass.data(), *inertia = g.inertia.data();
   const std::uint8_t* fixed = g.fixed.data();
-  Domain box;  // the box alone (no lid schedule to copy), a local whose fields stay in registers
+  Domain box;  // the box alone, without the lid schedule
   box.lo = sys.domain.lo;
   box.hi = sys.domain.hi;
   for (int a = 0; a < 3; ++a) box.periodic[a] = sys.domain.periodic[a];
-  // The force is cleared here, where it is read anyway, rather than in a pass of its own.
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 f = force[i], t = torque[i];
-    force[i] = {};
-    torque[i] = {};
     if (fixed[i]) {  // held or prescribed: v and omega stay; a prescribed grain drifts
       ve[i] = v[i];
       we[i] = w[i];

@@ -1,0 +1,1 @@
+bedshear_test(sim tests_velocity_verlet.cpp)
