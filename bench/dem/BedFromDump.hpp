@@ -8,7 +8,7 @@
 // F_x = 3 pi mu d (U - v_x) on grains whose centre is above z_c.
 #include <string>
 
-#include "sim/TimeLoop.hpp"
+#include "sim/Simulation.hpp"
 
 namespace bedshear::bench {
 

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "common/Vec3.hpp"
-#include "sim/TimeLoop.hpp"
+#include "sim/Simulation.hpp"
 
 namespace bedshear {
 

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/TimeLoop.hpp"
+#include "sim/Simulation.hpp"
 
 namespace bedshear {
 

@@ -6,7 +6,7 @@
 #include <chrono>
 #include <ostream>
 
-#include "sim/TimeLoop.hpp"
+#include "sim/Simulation.hpp"
 
 namespace bedshear {
 

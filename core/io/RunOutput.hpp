@@ -13,7 +13,7 @@
 #include "io/Checkpoint.hpp"
 #include "io/Hdf5.hpp"
 #include "io/OutputSettings.hpp"
-#include "sim/TimeLoop.hpp"
+#include "sim/Simulation.hpp"
 
 namespace bedshear {
 

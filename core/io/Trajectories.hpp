@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "io/OutputSettings.hpp"
-#include "sim/TimeLoop.hpp"
+#include "sim/Simulation.hpp"
 
 namespace bedshear {
 

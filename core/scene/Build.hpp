@@ -7,7 +7,7 @@
 
 #include "effects/Registry.hpp"
 #include "scene/Scene.hpp"
-#include "sim/TimeLoop.hpp"
+#include "sim/Simulation.hpp"
 
 namespace bedshear {
 

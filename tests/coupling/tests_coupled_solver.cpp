@@ -13,7 +13,7 @@
 #include "dem/Gravity.hpp"
 #include "fluid/FluidEffect.hpp"
 #include "sim/MakeEffect.hpp"
-#include "sim/TimeLoop.hpp"
+#include "sim/Simulation.hpp"
 #include "tests/coupling/TestGrains.hpp"
 
 namespace bedshear {

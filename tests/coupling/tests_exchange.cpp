@@ -13,7 +13,7 @@
 #include "coupling/ViscousForce.hpp"
 #include "coupling/VoidFraction.hpp"
 #include "sim/MakeEffect.hpp"
-#include "sim/TimeLoop.hpp"
+#include "sim/Simulation.hpp"
 #include "tests/coupling/MockLiquid.hpp"
 #include "tests/coupling/TestGrains.hpp"
 

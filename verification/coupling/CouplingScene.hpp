@@ -7,7 +7,7 @@
 
 #include "common/Params.hpp"
 #include "sim/MakeEffect.hpp"
-#include "sim/TimeLoop.hpp"
+#include "sim/Simulation.hpp"
 
 namespace bedshear::verify {
 

@@ -1,4 +1,4 @@
-#include "sim/TimeLoop.hpp"
+#include "sim/Simulation.hpp"
 
 #include <chrono>
 #include <cmath>

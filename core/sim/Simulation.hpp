@@ -7,19 +7,9 @@
 
 #include "sim/CostProfile.hpp"
 #include "sim/Effect.hpp"
+#include "sim/Observer.hpp"
 
 namespace bedshear {
-
-// Sees the state at the end of fluid steps; output, checkpoints and probes are observers.
-class Observer {
- public:
-  virtual ~Observer() = default;
-  virtual void start(const System&, const std::vector<std::unique_ptr<Effect>>&) {}
-  virtual void observe(const System&, const std::vector<std::unique_ptr<Effect>>&) = 0;
-  // Whether the observation after the next fluid step needs the per-grain force record.
-  virtual bool wants_grain_forces(const System&) const { return false; }
-  virtual void finish(const System&, const std::vector<std::unique_ptr<Effect>>&) {}
-};
 
 class Simulation {
  public:
