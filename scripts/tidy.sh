@@ -7,8 +7,7 @@ build=${BUILD_DIR:-build}
 [ -f "$build/compile_commands.json" ] ||
   cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_EXPORT_COMPILE_COMMANDS=ON \
     ${CMAKE_ARGS:-} >/dev/null
-# The compile flags name GCC-only warnings, unknown to clang; clang's unused-private-field
-# has two findings to fix (Generation.cpp, WallForce.hpp) and is off until then.
+# The compile flags name GCC-only warnings, unknown to clang.
 ls core/*/*.cpp app/*.cpp |
   xargs -P"$(nproc)" -n1 clang-tidy -p "$build" --quiet \
-    --extra-arg=-Wno-unknown-warning-option --extra-arg=-Wno-unused-private-field
+    --extra-arg=-Wno-unknown-warning-option

@@ -55,7 +55,7 @@ double mean_cube(double mean, double sd, double cut) {
 class PlacementGrid {
  public:
   PlacementGrid(const Vec3& lo, const Vec3& hi, double cell, const bool wrap[3], const Vec3& box)
-      : lo_(lo), cell_(cell), box_(box) {
+      : lo_(lo), box_(box) {
     for (int a = 0; a < 3; ++a) {
       wrap_[a] = wrap[a];
       n_[a] = std::max(1, static_cast<int>(std::ceil((hi[a] - lo[a]) / cell)));
@@ -112,7 +112,6 @@ class PlacementGrid {
     return static_cast<std::size_t>(x) + n_[0] * (static_cast<std::size_t>(y) + n_[1] * z);
   }
   Vec3 lo_;
-  double cell_;
   Vec3 box_;
   bool wrap_[3];
   int n_[3];

@@ -36,7 +36,6 @@ class WallForce final : public Effect {
   std::vector<Vec3> load_;     // per wall, the latest evaluation's force, N
   std::vector<Vec3> impulse_;  // per wall, the evaluations so far at full weight, N s
   Vec3 liquid_impulse_[2];     // floor, lid, N s
-  bool started_ = false;       // the first evaluation is done
   double first_weight_ = 0.5;  // weight of the next evaluation (half for the first of a run)
 };
 
