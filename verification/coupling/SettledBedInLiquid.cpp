@@ -245,8 +245,8 @@ CaseResult settled_bed_in_liquid(const Options& opt) {
                       "conservation of solid volume (round-off)"});
   r.checks.push_back({"largest mass residual [1/s]", worst_mass, 0, 1e-9, false,
                       "discrete continuity (round-off)"});
-  // A Gaussian grain of the paper's sizes covers at most 4 x 4 x 5 cells at half the paper's
-  // cell size, and the divided kernel at most 29; the bound moves shares one cell at a time.
+  // In a settled bed the nearest free room of an over-full cell is one of its six face
+  // neighbours, so the bound spreads a grain's share in it over at most seven cells.
   r.checks.push_back({"largest growth of the weights by the bound", worst_weights, 1, 6, false,
                       "bounded memory: each share reaches its cell and at most six neighbours"});
   r.wall_seconds = timer.seconds();
