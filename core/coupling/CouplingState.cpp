@@ -1,7 +1,5 @@
 #include "coupling/CouplingState.hpp"
 
-#include <algorithm>
-
 #include "common/Error.hpp"
 #include "coupling/BoundVoidFraction.hpp"
 #include "coupling/VoidFractionCentre.hpp"
@@ -43,20 +41,6 @@ const GrainWeights& grain_weights(System& sys) {
   s.weights_step = sys.clock.step;
   s.weights_grains = sys.grains.size();
   return s.weights;
-}
-
-void begin_exchange(System& sys, const void* writer) {
-  CouplingState& s = coupling_state(sys);
-  FluidField& f = *sys.fluid;
-  const bool new_pass =
-      s.writers.empty() || std::find(s.writers.begin(), s.writers.end(), writer) != s.writers.end();
-  if (new_pass) {
-    s.writers.clear();
-    std::fill(f.beta.begin(), f.beta.end(), 0.0);
-    std::fill(f.beta_up.begin(), f.beta_up.end(), Vec3{});
-    std::fill(f.explicit_force.begin(), f.explicit_force.end(), Vec3{});
-  }
-  s.writers.push_back(writer);
 }
 
 }  // namespace bedshear

@@ -1,8 +1,8 @@
 #pragma once
 // State shared by the coupling effects of one System: the kernel (installed by the void-fraction
 // effect; without it, all of a grain sits in the cell of its centre), the grain-to-cell weights
-// for the current grain positions, and who has written the exchange terms of this fluid step.
-// It lives in System::coupling, so effects need no knowledge of each other or of scene order.
+// for the current grain positions. It lives in System::coupling, so effects need no knowledge of
+// each other.
 #include <memory>
 #include <vector>
 
@@ -22,8 +22,7 @@ struct CouplingState {
   BoundReport bound_report;     // of the last weights (sweeps, volume moved, entries)
   long long weights_step = -1;  // DEM step the weights belong to
   std::size_t weights_grains = 0;
-  std::vector<double> cell_volume;   // of the fluid grid, cached
-  std::vector<const void*> writers;  // effects that wrote the exchange terms in this pass
+  std::vector<double> cell_volume;  // of the fluid grid, cached
 };
 
 // The coupling state of `sys`, created on first use.
@@ -31,10 +30,6 @@ CouplingState& coupling_state(System& sys);
 
 // The weights for the grains' current positions (recomputed once per DEM step). Requires a fluid.
 const GrainWeights& grain_weights(System& sys);
-
-// Called by each effect that adds to fluid->beta, beta_up or explicit_force, before it adds:
-// zeroes them at the start of each before_fluid pass (the first writer, whatever the scene order).
-void begin_exchange(System& sys, const void* writer);
 
 // Cell volumes of the fluid grid.
 const std::vector<double>& cell_volumes(System& sys);

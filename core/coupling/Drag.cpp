@@ -36,9 +36,8 @@ void Drag::resize(std::size_t n) {
   promised_dt_ = 0;
 }
 
-void Drag::before_fluid(System& sys) {
+void Drag::add_exchange(System& sys) {
   FluidField& f = *sys.fluid;
-  begin_exchange(sys, this);
   const GrainSet& g = sys.grains;
   resize(g.size());
   if (g.empty()) return;
@@ -64,7 +63,7 @@ void Drag::before_fluid(System& sys) {
   promised_dt_ = 0;
 }
 
-void Drag::advance_fluid(System&, double dt) {
+void Drag::fluid_advanced(System&, double dt) {
   // The liquid has now taken beta u - beta_up over dt, and the pending corrections with it.
   if (two_way_) {
     promised_dt_ += dt;
@@ -72,7 +71,7 @@ void Drag::advance_fluid(System&, double dt) {
   }
 }
 
-void Drag::after_fluid(System& sys) {
+void Drag::cells_to_grains(System& sys) {
   const GrainSet& g = sys.grains;
   resize(g.size());
   if (g.empty()) return;

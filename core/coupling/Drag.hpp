@@ -25,9 +25,9 @@ class Drag final : public Effect {
   Drag(const Params& p, System& sys);
   std::string_view name() const override { return "drag"; }
   bool liquid_side() const override { return true; }
-  void before_fluid(System& sys) override;
-  void advance_fluid(System& sys, double dt) override;
-  void after_fluid(System& sys) override;
+  void add_exchange(System& sys) override;
+  void fluid_advanced(System& sys, double dt) override;
+  void cells_to_grains(System& sys) override;
   void add_grain_forces(System& sys) override;
   StepLimit step_limit(const System& sys) const override;
   void probe(const System& sys, std::map<std::string, double>& out) const override;

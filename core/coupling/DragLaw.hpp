@@ -10,11 +10,11 @@
 namespace bedshear {
 
 struct DragInput {
-  double d = 0;       // grain diameter, m
-  double alpha = 1;   // void fraction at the grain
-  double slip = 0;    // |u_f - v_p|, m/s
-  double rho = 0;     // liquid density, kg/m^3
-  double mu = 0;      // liquid dynamic viscosity, Pa s
+  double d = 0;      // grain diameter, m
+  double alpha = 1;  // void fraction at the grain
+  double slip = 0;   // |u_f - v_p|, m/s
+  double rho = 0;    // liquid density, kg/m^3
+  double mu = 0;     // liquid dynamic viscosity, Pa s
 };
 
 class DragLaw {

@@ -11,7 +11,7 @@ SectionSchema PressureGradientForce::schema() {
           {"fluid"}};
 }
 
-void PressureGradientForce::after_fluid(System& sys) {
+void PressureGradientForce::cells_to_grains(System& sys) {
   sample_at_grains(sys, sys.fluid->grad_p, grad_p_);
 }
 

@@ -15,7 +15,7 @@ class PressureGradientForce final : public Effect {
   PressureGradientForce(const Params&, System&) {}
   std::string_view name() const override { return "pressure_gradient"; }
   bool liquid_side() const override { return true; }
-  void after_fluid(System& sys) override;
+  void cells_to_grains(System& sys) override;
   void add_grain_forces(System& sys) override;
   GrainForce grain_force() const override {
     return {"force_pressure", "fluid", "pressure-gradient force -V_p grad p on each grain"};

@@ -34,8 +34,7 @@ void VirtualMass::setup(System& sys) {
   set_added_mass(sys);
 }
 
-void VirtualMass::before_fluid(System& sys) {
-  begin_exchange(sys, this);
+void VirtualMass::add_exchange(System& sys) {
   set_added_mass(sys);  // also for grains inserted since the last step
   GrainSet& g = sys.grains;
   const std::size_t n = g.size();
@@ -59,11 +58,11 @@ void VirtualMass::before_fluid(System& sys) {
   }
 }
 
-void VirtualMass::advance_fluid(System&, double) {
+void VirtualMass::fluid_advanced(System&, double) {
   if (two_way_) std::fill(pending_.begin(), pending_.end(), Vec3{});
 }
 
-void VirtualMass::after_fluid(System& sys) {
+void VirtualMass::cells_to_grains(System& sys) {
   sample_at_grains(sys, sys.fluid->dudt, dudt_);
 }
 

@@ -21,9 +21,9 @@ class VirtualMass final : public Effect {
   std::string_view name() const override { return "virtual_mass"; }
   bool liquid_side() const override { return true; }
   void setup(System& sys) override;
-  void before_fluid(System& sys) override;
-  void advance_fluid(System& sys, double dt) override;
-  void after_fluid(System& sys) override;
+  void add_exchange(System& sys) override;
+  void fluid_advanced(System& sys, double dt) override;
+  void cells_to_grains(System& sys) override;
   void add_grain_forces(System& sys) override;
   GrainForce grain_force() const override {
     return {"force_virtual_mass", "fluid",

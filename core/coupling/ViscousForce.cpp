@@ -8,7 +8,7 @@ SectionSchema ViscousForce::schema() {
   return {"viscous_force", "Viscous-stress force V_p div(tau) on the grains.", {}, {"fluid"}};
 }
 
-void ViscousForce::after_fluid(System& sys) {
+void ViscousForce::cells_to_grains(System& sys) {
   sample_at_grains(sys, sys.fluid->div_tau, div_tau_);
 }
 

@@ -13,7 +13,7 @@ class ViscousForce final : public Effect {
   ViscousForce(const Params&, System&) {}
   std::string_view name() const override { return "viscous_force"; }
   bool liquid_side() const override { return true; }
-  void after_fluid(System& sys) override;
+  void cells_to_grains(System& sys) override;
   void add_grain_forces(System& sys) override;
   GrainForce grain_force() const override {
     return {"force_viscous", "fluid", "viscous-stress force V_p div(tau) on each grain"};

@@ -84,7 +84,7 @@ VoidFraction::VoidFraction(const Params& p, System& sys) {
   s.weights_step = -1;
 }
 
-void VoidFraction::before_fluid(System& sys) {
+void VoidFraction::grains_to_cells(System& sys) {
   FluidField& f = *sys.fluid;
   const GrainWeights& w = grain_weights(sys);
   const std::vector<double>& vol = cell_volumes(sys);

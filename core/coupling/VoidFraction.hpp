@@ -2,7 +2,7 @@
 // Effect `void_fraction`: the liquid's volume fraction alpha from the grains, with a chosen
 // kernel (CFDEM's `divided`, a Gaussian, or the centre cell), kept at or above alpha_min by
 // moving (never dropping) solid volume. It also makes every other coupling term sample and spread
-// with the same kernel. Writes fluid->alpha and alpha_prev in before_fluid.
+// with the same kernel. Writes fluid->alpha and alpha_prev in grains_to_cells.
 #include "common/Params.hpp"
 #include "sim/Effect.hpp"
 
@@ -14,7 +14,7 @@ class VoidFraction final : public Effect {
   VoidFraction(const Params& p, System& sys);
   std::string_view name() const override { return "void_fraction"; }
   bool liquid_side() const override { return true; }
-  void before_fluid(System& sys) override;
+  void grains_to_cells(System& sys) override;
   // Refuses the divided kernel for moving grains in cells where one satellite crossing a face
   // changes alpha by more than 0.1 (the liquid answers with jets).
   void validate(const System& sys) const override;

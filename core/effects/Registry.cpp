@@ -1,4 +1,5 @@
-// The one place that lists every effect. Order here is the order of `bedshear info` and docs.
+// The one place that lists every effect. Order here is the order of `bedshear info` and docs
+// only: the time loop runs the phases in their declared order (sim/Effect.hpp).
 #include "effects/Registry.hpp"
 
 #include "coupling/Drag.hpp"
@@ -28,7 +29,7 @@ EffectRegistry builtin_effects() {
   r.add<PressureGradientForce>();
   r.add<ViscousForce>();
   r.add<VirtualMass>();
-  // Probes, after every effect: they see the forces of the step complete.
+  // Probes: they only measure (and see the step's forces in grain_forces_added).
   r.add_probe<WallForce>();
   r.add_probe<FlowRate>();
   r.add_probe<FluidVelocity>();

@@ -3,6 +3,7 @@
 // the grains hand back. The solver (core/fluid) owns how it stores and advances its unknowns; after
 // each step it refreshes the cell-centred views below. Coupling effects (core/coupling) read the
 // views and write alpha and the exchange terms before the next step.
+#include <algorithm>
 #include <vector>
 
 #include "common/Vec3.hpp"
@@ -46,6 +47,12 @@ struct FluidField {
     grad_p.assign(n, {});
     div_tau.assign(n, {});
     dudt.assign(n, {});
+  }
+  // The exchange terms start every fluid step at zero; the effects then add to them.
+  void clear_exchange() {
+    std::fill(beta.begin(), beta.end(), 0.0);
+    std::fill(beta_up.begin(), beta_up.end(), Vec3{});
+    std::fill(explicit_force.begin(), explicit_force.end(), Vec3{});
   }
 };
 

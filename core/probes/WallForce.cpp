@@ -55,14 +55,14 @@ Vec3 WallForce::liquid_side_shear(const System& sys, bool high) {
   return F;
 }
 
-void WallForce::advance_fluid(System& sys, double dt) {
-  // Probes run after the fluid effect: the shear of the state the step ends at, over the step
-  // (first order in time).
+void WallForce::fluid_advanced(System& sys, double dt) {
+  // After the fluid step: the shear of the state the step ends at, over the step (first order
+  // in time).
   liquid_impulse_[0] += dt * liquid_shear(sys, false);
   liquid_impulse_[1] += dt * liquid_shear(sys, true);
 }
 
-void WallForce::add_grain_forces(System& sys) {
+void WallForce::grain_forces_added(System& sys) {
   const double w = first_weight_ * sys.clock.dt;
   load_ = sys.wall_load;
   load_.resize(impulse_.size());

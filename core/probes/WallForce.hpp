@@ -19,8 +19,8 @@ class WallForce final : public Effect {
   WallForce(const Params&, System&) {}
   std::string_view name() const override { return "wall_force"; }
   void setup(System& sys) override;
-  void advance_fluid(System& sys, double dt) override;
-  void add_grain_forces(System& sys) override;
+  void fluid_advanced(System& sys, double dt) override;
+  void grain_forces_added(System& sys) override;
   void probe(const System& sys, std::map<std::string, double>& out) const override;
   void save(StateWriter& w) const override;
   void load(const StateReader& r) override;

@@ -108,12 +108,16 @@ std::unique_ptr<Simulation> build_simulation(const Scene& scene, const EffectReg
     }
   }
   auto sim = std::make_unique<Simulation>(std::move(sys), std::move(effects));
-  for (std::size_t e = 0; e < scene.effects.size(); ++e) {
+  for (const auto& cfg : scene.effects) {
+    const Effect* e = sim->find(cfg.name);  // the simulation keeps its own order
+    if (!e) throw Error("effect '" + cfg.name + "' was built under another name");
     try {
-      sim->effects()[e]->validate(sim->system());
+      e->validate(sim->system());
     } catch (const InputError& err) {
-      throw InputError(scene.file + ": [effects." + scene.effects[e].name + "] " + err.where(),
-                       err.problem(), err.remedy());
+      const bool probe = registry.find(cfg.name)->probe;
+      throw InputError(
+          scene.file + (probe ? ": [probes." : ": [effects.") + cfg.name + "] " + err.where(),
+          err.problem(), err.remedy());
     }
   }
 

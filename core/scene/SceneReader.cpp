@@ -197,8 +197,8 @@ TrajectorySettings make_trajectories(const Params& p, const std::string& at) {
   return t;
 }
 
-// The [effects.NAME] tables (or, with `probes`, the [probes.NAME] tables) in registry order,
-// which is the phase order; what each needs must be among the [effects.NAME] tables `eff`.
+// The [effects.NAME] tables (or, with `probes`, the [probes.NAME] tables) in registry order (the
+// simulation runs them in its own, declared order); what each needs must be among `eff`.
 void read_effects(const toml::value& tables, const toml::value& eff, bool probes,
                   const EffectRegistry& registry, const std::string& name, Scene& s) {
   const std::string kind = probes ? "probes" : "effects";

@@ -13,8 +13,10 @@ struct CostProfile {
   struct Entry {
     std::string effect;
     bool liquid_side = false;  // Effect::liquid_side
-    double before_fluid = 0, advance_fluid = 0, after_fluid = 0, grain_forces = 0;  // s
-    double fluid_phases() const { return before_fluid + advance_fluid + after_fluid; }
+    // s: grains_to_cells + add_exchange, advance_fluid + fluid_advanced, cells_to_grains,
+    // add_grain_forces + grain_forces_added
+    double to_cells = 0, fluid = 0, to_grains = 0, grain_forces = 0;
+    double fluid_phases() const { return to_cells + fluid + to_grains; }
   };
   std::vector<Entry> effects;  // in the simulation's effect order
   double integrator = 0;       // velocity Verlet halves, s

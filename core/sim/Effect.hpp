@@ -1,15 +1,23 @@
 #pragma once
 // The contract between the time loop and the physics. A scene names its effects; only those are
-// built, and the loop calls each phase on every effect in scene order, knowing none by name.
+// built, and the loop calls each phase on every effect, knowing none by name.
 //
-// One fluid step (every coupling interval) runs:
-//   before_fluid   -> e.g. void fraction and drag exchange coefficients from the grains
-//   advance_fluid  -> the liquid solver
-//   after_fluid    -> e.g. sample the new fluid fields at the grains
+// The phases run in this declared order; each phase runs on every effect before the next starts.
+// One fluid step (every coupling interval):
+//   grains_to_cells    what the cells hold from the grains (void fraction)
+//   (the loop zeroes the exchange terms beta, beta_up, explicit_force)
+//   add_exchange       add to the exchange terms (drag, virtual-mass reaction); reads alpha
+//   advance_fluid      the liquid solver
+//   fluid_advanced     bookkeeping of the fluid step just taken (impulses given, pending terms)
+//   cells_to_grains    sample the new fluid fields at the grains
 // then `coupling_interval` DEM steps, each:
 //   integrator first half (kick + drift), wrap periodic positions, zero the forces
-//   add_grain_forces on every effect
+//   add_grain_forces   every effect adds its force
+//   grain_forces_added the forces of the step are complete (probes read them)
 //   integrator second half (kick)
+// Within a phase no effect reads what another writes in that phase: each writes its own state
+// or adds into shared sums. The loop runs the effects of a phase in name order, so that those
+// sums round the same whatever order the registry or the scene lists the effects in.
 // Scenes without grains or without a fluid skip the phases that have nothing to act on.
 #include <limits>
 #include <map>
@@ -46,10 +54,13 @@ class Effect {
   // After every effect is built and before the first step (also after a restart).
   virtual void setup(System&) {}
 
-  virtual void before_fluid(System&) {}
+  virtual void grains_to_cells(System&) {}
+  virtual void add_exchange(System&) {}
   virtual void advance_fluid(System&, double /*dt*/) {}
-  virtual void after_fluid(System&) {}
+  virtual void fluid_advanced(System&, double /*dt*/) {}
+  virtual void cells_to_grains(System&) {}
   virtual void add_grain_forces(System&) {}
+  virtual void grain_forces_added(System&) {}
 
   // The DEM step this effect tolerates: above `warn` the run is accurate no more (e.g. 20 % of
   // the Rayleigh time), above `refuse` it is unstable and the scene is refused.

@@ -1,5 +1,6 @@
 #include "sim/Simulation.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -11,6 +12,9 @@ namespace bedshear {
 
 Simulation::Simulation(System system, std::vector<std::unique_ptr<Effect>> effects)
     : sys_(std::move(system)), effects_(std::move(effects)) {
+  // The order within a phase is the names' (Effect.hpp): independent of how effects were listed.
+  std::stable_sort(effects_.begin(), effects_.end(),
+                   [](const auto& a, const auto& b) { return a->name() < b->name(); });
   set_profiling(false);  // sizes the profile to the effects
 }
 
@@ -61,6 +65,8 @@ void Simulation::compute_grain_forces(bool record) {
   if (!record) {
     for (std::size_t k = 0; k < effects_.size(); ++k)
       timed(cost_.effects[k].grain_forces, [&] { effects_[k]->add_grain_forces(sys_); });
+    for (std::size_t k = 0; k < effects_.size(); ++k)
+      timed(cost_.effects[k].grain_forces, [&] { effects_[k]->grain_forces_added(sys_); });
     return;
   }
   std::vector<Vec3>& f = sys_.grains.force;
@@ -81,6 +87,26 @@ void Simulation::compute_grain_forces(bool record) {
     by.push_back(e.get());
   }
   for (std::size_t k = 0; k < by.size(); ++k) by[k]->complete_grain_force(sys_, recorded_[k].force);
+  for (auto& e : effects_) e->grain_forces_added(sys_);
+}
+
+void Simulation::fluid_step(bool advance) {
+  const std::size_t n = effects_.size();
+  const double dt = sys_.clock.fluid_dt();
+  for (std::size_t k = 0; k < n; ++k)
+    timed(cost_.effects[k].to_cells, [&] { effects_[k]->grains_to_cells(sys_); });
+  sys_.fluid->clear_exchange();
+  for (std::size_t k = 0; k < n; ++k)
+    timed(cost_.effects[k].to_cells, [&] { effects_[k]->add_exchange(sys_); });
+  if (advance) {
+    for (std::size_t k = 0; k < n; ++k)
+      timed(cost_.effects[k].fluid, [&] { effects_[k]->advance_fluid(sys_, dt); });
+    for (std::size_t k = 0; k < n; ++k)
+      timed(cost_.effects[k].fluid, [&] { effects_[k]->fluid_advanced(sys_, dt); });
+    ++cost_.fluid_steps;
+  }
+  for (std::size_t k = 0; k < n; ++k)
+    timed(cost_.effects[k].to_grains, [&] { effects_[k]->cells_to_grains(sys_); });
 }
 
 void Simulation::initialise() {
@@ -88,11 +114,8 @@ void Simulation::initialise() {
   for (auto& e : effects_) e->setup(sys_);
   sys_.grains.velocity_estimate = sys_.grains.velocity;  // the state's own time: v* = v(0)
   sys_.grains.omega_estimate = sys_.grains.omega;
-  if (sys_.fluid) {
-    for (auto& e : effects_) e->before_fluid(sys_);
-    for (auto& e : effects_) e->after_fluid(sys_);
-  }
-  sys_.grains.clear_forces();  // as after the first half of every step
+  if (sys_.fluid) fluid_step(false);  // the exchange and samples of the initial state
+  sys_.grains.clear_forces();         // as after the first half of every step
   compute_grain_forces(true);
   initialised_ = true;
 }
@@ -106,17 +129,7 @@ void Simulation::step() {
   if (!initialised_) initialise();
   sync_profile();
   Clock& c = sys_.clock;
-  if (sys_.fluid) {
-    const std::size_t n = effects_.size();
-    for (std::size_t k = 0; k < n; ++k)
-      timed(cost_.effects[k].before_fluid, [&] { effects_[k]->before_fluid(sys_); });
-    for (std::size_t k = 0; k < n; ++k)
-      timed(cost_.effects[k].advance_fluid,
-            [&] { effects_[k]->advance_fluid(sys_, c.fluid_dt()); });
-    for (std::size_t k = 0; k < n; ++k)
-      timed(cost_.effects[k].after_fluid, [&] { effects_[k]->after_fluid(sys_); });
-    ++cost_.fluid_steps;
-  }
+  if (sys_.fluid) fluid_step(true);
   for (int s = 0; s < c.coupling_interval; ++s) {
     if (!sys_.grains.empty()) {
       timed(cost_.integrator, [&] {

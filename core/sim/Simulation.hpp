@@ -13,6 +13,7 @@ namespace bedshear {
 
 class Simulation {
  public:
+  // Effects are kept in name order, the order of every phase (Effect.hpp).
   Simulation(System system, std::vector<std::unique_ptr<Effect>> effects);
 
   // Calls setup on every effect and evaluates the forces of the initial state.
@@ -53,6 +54,7 @@ class Simulation {
 
  private:
   void compute_grain_forces(bool record);  // adds every effect's forces to cleared ones
+  void fluid_step(bool advance);           // the fluid phases; without `advance`, no solve
   void sync_profile();
   template <class F>
   void timed(double& total, F&& f);

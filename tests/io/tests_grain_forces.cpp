@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <numbers>
 #include <regex>
 #include <set>
@@ -119,7 +120,10 @@ TEST(SnapshotDatasets, ForceComponentsMatchTheirFormulas) {
     ASSERT_EQ(s.grains.force_contact.size(), g.size());
     ASSERT_EQ(s.grains.force_fluid.size(), g.size());
     for (std::size_t i = 0; i < g.size(); ++i) {
-      EXPECT_DOUBLE_EQ(gravity[i].z, -9.81 * m);
+      // Each part is the change of the total across its effect: exact to the total's rounding.
+      const double scale =
+          9.81 * m + norm(s.grains.force_contact[i]) + norm(s.grains.force_fluid[i]);
+      EXPECT_NEAR(gravity[i].z, -9.81 * m, 4 * std::numeric_limits<double>::epsilon() * scale);
       for (int a = 0; a < 3; ++a) {
         EXPECT_NEAR(s.grains.force_contact[i][a], grains[i][a] + walls[i][a], 1e-12);
         if (g.fixed[i] == GrainSet::kFree) {

@@ -1,1 +1,1 @@
-bedshear_test(sim tests_velocity_verlet.cpp)
+bedshear_test(sim tests_velocity_verlet.cpp tests_phase_order.cpp)
