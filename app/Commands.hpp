@@ -5,6 +5,8 @@
 #include <utility>
 #include <vector>
 
+#include "analysis/AnalysisOptions.hpp"
+
 namespace bedshear::app {
 
 struct RunArgs {
@@ -39,5 +41,15 @@ struct InfoArgs {
   std::string effect;           // one effect, "" for all
 };
 int info(const InfoArgs& args);
+
+struct AnalyzeArgs {
+  std::string folder;  // a run's output folder
+  std::string out;     // default <folder>/analysis
+  std::string scene;   // the run's scene, when its checkpoint.h5 is gone
+  analysis::AnalysisOptions options;
+  bool plots = true;
+  bool quiet = false;
+};
+int analyze(const AnalyzeArgs& args);
 
 }  // namespace bedshear::app

@@ -49,6 +49,52 @@ int main(int argc, char** argv) {
   verify->add_option("--report", va.report_dir, "folder for report.md and results.json")
       ->capture_default_str();
 
+  app::AnalyzeArgs aa;
+  auto* analyze = cli.add_subcommand(
+      "analyze", "the paper's bed analysis of a run: profiles, z_s, z_c, z_f, segregation, theta");
+  analyze->add_option("run_folder", aa.folder, "a run's output folder")->required();
+  analysis::AnalysisOptions& ao = aa.options;
+  analyze->add_option("--from", ao.from, "first snapshot time of the window [s]");
+  analyze->add_option("--to", ao.to, "last snapshot time of the window [s]");
+  analyze->add_option("--out", aa.out, "output folder (default RUN_FOLDER/analysis)");
+  analyze->add_option("--scene", aa.scene, "the run's scene (default: the one in checkpoint.h5)");
+  analyze->add_option("--bin-width", ao.bin_width, "z bin width [d]")->capture_default_str();
+  analyze->add_option("--contact-ratio", ao.contact_ratio, "V_s/(A_cont d) of P_p")
+      ->capture_default_str();
+  analyze
+      ->add_option("--saturation-window", ao.saturation_window,
+                   "running mean of <phi> giving phi_sat [d]")
+      ->capture_default_str();
+  analyze->add_option("--kink-points", ao.kink_points, "least bins per log-linear fit of z_c")
+      ->capture_default_str();
+  analyze
+      ->add_option("--creep-from", ao.creep_from,
+                   "bottom of the kink fits and of the creep reference of z_f, above the floor "
+                   "[d]")
+      ->capture_default_str();
+  analyze
+      ->add_option("--force-threshold", ao.force_threshold,
+                   "z_f: relative departure of <|F_fp|> from its creep value")
+      ->capture_default_str();
+  analyze->add_option("--surface-band", ao.surface_band, "band about z_s giving u_surf [d]")
+      ->capture_default_str();
+  analyze->add_option("--tail", ao.tail, "last fraction of the window for the final <C_l>")
+      ->capture_default_str();
+  analyze->add_option("--blocks", ao.blocks, "contiguous blocks for derived error bars")
+      ->capture_default_str();
+  analyze->add_option("--min-blocks", ao.min_blocks, "least blocks of a blocking level")
+      ->capture_default_str();
+  analyze->add_option("--tracked", ao.tracked, "large grains followed per starting layer")
+      ->capture_default_str();
+  analyze->add_option("--angle-bins", ao.angle_bins, "contact-angle bins over 360 deg")
+      ->capture_default_str();
+  analyze->add_option("--theta-critical", ao.theta_critical, "theta_c")->capture_default_str();
+  analyze->add_option("--large-species", ao.large_species,
+                      "species of C_l (default: the larger mean diameter)");
+  bool no_plots = false;
+  analyze->add_flag("--no-plots", no_plots, "do not call scripts/plot_analysis.py");
+  analyze->add_flag("--quiet", aa.quiet, "no progress reports");
+
   app::InfoArgs ia;
   auto* info =
       cli.add_subcommand("info", "list every effect and scene key with unit, default, bounds");
@@ -73,6 +119,10 @@ int main(int argc, char** argv) {
         if (render->count("--" + render_keys.params[i].key) > 0)
           rna.options.emplace_back(render_keys.params[i].key, render_values[i]);
       return app::render(rna);
+    }
+    if (*analyze) {
+      aa.plots = !no_plots;
+      return app::analyze(aa);
     }
     if (*verify) return app::verify(va);
     if (*info) return app::info(ia);

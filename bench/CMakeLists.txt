@@ -2,3 +2,4 @@
 add_subdirectory(dem)
 add_subdirectory(render)
 add_subdirectory(fluid)
+add_subdirectory(analysis)

@@ -6,8 +6,8 @@ add_subdirectory(sim)      # System state, Effect contract, integrator, time loo
 add_subdirectory(dem)      # contacts, walls, gravity, neighbour search
 add_subdirectory(fluid)    # volume-averaged Navier-Stokes, SUNDIALS integrator adapter
 add_subdirectory(coupling) # void fraction, fluid forces on grains, exchange
-add_subdirectory(analysis) # GCI, bed profiles
 add_subdirectory(probes)   # time-series probes a scene chooses: wall forces, flow rates, ...
 add_subdirectory(effects)  # the registry: one line per effect
 add_subdirectory(io)       # HDF5 snapshots, time series, XDMF, checkpoints
+add_subdirectory(analysis) # GCI; the bed analysis of a run's snapshots (bedshear analyze)
 add_subdirectory(scene)    # scene files: schema, reader, validation, building a Simulation

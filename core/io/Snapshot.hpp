@@ -46,5 +46,7 @@ std::vector<std::string> list_snapshots(const std::string& folder);
 // Reads one snapshot file and checks every array against grains/id (rows, finite values,
 // species and contact ends that exist). Throws IoError naming the file and the dataset.
 Snapshot read_snapshot(const std::string& file);
+// Only the time of a snapshot file (its root attribute): to choose a window without reading it.
+double read_snapshot_time(const std::string& file);
 
 }  // namespace bedshear

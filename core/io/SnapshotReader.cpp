@@ -125,4 +125,10 @@ Snapshot read_snapshot(const std::string& file) {
   return s;
 }
 
+double read_snapshot_time(const std::string& file) {
+  const double t = h5::File::open(file).attribute_real("/", "time");
+  if (!std::isfinite(t)) damaged(file, "attribute time is not finite");
+  return t;
+}
+
 }  // namespace bedshear

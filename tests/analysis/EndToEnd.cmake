@@ -1,0 +1,36 @@
+# End to end: the reduced sheared scene (cases/sheared_reduced.toml) run for a short time with a
+# snapshot every 2 ms, then `bedshear analyze` on its folder, plots included when a python3 with
+# matplotlib and h5py is there. Checks the files and that the analysis saw every snapshot.
+#   cmake -DBIN=bedshear -DSCENE=cases/sheared_reduced.toml -DOUT=dir -DEND=0.01 -P EndToEnd.cmake
+file(REMOVE_RECURSE ${OUT})
+file(MAKE_DIRECTORY ${OUT})
+file(READ ${SCENE} text)
+string(REPLACE "snapshot_interval = 0.1" "snapshot_interval = 0.002" text "${text}")
+file(WRITE ${OUT}/scene.toml "${text}")
+execute_process(COMMAND ${BIN} run ${OUT}/scene.toml --output ${OUT}/run --end-time ${END} --quiet
+                RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "bedshear run failed (${rc})")
+endif()
+execute_process(COMMAND ${BIN} analyze ${OUT}/run --out ${OUT}/analysis
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+message("${out}")
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "bedshear analyze failed (${rc}): ${err}")
+endif()
+if(NOT err MATCHES "analyze: snapshot 6 of 6")
+  message(FATAL_ERROR "no progress report of the 6 snapshots: ${err}")
+endif()
+foreach(f analysis.h5 profiles.csv scalars.csv segregation.csv tracked.csv contact_angles.csv summary.md)
+  if(NOT EXISTS ${OUT}/analysis/${f})
+    message(FATAL_ERROR "analyze wrote no ${f}")
+  endif()
+endforeach()
+file(READ ${OUT}/analysis/summary.md md)
+if(NOT md MATCHES "6 snapshots from t = 0 s to 0.01 s")
+  message(FATAL_ERROR "summary.md does not cover the run: ${md}")
+endif()
+execute_process(COMMAND /usr/bin/python3 -c "import matplotlib, h5py" RESULT_VARIABLE py)
+if(py EQUAL 0 AND NOT EXISTS ${OUT}/analysis/plots/fig02_phi_vx_strain.png)
+  message(FATAL_ERROR "python3 with matplotlib is here but analyze made no plots: ${out}")
+endif()
