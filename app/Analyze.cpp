@@ -158,6 +158,7 @@ int analyze(const AnalyzeArgs& args) {
   for (const auto& f : analysis::write_analysis(a, args.options, out, args.folder))
     std::cout << "wrote " << f << "\n";
   for (const auto& n : a.notes) std::cout << "note: " << n << "\n";
+  std::cout.flush();  // before the plot script writes to the same stream
   if (args.plots) plot(out, args.quiet);
   return 0;
 }

@@ -6,11 +6,15 @@ Usage: python3 scripts/plot_analysis.py ANALYSIS_FOLDER
 Needs matplotlib and h5py (Debian: python3-matplotlib python3-h5py)."""
 import os
 import sys
+import warnings
 
 import h5py
 import matplotlib
 
 matplotlib.use("Agg")
+# Empty bins are NaN and a log axis of a profile with no positive value is left linear: neither
+# is worth a warning per plot.
+warnings.simplefilter("ignore", UserWarning)
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 

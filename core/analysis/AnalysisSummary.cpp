@@ -44,9 +44,12 @@ std::string summary_markdown(const BedAnalysis& a, const AnalysisOptions& o,
                       a.species[static_cast<std::size_t>(a.small)], number(a.alpha.back()));
     md += f.ok ? fmt::format(
                      "Fit alpha = A (1 - exp(-(t - t0)/tau)): A = {} ± {}, tau = {} ± {} s "
-                     "(rms residual {}).\n",
+                     "(rms residual {}){}.\n",
                      number(f.amplitude), number(f.amplitude_error), number(f.time_constant),
-                     number(f.time_constant_error), number(f.rms))
+                     number(f.time_constant_error), number(f.rms),
+                     f.time_constant_error > f.time_constant
+                         ? "; tau is not constrained by these data (its error exceeds it)"
+                         : "")
                : "No exponential fit: " + f.message + ".\n";
     md += fmt::format("Final <C_l>(z) over t >= {} s.\n", number(a.tail_from));
     if (!a.layers.empty()) {

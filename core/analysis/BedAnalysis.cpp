@@ -120,8 +120,7 @@ BedAnalysis analyze_bed(std::size_t count, const std::function<Snapshot(std::siz
   ContactAngles angles(a.bins, o.angle_bins, std::max(0, a.large), period);
   TrackedGrains tracks(std::max(0, a.large));
 
-  for (std::size_t k = 0; k < count; ++k) {
-    const Snapshot s = k == 0 ? std::move(first) : read(k);
+  auto consume = [&](const Snapshot& s) {
     const ContactEnds ends = contact_ends(s);
     const SpaceProfiles p = space_profiles(s, ends, a.bins, a.large);
     a.times.push_back(s.time);
@@ -135,6 +134,14 @@ BedAnalysis analyze_bed(std::size_t count, const std::function<Snapshot(std::siz
       angles.add(s, ends);
       tracks.add(s, ends);
     }
+  };
+  {
+    const Snapshot s = std::move(first);  // released before the next one is read
+    consume(s);
+  }
+  if (progress) progress(1, count);
+  for (std::size_t k = 1; k < count; ++k) {
+    consume(read(k));
     if (progress) progress(k + 1, count);
   }
 

@@ -16,7 +16,7 @@ ContactAngles::ContactAngles(ZBins bins, int angle_bins, int species, double per
       angles_(angle_bins),
       species_(species),
       period_x_(period_x),
-      counts_(static_cast<std::size_t>(bins.count * angle_bins), 0.0) {}
+      counts_(static_cast<std::size_t>(bins.count) * static_cast<std::size_t>(angle_bins), 0.0) {}
 
 double ContactAngles::angle_centre(int a) const {
   return -180 + (a + 0.5) * 360.0 / angles_;
@@ -32,7 +32,8 @@ void ContactAngles::add(const Snapshot& s, const ContactEnds& ends) {
     const double theta = contact_angle_xz(g.position[r], point, period_x_);
     int a = static_cast<int>(std::floor((theta + 180) / 360 * angles_));
     a = (a % angles_ + angles_) % angles_;  // theta = 180 lands in the first bin
-    counts_[static_cast<std::size_t>(k * angles_ + a)] += 1;
+    counts_[static_cast<std::size_t>(k) * static_cast<std::size_t>(angles_) +
+            static_cast<std::size_t>(a)] += 1;
   };
   for (std::size_t m = 0; m < ends.row_i.size(); ++m) {
     if (ends.row_j[m] < 0) continue;
@@ -47,7 +48,9 @@ std::vector<double> ContactAngles::layer(double z0, double z1) const {
     const double zc = bins_.centre(k);
     if (zc < z0 || zc >= z1) continue;
     for (int a = 0; a < angles_; ++a)
-      out[static_cast<std::size_t>(a)] += counts_[static_cast<std::size_t>(k * angles_ + a)];
+      out[static_cast<std::size_t>(a)] +=
+          counts_[static_cast<std::size_t>(k) * static_cast<std::size_t>(angles_) +
+                  static_cast<std::size_t>(a)];
   }
   return out;
 }

@@ -25,6 +25,13 @@ std::string liquid_scene(const std::string& out, const std::string& drop = "") {
   return s;
 }
 
+std::string text(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
 fs::path ran(const std::string& name, const std::string& text) {
   const fs::path out = scratch("bedshear_analyze_" + name);
   fs::remove_all(out);
@@ -101,8 +108,14 @@ TEST(CliAnalyze, RunWithLiquidAndContactsWritesEveryFile) {
   EXPECT_EQ(h.attribute_text("profiles/all/vx", "unit"), "m/s");
   EXPECT_EQ(h.attribute_text("scalars/z_s", "unit"), "m");
   EXPECT_EQ(h.read_real("maps/time").size(), 4u);  // the snapshots at 1e-4 .. 4e-4 s
-  std::ifstream md(dir / "summary.md");
-  std::stringstream ss;
-  ss << md.rdbuf();
-  EXPECT_TRUE(has(ss.str(), "4 snapshots from t = 0.0001 s to 0.0004 s")) << ss.str();
+  EXPECT_TRUE(has(text(dir / "summary.md"), "4 snapshots from t = 0.0001 s to 0.0004 s"))
+      << text(dir / "summary.md");
+  // Deterministic: a second analysis writes the same numbers to the bit.
+  const fs::path again = scratch("bedshear_analyze_full_again");
+  ASSERT_EQ(run("analyze " + out.string() + " --out " + again.string() +
+                " --from 5e-5 --no-plots --quiet")
+                .status,
+            0);
+  for (const char* f : {"profiles.csv", "scalars.csv", "summary.md"})
+    EXPECT_EQ(text(dir / f), text(again / f)) << f;
 }
