@@ -113,9 +113,14 @@ BedAnalysis analyze_bed(std::size_t count, const std::function<Snapshot(std::siz
 
   const auto nb = static_cast<std::size_t>(a.bins.count);
   std::vector<std::array<Series, kQuantities>> series(groups);
-  for (auto& g : series)
-    for (auto& q : g) q.bins = nb;
   Series tau{nb, {}}, conc{nb, {}};
+  for (auto& g : series)
+    for (auto& q : g) {
+      q.bins = nb;
+      q.rows.reserve(count * nb);  // not the doubling of a growing vector
+    }
+  tau.rows.reserve(count * nb);
+  if (a.large >= 0) conc.rows.reserve(count * nb);
   const double period = physics.periodic_x ? first.box_hi.x - first.box_lo.x : 0.0;
   ContactAngles angles(a.bins, o.angle_bins, std::max(0, a.large), period);
   TrackedGrains tracks(std::max(0, a.large));
