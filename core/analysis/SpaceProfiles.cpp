@@ -22,6 +22,17 @@ const QuantityInfo& quantity_info(Quantity q) {
   return info[static_cast<std::size_t>(q)];
 }
 
+namespace {
+
+// The bin's mean force in the four quantities from `first` on: x, y, z and its magnitude.
+void put_mean(GroupProfile& out, int first, std::size_t k, const Vec3& sum, double n) {
+  const Vec3 f = sum * (1 / n);
+  const std::array<double, 4> v{f.x, f.y, f.z, norm(f)};
+  for (std::size_t c = 0; c < 4; ++c) out[static_cast<std::size_t>(first) + c][k] = v[c];
+}
+
+}  // namespace
+
 SpaceProfiles space_profiles(const Snapshot& s, const ContactEnds& ends, const ZBins& bins,
                              int large) {
   const auto nb = static_cast<std::size_t>(bins.count);
@@ -78,20 +89,8 @@ SpaceProfiles space_profiles(const Snapshot& s, const ContactEnds& ends, const Z
       if (!(x.grains[k] > 0)) continue;
       const double n = x.grains[k];
       out[kCoordination][k] = x.contacts[k] / n;
-      if (fluid) {
-        const Vec3 f = x.fluid[k] * (1 / n);
-        out[kFluidX][k] = f.x;
-        out[kFluidY][k] = f.y;
-        out[kFluidZ][k] = f.z;
-        out[kFluid][k] = norm(f);
-      }
-      if (contact) {
-        const Vec3 f = x.contact[k] * (1 / n);
-        out[kContactX][k] = f.x;
-        out[kContactY][k] = f.y;
-        out[kContactZ][k] = f.z;
-        out[kContact][k] = norm(f);
-      }
+      if (fluid) put_mean(out, kFluidX, k, x.fluid[k], n);
+      if (contact) put_mean(out, kContactX, k, x.contact[k], n);
     }
   }
   if (large >= 0) {
