@@ -130,6 +130,19 @@ def main(folder):
         ax.legend(fontsize=7)
         save(fig, "fig06_alpha.png")
 
+    if "maps/contact_z_large_over_all" in f and len(t) > 1:
+        # Fig. 11: F_cl,z / F_c,z against time at heights z/d 6-8 and 9-10 (where the bed has them).
+        ratio = f["maps/contact_z_large_over_all"][:]
+        fig, ax = plt.subplots(1, 2, figsize=(10, 4), sharey=True)
+        for a, (lo, hi) in zip(ax, ((6, 8), (9, 10))):
+            for k in np.nonzero((zd >= lo) & (zd < hi))[0]:
+                a.plot(t, ratio[:, k], lw=0.8, label=f"z/d = {zd[k]:.2f}")
+            a.set_title(f"z/d from {lo} to {hi}", fontsize=8)
+            a.set_xlabel("t [s]")
+            a.legend(fontsize=6)
+        ax[0].set_ylabel("F_cl,z / F_c,z")
+        save(fig, "fig11_contact_z_large.png")
+
     layers = [n for n in ("creep", "bedload_bottom", "bedload_middle", "bedload_top")
               if "tracked/" + n + "/z" in f]
     if layers:

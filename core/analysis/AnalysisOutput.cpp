@@ -121,6 +121,8 @@ std::vector<std::string> write_analysis(const BedAnalysis& a, const AnalysisOpti
           "Z(z, t): rows are snapshots, columns z bins");
     if (a.large >= 0) {
       put(f, "maps/concentration_large", a.concentration_map, nb, "-", "C_l(z, t)");
+      put(f, "maps/contact_z_large_over_all", a.contact_z_ratio_map, nb, "-",
+          "F_cl,z / F_c,z: mean vertical contact force of the large grains over all grains'");
       put(f, "segregation/time", a.times, 1, "s", "");
       put(f, "segregation/alpha", a.alpha, 1, "-", "degree of segregation (Jing et al.)");
       put(f, "segregation/z_large", a.z_large, 1, "m", "centre-of-volume height, large grains");

@@ -240,6 +240,9 @@ BedAnalysis analyze_bed(std::size_t count, const std::function<Snapshot(std::siz
     return a;
   }
   a.concentration_map = conc.rows;
+  const auto& fl = series[1 + static_cast<std::size_t>(a.large)][kContactZ].rows;
+  const auto& fa = series[0][kContactZ].rows;
+  for (std::size_t m = 0; m < fa.size(); ++m) a.contact_z_ratio_map.push_back(fl[m] / fa[m]);
   a.concentration_start.assign(conc.rows.begin(), conc.rows.begin() + static_cast<long>(nb));
   a.tail_from = a.times.back() - o.tail * (a.times.back() - a.times.front());
   std::size_t tail0 = 0;

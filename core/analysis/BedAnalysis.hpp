@@ -53,6 +53,9 @@ struct BedAnalysis {
   std::vector<Scalar> scalars;
   // Segregation (with two species).
   std::vector<double> concentration_map;  // C_l(z, t): [snapshot][bin]
+  // F_cl,z / F_c,z (z, t): the large grains' mean vertical contact force over that of all grains
+  // at the same height (the paper's Fig. 11), [snapshot][bin]
+  std::vector<double> contact_z_ratio_map;
   std::vector<double> concentration_start;
   Profile concentration_tail;
   double tail_from = 0;  // s

@@ -30,6 +30,7 @@ struct SyntheticRun {
     physics.lid_schedule.t = {0};
     physics.lid_schedule.u = {0.106};
   }
+  bool mixed = false;  // half the grains of every layer large, with 3x the small ones' F_c,z
   BedAnalysis analyse(std::size_t count, AnalysisOptions o = {}) const {
     std::size_t reads = 0, reported = 0;
     BedAnalysis a = analyze_bed(
@@ -38,6 +39,10 @@ struct SyntheticRun {
           ++reads;
           Snapshot s = analysis::testing::lattice(spec);
           s.time = 0.5 * static_cast<double>(k);
+          for (std::size_t i = 0; mixed && i < s.grains.id.size(); ++i) {
+            s.grains.species[i] = static_cast<int>(i % 2);
+            s.grains.force_contact.push_back({0, 0, i % 2 == 0 ? 3e-5 : 1e-5});
+          }
           return s;
         },
         physics, o, [&](std::size_t done, std::size_t) { reported = done; });
@@ -100,6 +105,20 @@ TEST(BedAnalysis, CoordinationOnBinsOfOneLayerIsFiveAtTheEndsAndSixInside) {
   EXPECT_EQ(a.groups[1].profiles[kCoordination].mean[0], 5);
   EXPECT_TRUE(std::isnan(a.groups[1].profiles[kCoordination].mean[2]));
   EXPECT_EQ(a.groups[2].profiles[kCoordination].mean[5], 5);
+}
+
+TEST(BedAnalysis, LargeGrainsContactForceOverAllGrainsAtEachHeight) {
+  // Half the grains of each layer are large and carry 3e-5 N upward, the rest 1e-5 N: the mean
+  // of a layer is 2e-5 N, and F_cl,z / F_c,z = 1.5 in every bin at every time.
+  SyntheticRun run;
+  run.mixed = true;
+  AnalysisOptions o;
+  o.bin_width = 1;
+  const BedAnalysis a = run.analyse(3, o);
+  ASSERT_EQ(a.contact_z_ratio_map.size(), 3u * 10u);
+  for (std::size_t t = 0; t < 3; ++t)
+    for (std::size_t k = 0; k < 6; ++k) EXPECT_NEAR(a.contact_z_ratio_map[t * 10 + k], 1.5, 1e-14);
+  EXPECT_TRUE(std::isnan(a.contact_z_ratio_map[7]));  // above the bed: no grains
 }
 
 TEST(BedAnalysis, ALargeSpeciesThatIsNotThereIsNamed) {
