@@ -65,6 +65,22 @@ analysis::RunPhysics physics_of(const Scene& s, const std::string& folder) {
   p.periodic_x = s.domain.periodic[0];
   p.lid = s.domain.lid;
   p.lid_schedule = s.domain.lid_schedule;
+  // The lid's measured stress, when the run's time series has it.
+  const std::string ts = (fs::path(folder) / "timeseries.h5").string();
+  if (fs::exists(ts)) {
+    try {
+      const h5::File f = h5::File::open(ts);
+      if (f.exists("timeseries/wall_force/lid/liquid_x")) {
+        p.lid_force_time = f.read_real("timeseries/time", 1);
+        p.lid_force_x = f.read_real("timeseries/wall_force/lid/liquid_x", 1);
+      }
+    } catch (const IoError& e) {
+      throw InputError(ts, e.what(), "remove the damaged timeseries.h5 to analyse the snapshots");
+    }
+    if (p.lid_force_time.size() != p.lid_force_x.size())
+      throw InputError(ts, "timeseries/time and wall_force/lid/liquid_x differ in length",
+                       "remove the damaged timeseries.h5 to analyse the snapshots");
+  }
   return p;
 }
 

@@ -40,6 +40,9 @@ struct RunPhysics {
   bool periodic_x = true;               // contact angles take the minimum image in x
   bool lid = false;                     // the top is a moving lid
   LidSchedule lid_schedule;
+  // The liquid's x force on the lid over time (time series wall_force/lid/liquid_x, with
+  // [probes.wall_force]); empty when the run did not record it.
+  std::vector<double> lid_force_time, lid_force_x;  // s, N
 };
 
 }  // namespace bedshear::analysis

@@ -122,6 +122,7 @@ BedAnalysis analyze_bed(std::size_t count, const std::function<Snapshot(std::siz
   tau.rows.reserve(count * nb);
   if (a.large >= 0) conc.rows.reserve(count * nb);
   const double period = physics.periodic_x ? first.box_hi.x - first.box_lo.x : 0.0;
+  const double area = (first.box_hi.x - first.box_lo.x) * (first.box_hi.y - first.box_lo.y);
   ContactAngles angles(a.bins, o.angle_bins, std::max(0, a.large), period);
   TrackedGrains tracks(std::max(0, a.large));
 
@@ -218,6 +219,25 @@ BedAnalysis analyze_bed(std::size_t count, const std::function<Snapshot(std::siz
   const Scalar th = a.scalars[a.scalars.size() - 2];
   a.scalars.push_back({"theta_over_theta_c", "-", "theta / theta_c", th.value / o.theta_critical,
                        th.error / o.theta_critical});
+  // The stress the lid puts in, measured: -F_x / A of the liquid on it over the window, and the
+  // Shields number it gives, tau_lid / ((rho_p - rho_f) g d).
+  std::vector<double> stress;
+  for (std::size_t m = 0; m < physics.lid_force_time.size(); ++m)
+    if (physics.lid_force_time[m] >= a.times.front() && physics.lid_force_time[m] <= a.times.back())
+      stress.push_back(-physics.lid_force_x[m] / area);
+  if (!stress.empty()) {
+    const MeanError m = block_average(stress, o.min_blocks);
+    const double scale = (c.grain_density - c.fluid_density) * c.gravity * d;
+    a.scalars.push_back({"lid_shear_stress", "Pa",
+                         "-F_x / A of the liquid on the lid (time series, blocking error)", m.mean,
+                         m.error});
+    a.scalars.push_back(
+        {"theta_stress", "-", "tau_lid / ((rho_p - rho_f) g d)", m.mean / scale, m.error / scale});
+  } else {
+    a.notes.push_back(
+        "no time series wall_force/lid/liquid_x ([probes.wall_force]): no measured "
+        "lid stress");
+  }
   a.rheology_error.resize(5);
   for (std::size_t k = 0; k < nb; ++k) {
     auto at = [k](const std::vector<double>& p) { return p[k]; };

@@ -29,6 +29,12 @@ struct SyntheticRun {
     physics.lid = true;
     physics.lid_schedule.t = {0};
     physics.lid_schedule.u = {0.106};
+    // A steady lid force of eta U / h over the 8 x 8 mm footprint, and a sample after the last
+    // snapshot (t = 4.5 s) that the window leaves out.
+    for (int k = 0; k <= 20; ++k) {
+      physics.lid_force_time.push_back(0.25 * k);
+      physics.lid_force_x.push_back(k < 20 ? -0.651 * 0.106 / 6e-3 * 64e-6 : -1.0);
+    }
   }
   bool mixed = false;  // half the grains of every layer large, with 3x the small ones' F_c,z
   BedAnalysis analyse(std::size_t count, AnalysisOptions o = {}) const {
@@ -78,6 +84,11 @@ TEST(BedAnalysis, LatticeInRigidShearGivesItsProfilesWithoutError) {
   // theta from the lid alone, h_f = H - z_s, d = 2 mm.
   const double theta_lid = 0.651 * 0.106 / (20e-3 - zs) / ((2500 - 931) * 9.81 * d);
   EXPECT_NEAR(scalar(a, "theta_lid").value, theta_lid, 1e-12);
+  // The lid's measured stress: -F_x / A over the snapshots' span (4.5 s) only.
+  const double tau = 0.651 * 0.106 / 6e-3;
+  EXPECT_NEAR(scalar(a, "lid_shear_stress").value, tau, 1e-12);
+  EXPECT_NEAR(scalar(a, "lid_shear_stress").error, 0, 1e-12);
+  EXPECT_NEAR(scalar(a, "theta_stress").value, tau / ((2500 - 931) * 9.81 * d), 1e-12);
   // C_l: the bottom two layers are large.
   EXPECT_EQ(a.concentration_start[0], 1.0);
   EXPECT_EQ(a.concentration_start[8], 0.0);
