@@ -4,6 +4,6 @@ bedshear_test(analysis tests_gci.cpp tests_slab_volume.cpp tests_space_profiles.
 # End to end: a short run of the reduced sheared scene, analysed.
 add_test(NAME analysis.end_to_end
   COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE:bedshear>
-          -DSCENE=${PROJECT_SOURCE_DIR}/cases/sheared_reduced.toml
+          -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/loose_bed_sheared.toml
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/end_to_end -DEND=0.01
           -P ${CMAKE_CURRENT_SOURCE_DIR}/EndToEnd.cmake)

@@ -1,7 +1,7 @@
-# End to end: the reduced sheared scene (cases/sheared_reduced.toml) run for a short time with a
+# End to end: a loosely placed bed sheared under the liquid (loose_bed_sheared.toml) run for a short time with a
 # snapshot every 2 ms, then `bedshear analyze` on its folder, plots included when a python3 with
 # matplotlib and h5py is there. Checks the files and that the analysis saw every snapshot.
-#   cmake -DBIN=bedshear -DSCENE=cases/sheared_reduced.toml -DOUT=dir -DEND=0.01 -P EndToEnd.cmake
+#   cmake -DBIN=bedshear -DSCENE=tests/analysis/loose_bed_sheared.toml -DOUT=dir -DEND=0.01 -P EndToEnd.cmake
 file(REMOVE_RECURSE ${OUT})
 file(MAKE_DIRECTORY ${OUT})
 file(READ ${SCENE} text)

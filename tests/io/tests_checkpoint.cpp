@@ -200,7 +200,7 @@ TEST(Checkpoint, RestartContinuesBitForBitWithAllEffects) {
 }
 
 TEST(Checkpoint, RestartContinuesBitForBitInTheShearedScenesSetUp) {
-  // As cases/sheared_reduced.toml: every coupling effect, the Gaussian kernel, and a lid that
+  // As a sheared bed under the liquid: every coupling effect, the Gaussian kernel, and a lid that
   // starts during the run (here at 4 ms, after the restart at 3 ms).
   const auto reg = builtin_effects();
   const auto names = reg.names();

@@ -1,5 +1,5 @@
 // The paper's step 2 at a reduced size, through the same scene files and snapshot a user runs:
-// a bidisperse glass bed (large below small, the solid volumes of cases/sheared_reduced.toml)
+// a bidisperse glass bed (1 cm^3 of large grains below 1.5 cm^3 of small ones)
 // settled dry, its last snapshot loaded with `from_snapshot` under the full liquid (Di Felice
 // drag, pressure gradient, viscous force, virtual mass) with the lid at 106 mm/s from t = 0.
 // Every fluid integrator (ark324 fixed and adaptive, euler) with the Gaussian and the divided
