@@ -5,7 +5,8 @@ pkgs=(cmake g++ make pkg-config clang-tidy
       libeigen3-dev libsundials-dev libgsl-dev libhdf5-dev libosmesa6-dev libgtest-dev
       libbenchmark-dev libtoml11-dev libcli11-dev libfmt-dev libpng-dev
       libfreetype-dev libfontconfig-dev fonts-dejavu-core
-      python3 python3-matplotlib python3-h5py python3-numpy)
+      python3 python3-matplotlib python3-h5py python3-numpy
+      libxml2-utils paraview python3-paraview)  # xmllint and pvpython read run.xmf (tests/io)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

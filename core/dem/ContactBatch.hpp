@@ -127,6 +127,11 @@ class ContactBatch {
   Vec3 force(int m) const { return get(f_, m); }
   Vec3 torque_i(int m) const { return get(ti_, m); }
   Vec3 torque_j(int m) const { return get(tj_, m); }
+  // What the law was given, for the energy tally (dem/ContactEnergy.hpp): the spring before the
+  // step and the contact-point velocities (for a pair, as the sweep resolved them).
+  Vec3 xi_before(int m) const { return get(xi_, m); }
+  Vec3 v_step(int m) const { return get(vs_, m); }
+  Vec3 v_est(int m) const { return get(ve_, m); }
 
  private:
   struct Col3 {

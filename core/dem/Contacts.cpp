@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "common/Error.hpp"
+#include "dem/ContactEnergy.hpp"
 #include "dem/ContactRecords.hpp"
 #include "dem/RayleighTime.hpp"
 
@@ -237,6 +238,7 @@ void Contacts::evaluate_batch(System& sys, double dt, double h) {
     }
     slots_.record(k, b, m);
   }
+  if (sys.energy) tally_contact_energy(b, dt, we, *sys.energy);
   b.clear();
 }
 

@@ -7,6 +7,7 @@
 #include <map>
 
 #include "common/Error.hpp"
+#include "dem/ContactEnergy.hpp"
 #include "dem/ContactRecords.hpp"
 #include "dem/NeighbourList.hpp"
 #include "dem/RayleighTime.hpp"
@@ -175,7 +176,17 @@ void Walls::flush(System& sys, double dt, double h) {
       g.torque[i] += rolling_torque(b.law(m).mu_roll, b.r_eff(m), b.fn(m), we[i]);
     slots_.record(static_cast<std::size_t>(s), b, m);
   }
+  if (sys.energy) tally_energy(sys, dt);
   b.clear();
+}
+
+void Walls::tally_energy(System& sys, double dt) const {
+  const ContactBatch& b = *batch_;
+  tally_contact_energy(b, dt, we_, *sys.energy);
+  const std::size_t nw = planes_.size();
+  for (int m = 0; m < b.size(); ++m)
+    if (planes_[static_cast<std::size_t>(b.slot(m)) % nw].lid)
+      sys.energy->lid_power += b.force(m).x * u_lid_;
 }
 
 StepLimit Walls::step_limit(const System& sys) const {

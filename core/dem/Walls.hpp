@@ -80,7 +80,8 @@ class Walls final : public Effect {
   double u_lid_ = 0;                          // lid speed of this evaluation
   bool loaded_ = false;
 
-  void flush(System& sys, double dt, double h);  // evaluates the batch and adds its forces
+  void flush(System& sys, double dt, double h);     // evaluates the batch and adds its forces
+  void tally_energy(System& sys, double dt) const;  // the batch's energy, with the lid's work
   void list_near(const System& sys);
 };
 

@@ -11,6 +11,7 @@
 #include "dem/Gravity.hpp"
 #include "dem/Walls.hpp"
 #include "fluid/FluidEffect.hpp"
+#include "probes/Energy.hpp"
 #include "probes/FlowRate.hpp"
 #include "probes/FluidVelocity.hpp"
 #include "probes/Momentum.hpp"
@@ -34,6 +35,7 @@ EffectRegistry builtin_effects() {
   r.add_probe<FlowRate>();
   r.add_probe<FluidVelocity>();
   r.add_probe<Momentum>();
+  r.add_probe<Energy>();
   return r;
 }
 

@@ -41,9 +41,11 @@ std::string grains(const XdmfSnapshot& s, const std::string& file) {
          " </Grid>\n";
 }
 
-// Cells are numbered c = i + nx (j + ny k): x fastest, so the XDMF dimensions are (z, y, x).
+// The grid's Dimensions are its point counts (z, y, x). The fields are stored one row per cell,
+// c = i + nx (j + ny k), x fastest as XDMF orders a rectilinear grid's cells, so each DataItem
+// states the dataset's own shape (rows, or rows x 3) and the rows map onto the cells in order.
 std::string liquid(const XdmfSnapshot& s, const std::string& file, const Grid& g) {
-  const std::string cells = fmt::format("{} {} {}", g.nz, g.ny, g.nx);
+  const std::string cells = std::to_string(g.cells());
   return fmt::format(
              " <Grid Name=\"liquid_t{}\" GridType=\"Uniform\">\n  <Time Value=\"{:.17g}\"/>\n",
              s.index, s.time) +

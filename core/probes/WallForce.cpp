@@ -1,5 +1,7 @@
 #include "probes/WallForce.hpp"
 
+#include <algorithm>
+
 #include "common/Flatten.hpp"
 #include "probes/WallNames.hpp"
 
@@ -12,7 +14,8 @@ SectionSchema WallForce::schema() {
           "(wall_force/<wall>/impulse_x|y|z, N s), walls named x_low, x_high, y_low, y_high, "
           "floor, lid; with the fluid also the liquid's shear on the floor and the lid "
           "(wall_force/<wall>/liquid_x|y, liquid_impulse_x|y) and on the side walls "
-          "(wall_force/y_low|y_high/liquid_x|z).",
+          "(wall_force/y_low|y_high/liquid_x|z, liquid_impulse_x|z), the impulses by the "
+          "trapezoid rule over each fluid step.",
           {},
           {"walls"}};
 }
@@ -23,11 +26,14 @@ void WallForce::setup(System& sys) {
 }
 
 Vec3 WallForce::liquid_shear(const System& sys, bool lid) {
+  return liquid_shear(sys, lid, sys.clock.time);
+}
+
+Vec3 WallForce::liquid_shear(const System& sys, bool lid, double time) {
   const FluidField& f = *sys.fluid;
   const Grid& g = f.grid;
   const int k = lid ? g.nz - 1 : 0;
-  const double u_wall =
-      lid && sys.domain.lid ? sys.domain.lid_schedule.velocity(sys.clock.time) : 0;
+  const double u_wall = lid && sys.domain.lid ? sys.domain.lid_schedule.velocity(time) : 0;
   const double h = 0.5 * g.dz(k), area = g.dx() * g.dy();
   Vec3 F;
   for (int j = 0; j < g.ny; ++j)
@@ -55,11 +61,23 @@ Vec3 WallForce::liquid_side_shear(const System& sys, bool high) {
   return F;
 }
 
+// The liquid's wall forces of the state a fluid step starts from (the clock is at its start)
+// and of the state it ends at, for the trapezoid rule over the step: second order in the fluid
+// step.
+std::array<Vec3, 4> WallForce::liquid_forces(const System& sys, double time) {
+  return {liquid_shear(sys, false, time), liquid_shear(sys, true, time),
+          liquid_side_shear(sys, false), liquid_side_shear(sys, true)};
+}
+
+// Before the fluid step (the first phase of one): the state it starts from.
+void WallForce::grains_to_cells(System& sys) {
+  start_ = liquid_forces(sys, sys.clock.time);
+}
+
 void WallForce::fluid_advanced(System& sys, double dt) {
-  // After the fluid step: the shear of the state the step ends at, over the step (first order
-  // in time).
-  liquid_impulse_[0] += dt * liquid_shear(sys, false);
-  liquid_impulse_[1] += dt * liquid_shear(sys, true);
+  const std::array<Vec3, 4> end = liquid_forces(sys, sys.clock.time + dt);
+  for (std::size_t w = 0; w < end.size(); ++w)
+    liquid_impulse_[w] += (0.5 * dt) * (start_[w] + end[w]);
 }
 
 void WallForce::grain_forces_added(System& sys) {
@@ -97,6 +115,8 @@ void WallForce::probe(const System& sys, std::map<std::string, double>& out) con
     const Vec3 F = liquid_side_shear(sys, high == 1);
     out[at + "liquid_x"] = F.x;
     out[at + "liquid_z"] = F.z;
+    out[at + "liquid_impulse_x"] = liquid_impulse_[2 + high].x;
+    out[at + "liquid_impulse_z"] = liquid_impulse_[2 + high].z;
   }
 }
 
@@ -104,15 +124,17 @@ void WallForce::save(StateWriter& w) const {
   w.put("wall_force/load", flatten(load_));
   w.put("wall_force/impulse", flatten(impulse_));
   w.put("wall_force/liquid_impulse",
-        flatten(std::vector<Vec3>{liquid_impulse_[0], liquid_impulse_[1]}));
+        flatten(std::vector<Vec3>(liquid_impulse_.begin(), liquid_impulse_.end())));
 }
 
 void WallForce::load(const StateReader& r) {
   load_ = unflatten(r.get_real("wall_force/load"));
   impulse_ = unflatten(r.get_real("wall_force/impulse"));
   const auto l = unflatten(r.get_real("wall_force/liquid_impulse"));
-  liquid_impulse_[0] = l.at(0);
-  liquid_impulse_[1] = l.at(1);
+  // Checkpoints of earlier versions hold the floor and the lid only.
+  liquid_impulse_ = {};
+  for (std::size_t w = 0; w < std::min(l.size(), liquid_impulse_.size()); ++w)
+    liquid_impulse_[w] = l[w];
   first_weight_ = 1.0;  // the restored forces' first half-kick is in the saved impulse
 }
 

@@ -8,6 +8,7 @@
 #include "grains/Material.hpp"
 #include "mesh/FluidField.hpp"
 #include "sim/Domain.hpp"
+#include "sim/EnergyTally.hpp"
 
 namespace bedshear {
 
@@ -35,6 +36,9 @@ struct System {
   // State the coupling effects share (kernel weights), see coupling/CouplingState.hpp; null
   // without coupling effects. Declared, not defined, here: sim knows nothing of the coupling.
   std::shared_ptr<CouplingState> coupling;
+  // The contact effects' energy tally of the latest evaluation; created by the energy probe, null
+  // without it (then nothing is tallied).
+  std::unique_ptr<EnergyTally> energy;
 
   const Material& material_of(std::size_t grain) const {
     return materials[species[grains.species[grain]].material];

@@ -1,1 +1,1 @@
-bedshear_test(probes tests_probes.cpp)
+bedshear_test(probes tests_probes.cpp tests_energy.cpp)

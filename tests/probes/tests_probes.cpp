@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "common/Error.hpp"
@@ -172,6 +173,53 @@ end_time = 0.5
   EXPECT_NEAR(p.at("wall_force/y_low/liquid_x"), p.at("wall_force/y_high/liquid_x"),
               1e-10 * -lid);  // the duct is symmetric in y (round-off of the solves)
   EXPECT_NEAR(lid + others, 0.0, 1e-9 * -lid);
+}
+
+// Couette start-up (liquid only, periodic in x and y, lid at 0.01 m/s from rest) over 10 ms, a
+// fifteenth of the diffusion time H^2 / nu: the liquid's momentum grows by the impulses of the
+// lid and the floor on it, sum rho u V = -(floor + lid liquid_impulse_x), which the probe takes
+// by the trapezoid rule over each fluid step: the gap closes at second order in the step.
+namespace {
+
+double couette_budget_gap(double fluid_dt) {
+  auto sim = build(R"(
+[domain]
+size = [0.02, 0.01, 0.01]
+periodic_y = true
+lid_velocity = [[0.0, 0.01]]
+[effects.fluid]
+cells = [2, 2, 8]
+z_stretch = 2.0
+[effects.walls]
+[probes.wall_force]
+[probes.momentum]
+[run]
+dt = )" + std::to_string(fluid_dt) +
+                   R"(
+end_time = 0.01
+)");
+  const double p0 = probes(*sim).at("momentum/liquid_x");
+  run_to(*sim, 0.01);
+  const auto p = probes(*sim);
+  const double gained = p.at("momentum/liquid_x") - p0;
+  const double impulses =
+      p.at("wall_force/floor/liquid_impulse_x") + p.at("wall_force/lid/liquid_impulse_x");
+  EXPECT_GT(gained, 0.0);
+  return std::fabs(gained + impulses) / gained;
+}
+
+}  // namespace
+
+TEST(Probes, LiquidMomentumBudgetClosesAtSecondOrderInTheFluidStep) {
+  const double e1 = couette_budget_gap(2e-4), e2 = couette_budget_gap(1e-4),
+               e3 = couette_budget_gap(5e-5);
+  std::printf(
+      "Couette start-up, relative budget gap at fluid steps 2e-4, 1e-4, 5e-5 s: "
+      "%.3e %.3e %.3e, slopes %.3f %.3f\n",
+      e1, e2, e3, std::log2(e1 / e2), std::log2(e2 / e3));
+  EXPECT_NEAR(std::log2(e1 / e2), 2.0, 0.2);
+  EXPECT_NEAR(std::log2(e2 / e3), 2.0, 0.2);
+  EXPECT_LT(e3, 1e-3);
 }
 
 TEST(Probes, ProbeWithoutTheEffectItNeedsIsRefused) {
