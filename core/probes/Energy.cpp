@@ -9,10 +9,12 @@ SectionSchema Energy::schema() {
           "Time series of the grains' energy budget, J: energy/kinetic (= kinetic_translational "
           "+ kinetic_rotational), energy/elastic (= elastic_normal + elastic_tangential, stored "
           "in the contacts, walls included), energy/dissipated (= dissipated_damping + "
-          "dissipated_friction + dissipated_rolling, accumulated by the contacts), the work done "
-          "on the grains energy/work_gravity, work_lid, work_liquid (every other force) and "
-          "work_held (holding held and prescribed grains), and energy/balance = kinetic + "
-          "elastic + dissipated - the four works, constant up to the integrator's error.",
+          "dissipated_friction + dissipated_spring_step + dissipated_rolling, accumulated by the "
+          "contacts), the work done on the grains energy/work_gravity, work_lid, work_liquid "
+          "(every other force) and work_held (holding held and prescribed grains), "
+          "energy/stiffening (what the tangential springs gain as their stiffness follows the "
+          "overlap) and energy/balance = kinetic + elastic + dissipated - the four works - "
+          "stiffening, constant up to the integrator's error.",
           {},
           {}};
 }

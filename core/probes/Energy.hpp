@@ -2,14 +2,16 @@
 // Probe `energy`: the grains' energy budget. Kinetic (translational + rotational) of the moving
 // grains, elastic as the contacts store it (Hertz 8/15 E* sqrt(R*) d^(5/2) and the tangential
 // spring S_t |xi|^2 / 2, walls included), dissipated as the contacts' bookkeeping accumulates it
-// (damping, friction slip, rolling resistance: dem/ContactEnergy.hpp), and the work done on the
-// grains by gravity (m g . displacement), the lid (its contact forces times its velocity), every
-// other force (the liquid's, with the virtual mass's implicit part) and the holding of held and
-// prescribed grains. Then
-//   kinetic + elastic + dissipated - work_gravity - work_lid - work_liquid - work_held
-// stays at its initial value up to the integrator's error, O(dt^2). Rates are weighted as velocity
-// Verlet applies the forces (see WallForce.hpp): the first and the latest evaluation count half
-// a step, every other one a whole step; friction counts per spring step.
+// (damping, friction slip, the spring's stepwise loading, rolling resistance:
+// dem/ContactEnergy.hpp), the work done on the grains by gravity (m g . displacement), the lid
+// (its contact forces times its velocity), every other force (the liquid's, with the virtual
+// mass's implicit part) and the holding of held and prescribed grains, and what the tangential
+// springs gain as their stiffness follows the overlap (the incremental spring is not
+// conservative). Then
+//   kinetic + elastic + dissipated - work_gravity - work_lid - work_liquid - work_held - stiffening
+// stays at its value at the first force evaluation up to the integrator's error. Rates are
+// weighted as velocity Verlet applies the forces (see WallForce.hpp): the first and the latest
+// evaluation count half a step, every other one a whole step; per-step terms count per step.
 #include <vector>
 
 #include "common/Params.hpp"
