@@ -2,6 +2,8 @@
 
 #include <memory>
 
+#include "common/Error.hpp"
+
 namespace bedshear {
 
 SectionSchema Energy::schema() {
@@ -106,11 +108,15 @@ void Energy::save(StateWriter& w) const {
                                              latest_.liquid, latest_.held});
   w.put("energy/total",
         std::vector<double>{total_.damping, total_.rolling, total_.lid, total_.liquid, total_.held,
-                            friction_, work_gravity_, elastic_normal_, elastic_tangential_});
+                            friction_, work_gravity_, elastic_normal_, elastic_tangential_,
+                            stiffening_, spring_step_});
 }
 
 void Energy::load(const StateReader& r) {
   const auto l = r.get_real("energy/latest"), s = r.get_real("energy/total");
+  if (l.size() != 5 || s.size() != 11)
+    throw InputError("energy/latest, energy/total", "the saved energy ledgers differ in length",
+                     "restart from a checkpoint written by a run of this scene");
   latest_ = {l.at(0), l.at(1), l.at(2), l.at(3), l.at(4)};
   total_ = {s.at(0), s.at(1), s.at(2), s.at(3), s.at(4)};
   friction_ = s.at(5);
