@@ -108,8 +108,11 @@ def main(config_path, page):
         tol = math.hypot(rel * want, 2 * err)
         ok_theta = abs(got - want) <= tol
         ok_moves = m["bedload_moves"]
-        failed |= not (ok_theta and ok_moves)
-        checks.append(f"| {1000 * r['lid']:.0f} | {want} | {got:.3g} ± {err:.2g} | ± {tol:.2g} | "
+        film = m["film"][0]
+        ok_film = cfg["film_range"][0] <= film <= cfg["film_range"][1]
+        failed |= not (ok_theta and ok_moves and ok_film)
+        checks.append(f"| {1000 * r['lid']:.0f} | {1000 * film:.2f} ({'pass' if ok_film else 'FAIL'}) | "
+                      f"{want} | {got:.3g} ± {err:.2g} | ± {tol:.2g} | "
                       f"{'pass' if ok_theta else 'FAIL'} | {'yes' if ok_moves else 'NO'} |")
     keys = list(runs)
     head = "| quantity | paper | " + " | ".join(
@@ -121,8 +124,11 @@ def main(config_path, page):
            "The scenes, the reductions and the definitions: [cases.md](cases.md), "
            "[analysis.md](analysis.md).", "",
            "## Checks", "",
-           "| U_lid [mm/s] | paper θ/θ_c | measured θ/θ_c | allowed | θ | bedload moves |",
-           "|---:|---:|---:|---:|---|---|", *checks, "",
+           "The film h_f = H − z_s must lie in the paper's 5.3–5.8 mm; θ/θ_c must be the paper's",
+           "label within 9.4 % (θ ∝ 1/h_f over that film range) and twice the run's error bar; the",
+           "bedload layer moves when its fastest bin is 100 times the creep layer's mean |V_x|.", "",
+           "| U_lid [mm/s] | film [mm] | paper θ/θ_c | measured θ/θ_c | allowed | θ | bedload moves |",
+           "|---:|---:|---:|---:|---:|---|---|", *checks, "",
            "## Quantity by quantity", "", head, sep]
 
     def line(label, key, digits=3, err=False):

@@ -11,7 +11,10 @@ runs:
   "071": {scene: cases/reduced/shear_071.toml, lid: 0.071, theta_ratio: 2.0}
   "088": {scene: cases/reduced/shear_088.toml, lid: 0.088, theta_ratio: 2.5}
   "106": {scene: cases/reduced/shear_106.toml, lid: 0.106, theta_ratio: 3.2}
-# The paper's theta comes from its film height h_f = 5.3-5.8 mm: +-4.5 % about the middle; the
-# check allows that and twice the run's own error bar.
-theta_relative_uncertainty: 0.045
+# The paper's theta comes from its film, h_f = 5.3-5.8 mm, without saying which film goes with
+# which lid speed; theta scales as 1/h_f, so a label can differ from theta at another film of
+# that range by up to 5.8/5.3 - 1 = 9.4 %. The check allows that and twice the run's own error
+# bar, and asks for the run's film to lie in the paper's range.
+theta_relative_uncertainty: 0.094
+film_range: [0.0053, 0.0058]
 page: docs/reduced_campaign.md
