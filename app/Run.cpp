@@ -22,7 +22,7 @@ namespace bedshear::app {
 
 namespace {
 
-// Where the wall time went: the grain side (integrator, contacts, walls, gravity) and the liquid
+// Where the wall time went: the grain side (integrator, grain order, contacts, walls, gravity) and the liquid
 // side (every fluid phase and the fluid forces on the grains), then each effect.
 void print_cost(std::ostream& out, const CostProfile& c) {
   const double grains = c.grain_side(), liquid = c.liquid_side(), total = grains + liquid;
@@ -32,7 +32,8 @@ void print_cost(std::ostream& out, const CostProfile& c) {
       "({:.0f} %, {:.0f} % of the grains' time); {} fluid steps, {} DEM steps\n",
       grains, 100 * grains / total, liquid, 100 * liquid / total,
       grains > 0 ? 100 * liquid / grains : 0.0, c.fluid_steps, c.dem_steps);
-  std::string line = fmt::format("  integrator {:.3g} s", c.integrator);
+  std::string line =
+      fmt::format("  integrator {:.3g} s, grain order {:.3g} s", c.integrator, c.reorder);
   for (const auto& e : c.effects)
     line += fmt::format(", {} {:.3g} s", e.effect, e.fluid_phases() + e.grain_forces);
   out << line << "\n";

@@ -167,4 +167,12 @@ void Drag::load(const StateReader& r) {
                      "restart from a checkpoint written by a run of this scene");
 }
 
+void Drag::reorder(System& /*sys*/, const Permutation& p) {
+  permute(k_, p);
+  permute(uf_, p);
+  permute(vref_, p);
+  permute(ledger_, p);
+  permute(pending_, p);
+}
+
 }  // namespace bedshear

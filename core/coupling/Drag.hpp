@@ -31,6 +31,7 @@ class Drag final : public Effect {
   void add_grain_forces(System& sys) override;
   StepLimit step_limit(const System& sys) const override;
   void probe(const System& sys, std::map<std::string, double>& out) const override;
+  void reorder(System& sys, const Permutation& p) override;  // the per-grain arrays follow
   GrainForce grain_force() const override {
     return {"force_drag", "fluid", "drag on each grain, K (u_f - v_p)"};
   }

@@ -21,4 +21,8 @@ void PressureGradientForce::add_grain_forces(System& sys) {
   for (std::size_t i = 0; i < g.size(); ++i) g.force[i] -= g.volume(i) * grad_p_[i];
 }
 
+void PressureGradientForce::reorder(System& /*sys*/, const Permutation& p) {
+  permute(grad_p_, p);
+}
+
 }  // namespace bedshear

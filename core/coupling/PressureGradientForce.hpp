@@ -17,6 +17,7 @@ class PressureGradientForce final : public Effect {
   bool liquid_side() const override { return true; }
   void after_fluid(System& sys) override;
   void add_grain_forces(System& sys) override;
+  void reorder(System& sys, const Permutation& p) override;  // the per-grain arrays follow
   GrainForce grain_force() const override {
     return {"force_pressure", "fluid", "pressure-gradient force -V_p grad p on each grain"};
   }

@@ -116,4 +116,11 @@ void VirtualMass::load(const StateReader& r) {
                      "restart from a checkpoint written by a run of this scene");
 }
 
+void VirtualMass::reorder(System& /*sys*/, const Permutation& p) {
+  permute(dudt_, p);
+  permute(vref_, p);
+  permute(ledger_, p);
+  permute(pending_, p);
+}
+
 }  // namespace bedshear

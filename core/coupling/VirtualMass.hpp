@@ -25,6 +25,7 @@ class VirtualMass final : public Effect {
   void advance_fluid(System& sys, double dt) override;
   void after_fluid(System& sys) override;
   void add_grain_forces(System& sys) override;
+  void reorder(System& sys, const Permutation& p) override;  // the per-grain arrays follow
   GrainForce grain_force() const override {
     return {"force_virtual_mass", "fluid",
             "virtual-mass force C rho_f V_p (Du_f/Dt - dv_p/dt), the implicit part included"};

@@ -18,4 +18,8 @@ void ViscousForce::add_grain_forces(System& sys) {
   for (std::size_t i = 0; i < g.size(); ++i) g.force[i] += g.volume(i) * div_tau_[i];
 }
 
+void ViscousForce::reorder(System& /*sys*/, const Permutation& p) {
+  permute(div_tau_, p);
+}
+
 }  // namespace bedshear

@@ -1,4 +1,4 @@
-add_library(bedshear_dem Gravity.cpp RestitutionDamping.cpp ContactLawTable.cpp NeighbourList.cpp ContactBatch.cpp Contacts.cpp
+add_library(bedshear_dem Gravity.cpp RestitutionDamping.cpp ContactLawTable.cpp NeighbourList.cpp SpatialOrder.cpp ContactBatch.cpp Contacts.cpp
             Walls.cpp DemSimulation.cpp)
 add_library(bedshear::dem ALIAS bedshear_dem)
 target_link_libraries(bedshear_dem PUBLIC bedshear::sim PRIVATE GSL::gsl bedshear_warnings)

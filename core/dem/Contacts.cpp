@@ -9,6 +9,7 @@
 #include "common/Error.hpp"
 #include "dem/ContactRecords.hpp"
 #include "dem/RayleighTime.hpp"
+#include "dem/SpatialOrder.hpp"
 
 namespace bedshear {
 
@@ -110,6 +111,35 @@ void Contacts::rebuild(const System& sys) {
     pending_.clear();
   }
   ids_at_build_ = g.id;
+  order_due_ = true;
+}
+
+Permutation Contacts::wanted_order(const System& sys) {
+  if (!order_due_) return {};
+  order_due_ = false;
+  double r_max = 0;
+  for (double r : sys.grains.radius) r_max = std::max(r_max, r);
+  return spatial_order(sys.grains, sys.domain, 2 * r_max + skin_);
+}
+
+void Contacts::reorder(System& /*sys*/, const Permutation& p) {
+  permute(material_, p);
+  if (list_ && ids_at_build_.size() == p.size() && list_->row_start().size() == p.size() + 1) {
+    std::vector<std::int32_t> from, flipped;
+    list_->permute(p, from, flipped);
+    ContactSlots old = std::move(slots_);
+    slots_.assign(from.size());
+    for (std::size_t k = 0; k < from.size(); ++k) {
+      const std::size_t o = static_cast<std::size_t>(from[k]);
+      const double sign = flipped[k] ? -1.0 : 1.0;  // seen from the other grain
+      slots_.xi[k] = sign * old.xi[o];
+      slots_.ft[k] = sign * old.ft[o];
+      slots_.fn[k] = old.fn[o];
+      slots_.touch[k] = old.touch[o];
+    }
+    row_of_.clear();  // described again for the new rows
+  }
+  permute(ids_at_build_, p);
 }
 
 void Contacts::add_grain_forces(System& sys) {
@@ -280,20 +310,36 @@ void Contacts::publish(const System& sys, std::vector<Dataset>& out) const {
   const PeriodicImage image(sys.domain);
   const auto& rs = list_->row_start();
   const auto& nb = list_->nbr();
+  // Each contact as (a, b): a the grain of larger id, rows sorted by (id a, id b), so that the
+  // list is the same whatever order the grains are stored in.
+  struct Row {
+    std::int64_t ia, ib;
+    std::int32_t a, b, slot;
+    double sign;  // +1 when a is the slot's row grain (the slot's tangential force is on it)
+  };
+  std::vector<Row> rows;
   for (std::size_t i = 0; i + 1 < rs.size() && i < g.size(); ++i)
     for (int k = rs[i]; k < rs[i + 1]; ++k) {
       if (!slots_.touch[k]) continue;
-      const std::int32_t j = nb[k];
-      const Vec3 d = image(g.position[i], g.position[j]);
-      const double dist = norm(d);
-      const Vec3 nrm = (1.0 / dist) * d;
-      const double overlap = g.radius[i] + g.radius[j] - dist;
-      append_row(*ds.i, static_cast<double>(g.id[i]));
-      append_row(*ds.j, static_cast<double>(g.id[j]));
-      append_row(*ds.point, sys.domain.wrap(g.position[i] - (g.radius[i] - 0.5 * overlap) * nrm));
-      append_row(*ds.normal, slots_.fn[k] * nrm);
-      append_row(*ds.tangential, slots_.ft[k]);
+      std::int32_t a = static_cast<std::int32_t>(i), b = nb[k];
+      const bool swapped = g.id[a] < g.id[b];
+      if (swapped) std::swap(a, b);
+      rows.push_back({g.id[a], g.id[b], a, b, k, swapped ? -1.0 : 1.0});
     }
+  std::sort(rows.begin(), rows.end(), [](const Row& x, const Row& y) {
+    return x.ia != y.ia ? x.ia < y.ia : x.ib < y.ib;
+  });
+  for (const Row& r : rows) {
+    const Vec3 d = image(g.position[r.a], g.position[r.b]);
+    const double dist = norm(d);
+    const Vec3 nrm = (1.0 / dist) * d;
+    const double overlap = g.radius[r.a] + g.radius[r.b] - dist;
+    append_row(*ds.i, static_cast<double>(r.ia));
+    append_row(*ds.j, static_cast<double>(r.ib));
+    append_row(*ds.point, sys.domain.wrap(g.position[r.a] - (g.radius[r.a] - 0.5 * overlap) * nrm));
+    append_row(*ds.normal, slots_.fn[r.slot] * nrm);
+    append_row(*ds.tangential, r.sign * slots_.ft[r.slot]);
+  }
 }
 
 void Contacts::save(StateWriter& w) const {

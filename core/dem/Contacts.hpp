@@ -4,6 +4,8 @@
 // end-of-contact force kept or clipped. Neighbour search: cell list + Verlet skin (NeighbourList),
 // built only when the scene has two grains or more. The tangential history lives in arrays aligned
 // with the neighbour list and is carried across rebuilds and periodic wraps (matched by pair).
+// After each rebuild the contacts ask for the grains in spatial order (SpatialOrder); the list and
+// its history follow the permutation (NeighbourList::permute).
 // Pair constants mix the two materials: E*, G* by Hertz's rules; e, mu, mu_r as the mean.
 #include <cstdint>
 #include <map>
@@ -29,6 +31,8 @@ class Contacts final : public Effect {
   void setup(System& sys) override;
   void add_grain_forces(System& sys) override;
   StepLimit step_limit(const System& sys) const override;
+  Permutation wanted_order(const System& sys) override;
+  void reorder(System& sys, const Permutation& p) override;
   void probe(const System& sys, std::map<std::string, double>& out) const override;
   void publish(const System& sys, std::vector<Dataset>& out) const override;
   GrainForce grain_force() const override {
@@ -70,6 +74,7 @@ class Contacts final : public Effect {
   bool started_ = false;       // see save_contact_history()
   const Vec3 *ve_ = nullptr, *we_ = nullptr;  // velocities of this evaluation's damping
   bool loaded_ = false;
+  bool order_due_ = false;  // the list was rebuilt: the grains may be put in spatial order
   // History read from a checkpoint for a list that could not be restored as is, by grain ids.
   std::map<std::pair<std::int64_t, std::int64_t>, Vec3> pending_;
 };

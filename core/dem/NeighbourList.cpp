@@ -96,6 +96,39 @@ void NeighbourList::build(const GrainSet& g, const Domain& d) {
   ++builds_;
 }
 
+void NeighbourList::permute(const Permutation& p, std::vector<std::int32_t>& slot_from,
+                           std::vector<std::int32_t>& flipped) {
+  const std::size_t n = row_start_.size() - 1, m = nbr_.size();
+  // Per old slot: its new row and column, whether the roles swap; then a counting sort by row.
+  std::vector<std::int32_t> row(m), col(m), swap(m);
+  std::vector<std::int32_t> start(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = row_start_[i]; k < row_start_[i + 1]; ++k) {
+      const std::int32_t a = p.to[i], b = p.to[nbr_[k]];
+      row[k] = std::max(a, b);
+      col[k] = std::min(a, b);
+      swap[k] = a < b ? 1 : 0;
+      ++start[row[k] + 1];
+    }
+  for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
+  slot_from.resize(m);
+  {
+    std::vector<std::int32_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t k = 0; k < m; ++k) slot_from[fill[row[k]]++] = static_cast<std::int32_t>(k);
+  }
+  flipped.resize(m);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::sort(slot_from.begin() + start[i], slot_from.begin() + start[i + 1],
+              [&](std::int32_t a, std::int32_t b) { return col[a] < col[b]; });
+    for (int k = start[i]; k < start[i + 1]; ++k) {
+      nbr_[k] = col[slot_from[k]];
+      flipped[k] = swap[slot_from[k]];
+    }
+  }
+  row_start_ = std::move(start);
+  bedshear::permute(x_built_, p);
+}
+
 bool moved_more_than(const std::vector<Vec3>& x, const std::vector<Vec3>& x_then, const Domain& d,
                      double dist) {
   if (x.size() != x_then.size()) return true;

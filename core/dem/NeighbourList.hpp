@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "grains/GrainSet.hpp"
+#include "grains/Permutation.hpp"
 #include "sim/Domain.hpp"
 
 namespace bedshear {
@@ -74,6 +75,13 @@ class NeighbourList {
   std::size_t pairs() const { return nbr_.size(); }
   long long builds() const { return builds_; }
   double skin() const { return skin_; }
+
+  // The same pairs with the grains in a new order, as build() would list them at the positions
+  // of the last build: rows renamed, each pair in the row of its later grain, rows sorted again.
+  // slot_from[k]: the old slot of new slot k; flipped[k] = 1 when its two grains swapped roles
+  // (the pair is now seen from the other grain: its vectors change sign).
+  void permute(const Permutation& p, std::vector<std::int32_t>& slot_from,
+               std::vector<std::int32_t>& flipped);
 
   // Exact state for checkpoints (the list order fixes the force summation order).
   const std::vector<Vec3>& built_positions() const { return x_built_; }

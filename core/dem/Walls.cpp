@@ -208,18 +208,37 @@ void Walls::publish(const System& sys, std::vector<Dataset>& out) const {
   const ContactListDatasets ds = contact_list_datasets(out);
   const GrainSet& g = sys.grains;
   const std::size_t nw = planes_.size();
-  for (std::size_t s = 0; s < slots_.size(); ++s) {
-    if (!slots_.touch[s]) continue;
+  // By grain id, then wall: the same list whatever order the grains are stored in.
+  std::vector<std::pair<std::int64_t, std::size_t>> rows;  // (id, slot)
+  for (std::size_t s = 0; s < slots_.size() && s / nw < g.size(); ++s)
+    if (slots_.touch[s]) rows.emplace_back(g.id[s / nw], s);
+  std::sort(rows.begin(), rows.end());
+  for (const auto& [id, s] : rows) {
     const std::size_t i = s / nw, p = s % nw;
-    if (i >= g.size()) break;
     const WallPlane& wp = planes_[p];
     const Vec3 nrm = wp.normal();
     const double gap = wp.gap(g.position[i], sys.domain);
-    append_row(*ds.i, static_cast<double>(g.id[i]));
+    append_row(*ds.i, static_cast<double>(id));
     append_row(*ds.j, -1.0 - static_cast<double>(p));
     append_row(*ds.point, g.position[i] - 0.5 * (g.radius[i] + gap) * nrm);
     append_row(*ds.normal, slots_.fn[s] * nrm);
     append_row(*ds.tangential, slots_.ft[s]);
+  }
+}
+
+void Walls::reorder(System& /*sys*/, const Permutation& p) {
+  const std::size_t nw = planes_.size();
+  permute(material_, p);
+  permute(ids_, p);
+  permute(slots_.xi, p, nw);
+  permute(slots_.ft, p, nw);
+  permute(slots_.fn, p, nw);
+  permute(slots_.touch, p, nw);
+  permute(x_built_, p);
+  // Listed grains in increasing row order, as list_near() gives them.
+  for (auto& near : near_) {
+    rename_rows(near, p);
+    std::sort(near.begin(), near.end());
   }
 }
 

@@ -35,6 +35,23 @@ void GrainSet::reserve(std::size_t n) {
   fixed.reserve(n);
 }
 
+void GrainSet::permute(const Permutation& p) {
+  bedshear::permute(id, p);
+  bedshear::permute(position, p);
+  bedshear::permute(velocity, p);
+  bedshear::permute(omega, p);
+  bedshear::permute(velocity_estimate, p);
+  bedshear::permute(omega_estimate, p);
+  bedshear::permute(force, p);
+  bedshear::permute(torque, p);
+  bedshear::permute(radius, p);
+  bedshear::permute(mass, p);
+  bedshear::permute(inertia, p);
+  bedshear::permute(added_mass, p);
+  bedshear::permute(species, p);
+  bedshear::permute(fixed, p);
+}
+
 void GrainSet::clear_forces() {
   for (auto& f : force) f = {};
   for (auto& t : torque) t = {};

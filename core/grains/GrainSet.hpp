@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "common/Vec3.hpp"
+#include "grains/Permutation.hpp"
 
 namespace bedshear {
 
@@ -37,6 +38,8 @@ struct GrainSet {
            const Vec3& v = {}, const Vec3& w = {});
   void reserve(std::size_t n);
   void clear_forces();
+  // Every per-grain array in the new order (the estimates too, when sized).
+  void permute(const Permutation& p);
   double volume(std::size_t i) const {
     return 4.0 / 3.0 * std::numbers::pi * radius[i] * radius[i] * radius[i];
   }

@@ -203,14 +203,22 @@ void RunOutput::write_snapshot(const System& sys,
   h5::AtomicFile af(path.string());
   h5::File& f = af.file();
   const GrainSet& g = sys.grains;
-  f.write("grains/id", g.id);
-  f.write("grains/position", g.position, "m");
-  f.write("grains/velocity", g.velocity, "m/s");
-  f.write("grains/omega", g.omega, "rad/s");
-  f.write("grains/radius", g.radius, 1, "m");
-  f.write("grains/species", g.species);
-  f.write("grains/force", g.force, "N");
-  write_grain_forces(f, g.size());
+  // Rows by id: the grains' storage order (kept spatial, see Simulation::set_grain_order) changes
+  // during a run, a snapshot's rows do not.
+  const Permutation by_id = id_order(g.id);
+  auto rows = [&](const auto& v) {
+    auto out = v;
+    permute(out, by_id);
+    return out;
+  };
+  f.write("grains/id", rows(g.id));
+  f.write("grains/position", rows(g.position), "m");
+  f.write("grains/velocity", rows(g.velocity), "m/s");
+  f.write("grains/omega", rows(g.omega), "rad/s");
+  f.write("grains/radius", rows(g.radius), 1, "m");
+  f.write("grains/species", rows(g.species));
+  f.write("grains/force", rows(g.force), "N");
+  write_grain_forces(f, g.size(), by_id);
   std::vector<Dataset> extra;
   for (const auto& e : effects) e->publish(sys, extra);
   for (const auto& d : extra) {
@@ -235,7 +243,7 @@ void RunOutput::write_snapshot(const System& sys,
 }
 
 // Each effect's recorded force, and the sums F_c (contact) and F_fp (fluid) of their groups.
-void RunOutput::write_grain_forces(h5::File& f, std::size_t grains) const {
+void RunOutput::write_grain_forces(h5::File& f, std::size_t grains, const Permutation& by_id) const {
   struct Sum {
     std::string name, doc;
     std::vector<Vec3> force;
@@ -245,12 +253,14 @@ void RunOutput::write_grain_forces(h5::File& f, std::size_t grains) const {
   for (const auto& r : sim_.grain_forces()) {
     if (r.force.size() != grains) continue;  // recorded before grains were added
     const std::string name = "grains/" + r.what.name;
-    f.write(name, r.force, "N");
+    std::vector<Vec3> force = r.force;
+    permute(force, by_id);
+    f.write(name, force, "N");
     f.attribute(name, "doc", r.what.doc);
     for (Sum& s : sums) {
       if (s.name != r.what.group) continue;
       s.force.resize(grains);
-      for (std::size_t i = 0; i < grains; ++i) s.force[i] += r.force[i];
+      for (std::size_t i = 0; i < grains; ++i) s.force[i] += force[i];
     }
   }
   for (const Sum& s : sums) {

@@ -31,7 +31,7 @@ class RunOutput final : public Observer {
  private:
   void resume_files(double t, double eps);
   void write_snapshot(const System&, const std::vector<std::unique_ptr<Effect>>&);
-  void write_grain_forces(h5::File& f, std::size_t grains) const;
+  void write_grain_forces(h5::File& f, std::size_t grains, const Permutation& by_id) const;
   void sample(const System&, const std::vector<std::unique_ptr<Effect>>&);
   void write_timeseries() const;
   void write_xdmf(const System&) const;

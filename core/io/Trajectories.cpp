@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <limits>
+#include <unordered_map>
 
 #include "common/Error.hpp"
 #include "io/Hdf5.hpp"
@@ -89,10 +90,17 @@ void TrajectoryOutput::sample(const System& sys, bool always) {
   if (!time_.empty() && time_.back() == sys.clock.time) return;
   const GrainSet& g = sys.grains;
   index_.resize(ids_.size(), 0);
+  // The grains are reordered during a run (Simulation::set_grain_order): a grain no longer
+  // where it was is looked up by id, in a table built once for all of them.
+  std::unordered_map<std::int64_t, std::size_t> where;
   for (std::size_t c = 0; c < ids_.size(); ++c) {
     std::size_t& i = index_[c];
-    if (i >= g.size() || g.id[i] != ids_[c])  // grains may be reordered: look the id up again
-      i = static_cast<std::size_t>(std::find(g.id.begin(), g.id.end(), ids_[c]) - g.id.begin());
+    if (i >= g.size() || g.id[i] != ids_[c]) {
+      if (where.empty())
+        for (std::size_t k = 0; k < g.size(); ++k) where.emplace(g.id[k], k);
+      const auto it = where.find(ids_[c]);
+      i = it == where.end() ? g.size() : it->second;
+    }
     if (i >= g.size())
       throw Error(fmt::format("trajectories: grain {} is no longer in the run", ids_[c]));
     for (int a = 0; a < 3; ++a) {

@@ -18,10 +18,11 @@ struct CostProfile {
   };
   std::vector<Entry> effects;  // in the simulation's effect order
   double integrator = 0;       // velocity Verlet halves, s
+  double reorder = 0;          // putting the grains in a new order (Simulation), s
   long long fluid_steps = 0, dem_steps = 0;
 
   double grain_side() const {
-    double s = integrator;
+    double s = integrator + reorder;
     for (const auto& e : effects)
       if (!e.liquid_side) s += e.grain_forces;
     return s;

@@ -10,6 +10,7 @@
 //   integrator first half (kick + drift), wrap periodic positions, zero the forces
 //   add_grain_forces on every effect
 //   integrator second half (kick)
+//   grain order: a new order an effect asks for (wanted_order) is applied to every effect
 // Scenes without grains or without a fluid skip the phases that have nothing to act on.
 #include <limits>
 #include <map>
@@ -17,6 +18,7 @@
 #include <string_view>
 #include <vector>
 
+#include "grains/Permutation.hpp"
 #include "sim/Archive.hpp"
 #include "sim/System.hpp"
 
@@ -63,6 +65,13 @@ class Effect {
   // Completes the recorded force `f` (what add_grain_forces added) with what the effect applies
   // implicitly, once every effect has added its forces (the added mass of the virtual mass).
   virtual void complete_grain_force(const System&, std::vector<Vec3>& /*f*/) const {}
+
+  // Grain order (Simulation::keep_grain_order): after every DEM step each effect may ask for the
+  // grains to be stored in a new order (the contacts do after rebuilding their neighbour list);
+  // the loop applies a non-empty answer to System::grains and hands it to reorder() on every
+  // effect, whose per-grain private state must follow it.
+  virtual Permutation wanted_order(const System&) { return {}; }
+  virtual void reorder(System&, const Permutation&) {}
 
   // Scalars for the time series (e.g. "contacts/count", "fluid/max_mass_residual").
   virtual void probe(const System&, std::map<std::string, double>&) const {}

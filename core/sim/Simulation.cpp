@@ -83,6 +83,19 @@ void Simulation::compute_grain_forces(bool record) {
   for (std::size_t k = 0; k < by.size(); ++k) by[k]->complete_grain_force(sys_, recorded_[k].force);
 }
 
+void Simulation::reorder(const Permutation& p) {
+  if (p.empty()) return;
+  sys_.grains.permute(p);
+  for (auto& e : effects_) e->reorder(sys_, p);
+  for (auto& r : recorded_) permute(r.force, p);
+  ++reorders_;
+}
+
+void Simulation::keep_grain_order() {
+  if (!keep_order_) return;
+  for (auto& e : effects_) reorder(e->wanted_order(sys_));
+}
+
 void Simulation::initialise() {
   sync_profile();
   for (auto& e : effects_) e->setup(sys_);
@@ -94,6 +107,7 @@ void Simulation::initialise() {
   }
   sys_.grains.clear_forces();  // as after the first half of every step
   compute_grain_forces(true);
+  keep_grain_order();
   initialised_ = true;
 }
 
@@ -125,6 +139,7 @@ void Simulation::step() {
       });
       compute_grain_forces(record_next_ && s + 1 == c.coupling_interval);
       timed(cost_.integrator, [&] { verlet_second_half(sys_); });
+      timed(cost_.reorder, [&] { keep_grain_order(); });
     }
     ++cost_.dem_steps;
     ++c.step;

@@ -32,6 +32,13 @@ class Simulation {
   std::vector<std::unique_ptr<Effect>>& effects() { return effects_; }
   Effect* find(std::string_view name) const;
 
+  // Grain order: on (the default), the grains are put in the order an effect asks for after each
+  // DEM step (the contacts' spatial order, dem/SpatialOrder.hpp); off, they stay as built.
+  void set_grain_order(bool on) { keep_order_ = on; }
+  // Puts the grains, every effect's per-grain state and the force record in the order `p`.
+  void reorder(const Permutation& p);
+  long long reorders() const { return reorders_; }  // permutations applied so far
+
   // The tightest step limits over all effects.
   StepLimit step_limit() const;
 
@@ -53,6 +60,7 @@ class Simulation {
 
  private:
   void compute_grain_forces(bool record);  // adds every effect's forces to cleared ones
+  void keep_grain_order();                 // applies the order an effect asks for
   void sync_profile();
   template <class F>
   void timed(double& total, F&& f);
@@ -62,6 +70,8 @@ class Simulation {
   bool record_next_ = false;  // record the forces of the next fluid step's last DEM step
   std::vector<RecordedForce> recorded_;
   bool profiling_ = false;
+  bool keep_order_ = true;
+  long long reorders_ = 0;
   CostProfile cost_;
 };
 
