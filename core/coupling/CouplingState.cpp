@@ -29,7 +29,7 @@ const std::vector<double>& cell_volumes(System& sys) {
 const GrainWeights& grain_weights(System& sys) {
   CouplingState& s = coupling_state(sys);
   if (!sys.fluid) throw Error("coupling: no fluid in the system");
-  if (s.weights_step == sys.clock.step && s.weights_grains == sys.grains.size() &&
+  if (s.weights_step == sys.clock.step && s.weights_ids == sys.grains.id &&
       s.weights.grains() == sys.grains.size())
     return s.weights;
   const Grid& grid = sys.fluid->grid;
@@ -41,7 +41,7 @@ const GrainWeights& grain_weights(System& sys) {
     s.bound_report = bound_void_fraction(grid, sys.grains, cell_volumes(sys), s.alpha_min,
                                          s.weights, s.bound_scratch);
   s.weights_step = sys.clock.step;
-  s.weights_grains = sys.grains.size();
+  s.weights_ids = sys.grains.id;
   return s.weights;
 }
 

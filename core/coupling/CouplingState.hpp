@@ -3,6 +3,7 @@
 // effect; without it, all of a grain sits in the cell of its centre), the grain-to-cell weights
 // for the current grain positions, and who has written the exchange terms of this fluid step.
 // It lives in System::coupling, so effects need no knowledge of each other or of scene order.
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -21,7 +22,9 @@ struct CouplingState {
   GrainWeights bound_scratch;   // the bound's working copy, kept for its memory
   BoundReport bound_report;     // of the last weights (sweeps, volume moved, entries)
   long long weights_step = -1;  // DEM step the weights belong to
-  std::size_t weights_grains = 0;
+  // The grains' ids in the order the weights list them: a new order (Simulation::reorder) or
+  // other grains make them stale even within the same step.
+  std::vector<std::int64_t> weights_ids;
   std::vector<double> cell_volume;   // of the fluid grid, cached
   std::vector<const void*> writers;  // effects that wrote the exchange terms in this pass
 };

@@ -113,11 +113,13 @@ TEST(Contacts, MomentumAndAngularMomentumConservedWithoutWalls) {
 TEST(Contacts, HistoryIsCarriedAcrossRebuildsBitForBit) {
   // Pair forces are summed in (i, j) order whatever the list holds, so a run whose list is
   // rebuilt hundreds of times must equal one that almost never rebuilds, if the springs carry.
+  // In a fixed grain order: a re-sort at each rebuild would change the order of the sums.
   auto run = [](double skin, long long& builds) {
     DemOptions o;
     o.gravity = true;
     o.skin = skin;
     Simulation sim = make_dem_simulation(falling_bed(), o);
+    sim.set_grain_order(false);
     for (int k = 0; k < 30000; ++k) sim.step();
     const auto* c = dynamic_cast<const Contacts*>(sim.find("contacts"));
     builds = c->neighbour_list()->builds();
@@ -144,7 +146,9 @@ TEST(Contacts, PairSlidingAcrossThePeriodicBoundaryFeelsNoBoundary) {
     o.walls = false;
     Simulation sim = make_dem_simulation(std::move(s), o);
     for (int k = 0; k < 300; ++k) sim.step();
-    return sim.system().grains;
+    GrainSet g = sim.system().grains;
+    g.permute(id_order(g.id));  // grain i is grain id i, whatever order the run kept them in
+    return g;
   };
   const GrainSet a = run(0.019), b = run(0.009);
   for (int i = 0; i < 2; ++i) {

@@ -184,6 +184,26 @@ TEST(GrainOrder, RunsInAnotherOrderAgreeToRoundOff) {
   EXPECT_GT(two->reorders(), one->reorders());
 }
 
+TEST(GrainOrder, ARunInSpatialOrderAgreesWithOneInTheGivenOrder) {
+  // Sorted at the start, right after the first fluid phases (the kernel weights of the given
+  // order must not be used for the sorted grains), then re-sorted as the list is rebuilt: the
+  // same falling grains as in the order they were generated in, to round-off.
+  auto sorted = build(), given = build();
+  given->set_grain_order(false);
+  for (int i = 0; i < 200; ++i) {
+    sorted->step();
+    given->step();
+  }
+  EXPECT_GT(sorted->reorders(), 1);
+  EXPECT_EQ(given->reorders(), 0);
+  const auto x1 = by_id(sorted->system().grains), x2 = by_id(given->system().grains);
+  double worst = 0, moved = 0;
+  for (const auto& [id, x] : x1) worst = std::max(worst, norm(x - x2.at(id)));
+  for (const auto& v : given->system().grains.velocity) moved = std::max(moved, norm(v));
+  EXPECT_GT(moved, 0.02);  // m/s: falling, g (1 - 1000/2500) 4 ms = 0.024 m/s
+  EXPECT_LT(worst, 1e-12);  // m, against grains of 2 mm
+}
+
 TEST(GrainOrder, IdsStayInPlaceInEverySnapshotWhileTheRunReSorts) {
   const auto dir = temp("run");
   std::filesystem::remove_all(dir);
