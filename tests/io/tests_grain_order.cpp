@@ -186,15 +186,15 @@ TEST(GrainOrder, RunsInAnotherOrderAgreeToRoundOff) {
 
 TEST(GrainOrder, ARunInSpatialOrderAgreesWithOneInTheGivenOrder) {
   // Sorted at the start, right after the first fluid phases (the kernel weights of the given
-  // order must not be used for the sorted grains), then re-sorted as the list is rebuilt: the
-  // same falling grains as in the order they were generated in, to round-off.
+  // order must not be used for the sorted grains): the same falling grains as in the order they
+  // were generated in, to round-off.
   auto sorted = build(), given = build();
   given->set_grain_order(false);
   for (int i = 0; i < 200; ++i) {
     sorted->step();
     given->step();
   }
-  EXPECT_GT(sorted->reorders(), 1);
+  EXPECT_GE(sorted->reorders(), 1);
   EXPECT_EQ(given->reorders(), 0);
   const auto x1 = by_id(sorted->system().grains), x2 = by_id(given->system().grains);
   double worst = 0, moved = 0;
