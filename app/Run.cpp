@@ -22,8 +22,8 @@ namespace bedshear::app {
 
 namespace {
 
-// Where the wall time went: the grain side (integrator, grain order, contacts, walls, gravity) and the liquid
-// side (every fluid phase and the fluid forces on the grains), then each effect.
+// Where the wall time went: the grain side (integrator, grain order, contacts, walls, gravity) and
+// the liquid side (every fluid phase and the fluid forces on the grains), then each effect.
 void print_cost(std::ostream& out, const CostProfile& c) {
   const double grains = c.grain_side(), liquid = c.liquid_side(), total = grains + liquid;
   if (!(total > 0)) return;

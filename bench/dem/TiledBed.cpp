@@ -27,7 +27,7 @@ Domain tile_domain(int k) {
 
 }  // namespace
 
-System settled_tile(const TileRun& run) {
+System settled_tile(long long steps) {
   Material glass;
   glass.name = "glass";
   System sys = single_material_system(glass, tile_domain(1), 1e-6);
@@ -53,13 +53,20 @@ System settled_tile(const TileRun& run) {
   small.seed = 2;
   generate_batch(large, 0, sys.domain.lo, sys.domain.hi, periodic, "large", sys.grains);
   generate_batch(small, 1, sys.domain.lo, sys.domain.hi, periodic, "small", sys.grains);
-  PeerRun settle;
-  Simulation sim = peer_simulation(std::move(sys), settle);
-  for (long long s = 0; s < run.settle_steps; ++s) sim.step();
-  if (run.shear_steps > 0) {
-    sim.effects().push_back(std::make_unique<TopDrag>(run.z_c, settle.mu, settle.U));
-    for (long long s = 0; s < run.shear_steps; ++s) sim.step();
-  }
+  Simulation sim = peer_simulation(std::move(sys), PeerRun{});
+  for (long long s = 0; s < steps; ++s) sim.step();
+  return std::move(sim.system());
+}
+
+System sheared_tile(const System& tile, long long steps, double z_c) {
+  System sys = single_material_system(tile.materials.at(0), tile.domain, tile.clock.dt);
+  sys.species = tile.species;
+  sys.grains = tile.grains;
+  PeerRun run;
+  run.shear = true;
+  run.z_c = z_c;
+  Simulation sim = peer_simulation(std::move(sys), run);
+  for (long long s = 0; s < steps; ++s) sim.step();
   return std::move(sim.system());
 }
 

@@ -7,18 +7,17 @@
 // grains generated at random places over the whole bed would be.
 #include <cstdint>
 
+#include "grains/GrainSet.hpp"
+
 #include "sim/System.hpp"
 
 namespace bedshear::bench {
 
-struct TileRun {
-  long long settle_steps = 150000;  // dt = 1e-6 s: the grains land and come to rest
-  long long shear_steps = 0;        // then top drag for this many steps (0: settled)
-  double z_c = 0.007;               // drag on grains above this height, m
-};
+// The tile after `steps` steps of dt = 1e-6 s under gravity.
+System settled_tile(long long steps);
 
-// The tile after its settling (and shearing) run.
-System settled_tile(const TileRun& run);
+// A copy of `tile` after `steps` steps of top drag on the grains above z_c (TopDrag).
+System sheared_tile(const System& tile, long long steps, double z_c);
 
 // k x k copies of `tile`, ids shuffled with `seed`.
 System tiled_bed(const System& tile, int k, std::uint64_t seed);

@@ -1,14 +1,17 @@
 // DEM cost per grain-step from 1 000 to 100 000 grains, with the grains in the order they were
 // generated in (random places: neighbours anywhere in memory) and kept in spatial order
 // (dem/SpatialOrder.hpp), alternating the two at each size in one run. Beds: TiledBed.hpp.
-// Prints one line per run (bench/dem/scaling.sh makes the table).
+// Prints one line per run (bench/dem/scaling.sh makes the table). The cost is the process's CPU
+// time (on a shared machine the wall time also counts the time other processes ran), the wall
+// time is printed beside it.
 // usage: bench_dem_scaling [GRAIN_STEPS [ROUNDS [k ...]]]
-//   GRAIN_STEPS: work per run (default 1e8: 1 000 steps of 100 000 grains), ROUNDS (default 1),
-//   k: tiles per side (default 1 2 3 4 6 8 10: 1 000 to 100 000 grains)
+//   GRAIN_STEPS: work per run (default 3e7: 300 steps of 100 000 grains, 200 at least),
+//   ROUNDS (default 1), k: tiles per side (default 1 2 4 6 8 10: 1 000 to 100 000 grains)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <fstream>
 #include <map>
 #include <string>
@@ -19,6 +22,13 @@
 #include "common/Error.hpp"
 
 namespace {
+
+// CPU time of this process, s.
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 // Peak resident memory of this process so far, bytes (Linux), 0 when unknown.
 double peak_resident_bytes() {
@@ -38,24 +48,27 @@ double peak_resident_bytes() {
 
 int main(int argc, char** argv) {
   using namespace bedshear;
-  const double work = argc > 1 ? std::atof(argv[1]) : 1e8;
+  const double work = argc > 1 ? std::atof(argv[1]) : 3e7;
   const int rounds = argc > 2 ? std::atoi(argv[2]) : 1;
   std::vector<int> ks;
   for (int a = 3; a < argc; ++a) ks.push_back(std::atoi(argv[a]));
-  if (ks.empty()) ks = {1, 2, 3, 4, 6, 8, 10};
+  if (ks.empty()) ks = {1, 2, 4, 6, 8, 10};
   try {
+    constexpr double z_c = 0.007;  // m: the drag acts on the top layers of the 10 mm bed
     std::map<std::string, System> tiles;
-    bench::TileRun settled, sheared;
-    sheared.shear_steps = 50000;  // 50 ms of top drag: the top layers move at about U
-    tiles.emplace("settled", bench::settled_tile(settled));
-    tiles.emplace("sheared", bench::settled_tile(sheared));
+    tiles.emplace("settled", bench::settled_tile(200000));  // 0.2 s: landed and at rest
+    // 50 ms of top drag: the top layers move at about U, the list is rebuilt every ~1 000 steps.
+    tiles.emplace("sheared", bench::sheared_tile(tiles.at("settled"), 50000, z_c));
+    for (const auto& [state, tile] : tiles)
+      std::fprintf(stderr, "tile %s: %zu grains, kinetic energy %.3e J\n", state.c_str(),
+                   tile.grains.size(), tile.grains.kinetic_energy());
     for (int r = 0; r < rounds; ++r)
       for (int k : ks)
         for (const auto& [state, tile] : tiles)
           for (const bool spatial : {false, true}) {
             bench::PeerRun run;
             run.shear = state == "sheared";
-            run.z_c = bench::TileRun{}.z_c;
+            run.z_c = z_c;
             Simulation sim = bench::peer_simulation(bench::tiled_bed(tile, k, 7), run);
             sim.set_grain_order(spatial);
             sim.set_profiling(true);
@@ -63,16 +76,19 @@ int main(int argc, char** argv) {
             const double n = static_cast<double>(sim.system().grains.size());
             const auto steps = static_cast<long long>(std::max(200.0, work / n));
             const auto t0 = std::chrono::steady_clock::now();
+            const double c0 = cpu_seconds();
             for (long long s = 0; s < steps; ++s) sim.step();
+            const double cpu = cpu_seconds() - c0;
             const double sec =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             std::map<std::string, double> p;
             for (const auto& e : sim.effects()) e->probe(sim.system(), p);
             std::printf(
                 "round %d state %s order %s grains %.0f steps %lld us_per_grain_step %.5f "
-                "builds %.0f reorders %lld reorder_share %.4f contacts_per_grain %.3f "
-                "peak_resident_MB %.1f\n",
+                "wall_us_per_grain_step %.5f builds %.0f reorders %lld reorder_share %.4f "
+                "contacts_per_grain %.3f peak_resident_MB %.1f\n",
                 r, state.c_str(), spatial ? "spatial" : "generated", n, steps,
+                1e6 * cpu / (n * static_cast<double>(steps)),
                 1e6 * sec / (n * static_cast<double>(steps)), p["contacts/neighbour_builds"],
                 sim.reorders(), sim.cost().reorder / sec, p["contacts/count"] / n,
                 peak_resident_bytes() / 1e6);

@@ -326,9 +326,8 @@ void Contacts::publish(const System& sys, std::vector<Dataset>& out) const {
       if (swapped) std::swap(a, b);
       rows.push_back({g.id[a], g.id[b], a, b, k, swapped ? -1.0 : 1.0});
     }
-  std::sort(rows.begin(), rows.end(), [](const Row& x, const Row& y) {
-    return x.ia != y.ia ? x.ia < y.ia : x.ib < y.ib;
-  });
+  std::sort(rows.begin(), rows.end(),
+            [](const Row& x, const Row& y) { return x.ia != y.ia ? x.ia < y.ia : x.ib < y.ib; });
   for (const Row& r : rows) {
     const Vec3 d = image(g.position[r.a], g.position[r.b]);
     const double dist = norm(d);

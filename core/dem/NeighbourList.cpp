@@ -97,7 +97,7 @@ void NeighbourList::build(const GrainSet& g, const Domain& d) {
 }
 
 void NeighbourList::permute(const Permutation& p, std::vector<std::int32_t>& slot_from,
-                           std::vector<std::int32_t>& flipped) {
+                            std::vector<std::int32_t>& flipped) {
   const std::size_t n = row_start_.size() - 1, m = nbr_.size();
   // Per old slot: its new row and column, whether the roles swap; then a counting sort by row.
   std::vector<std::int32_t> row(m), col(m), swap(m);

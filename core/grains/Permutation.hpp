@@ -3,8 +3,8 @@
 // grains are kept in a spatial order (dem/SpatialOrder.hpp) so that neighbours sit near in
 // memory; every holder of per-grain data (GrainSet, the effects' private state, the loop's force
 // record) applies the same Permutation, so that ids and everything keyed by them stay attached.
-#include <cstddef>
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <numeric>
 #include <utility>
@@ -51,7 +51,8 @@ inline Permutation id_order(const std::vector<std::int64_t>& id) {
   if (std::is_sorted(id.begin(), id.end())) return {};
   std::vector<std::int32_t> from(id.size());
   std::iota(from.begin(), from.end(), 0);
-  std::sort(from.begin(), from.end(), [&](std::int32_t a, std::int32_t b) { return id[a] < id[b]; });
+  std::sort(from.begin(), from.end(),
+            [&](std::int32_t a, std::int32_t b) { return id[a] < id[b]; });
   return Permutation::of(std::move(from));
 }
 

@@ -243,7 +243,8 @@ void RunOutput::write_snapshot(const System& sys,
 }
 
 // Each effect's recorded force, and the sums F_c (contact) and F_fp (fluid) of their groups.
-void RunOutput::write_grain_forces(h5::File& f, std::size_t grains, const Permutation& by_id) const {
+void RunOutput::write_grain_forces(h5::File& f, std::size_t grains,
+                                   const Permutation& by_id) const {
   struct Sum {
     std::string name, doc;
     std::vector<Vec3> force;

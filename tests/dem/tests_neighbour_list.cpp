@@ -5,23 +5,13 @@
 #include <set>
 
 #include "dem/NeighbourList.hpp"
-#include "grains/Generation.hpp"
+#include "tests/dem/RandomGrains.hpp"
 
 namespace bedshear {
 namespace {
 
 GrainSet random_grains(const Domain& d, long long n) {
-  GrainBatch b;
-  b.count = n;
-  b.diameter_mean = 2.5e-3;
-  b.diameter_std = 3e-4;
-  b.diameter_cut = 5e-4;
-  b.region_lo = d.lo;
-  b.region_hi = d.hi;
-  b.seed = 5;
-  GrainSet g;
-  generate_batch(b, 0, d.lo, d.hi, d.periodic, "g", g);
-  return g;
+  return test::random_grains(d, n, 2.5e-3, 3e-4, 5e-4, 5);
 }
 
 TEST(NeighbourList, EqualsBruteForceWithPeriodicImages) {

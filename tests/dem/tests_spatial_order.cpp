@@ -3,12 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <random>
 #include <set>
 
 #include "dem/NeighbourList.hpp"
 #include "dem/SpatialOrder.hpp"
-#include "grains/Generation.hpp"
+#include "tests/Shuffled.hpp"
+#include "tests/dem/RandomGrains.hpp"
 
 namespace bedshear {
 namespace {
@@ -22,27 +22,10 @@ Domain box() {
 }
 
 GrainSet random_grains(const Domain& d, long long n) {
-  GrainBatch b;
-  b.count = n;
-  b.diameter_mean = 2e-3;
-  b.diameter_std = 1e-4;
-  b.diameter_cut = 2e-4;
-  b.region_lo = d.lo;
-  b.region_hi = d.hi;
-  b.seed = 3;
-  GrainSet g;
-  generate_batch(b, 0, d.lo, d.hi, d.periodic, "g", g);
-  return g;
+  return test::random_grains(d, n, 2e-3, 1e-4, 2e-4, 3);
 }
 
-// A permutation drawn from `seed` (Fisher-Yates, the same on every library).
-Permutation shuffled(std::size_t n, unsigned seed) {
-  std::vector<std::int32_t> from(n);
-  for (std::size_t k = 0; k < n; ++k) from[k] = static_cast<std::int32_t>(k);
-  std::mt19937 rng(seed);
-  for (std::size_t i = n - 1; i > 0; --i) std::swap(from[i], from[rng() % (i + 1)]);
-  return Permutation::of(from);
-}
+using test::shuffled;
 
 TEST(SpatialOrder, MortonIndexInterleavesTheBits) {
   EXPECT_EQ(morton_index(1, 0, 0), 1u);

@@ -10,7 +10,6 @@
 #include <cstring>
 #include <filesystem>
 #include <map>
-#include <random>
 
 #include "effects/Registry.hpp"
 #include "io/Checkpoint.hpp"
@@ -20,6 +19,7 @@
 #include "scene/Build.hpp"
 #include "scene/Fingerprint.hpp"
 #include "scene/SceneReader.hpp"
+#include "tests/Shuffled.hpp"
 
 using namespace bedshear;
 
@@ -85,13 +85,7 @@ std::filesystem::path temp(const std::string& name) {
          ("bedshear_grain_order_" + name + "_" + std::to_string(::getpid()));
 }
 
-Permutation shuffled(std::size_t n, unsigned seed) {
-  std::vector<std::int32_t> from(n);
-  for (std::size_t k = 0; k < n; ++k) from[k] = static_cast<std::int32_t>(k);
-  std::mt19937 rng(seed);
-  for (std::size_t i = n - 1; i > 0; --i) std::swap(from[i], from[rng() % (i + 1)]);
-  return Permutation::of(from);
-}
+using test::shuffled;
 
 // Every dataset of an HDF5 file, numbers as doubles (ids and counts are exact in a double).
 std::map<std::string, std::vector<double>> datasets(const std::string& path) {
@@ -200,7 +194,7 @@ TEST(GrainOrder, ARunInSpatialOrderAgreesWithOneInTheGivenOrder) {
   double worst = 0, moved = 0;
   for (const auto& [id, x] : x1) worst = std::max(worst, norm(x - x2.at(id)));
   for (const auto& v : given->system().grains.velocity) moved = std::max(moved, norm(v));
-  EXPECT_GT(moved, 0.02);  // m/s: falling, g (1 - 1000/2500) 4 ms = 0.024 m/s
+  EXPECT_GT(moved, 0.02);   // m/s: falling, g (1 - 1000/2500) 4 ms = 0.024 m/s
   EXPECT_LT(worst, 1e-12);  // m, against grains of 2 mm
 }
 
