@@ -23,6 +23,10 @@
 
 namespace {
 
+double work_done(double grains, long long steps) {
+  return grains * static_cast<double>(steps);
+}
+
 // CPU time of this process, s.
 double cpu_seconds() {
   timespec t{};
@@ -92,6 +96,16 @@ int main(int argc, char** argv) {
                 1e6 * sec / (n * static_cast<double>(steps)), p["contacts/neighbour_builds"],
                 sim.reorders(), sim.cost().reorder / sec, p["contacts/count"] / n,
                 peak_resident_bytes() / 1e6);
+            // Where the time goes, per grain-step (CostProfile, wall time): the integrator only
+            // streams through the arrays, the contacts also gather the partners' data.
+            const CostProfile& c = sim.cost();
+            std::string split =
+                "integrator " + std::to_string(1e6 * c.integrator / work_done(n, steps));
+            for (const auto& e : c.effects)
+              split +=
+                  " " + e.effect + " " + std::to_string(1e6 * e.grain_forces / work_done(n, steps));
+            std::fprintf(stderr, "split us/grain-step (%s, %s, %.0f grains): %s\n", state.c_str(),
+                         spatial ? "spatial" : "generated", n, split.c_str());
             std::fflush(stdout);
           }
   } catch (const Error& e) {
