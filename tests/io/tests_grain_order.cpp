@@ -146,6 +146,26 @@ TEST(GrainOrder, APermutationChangesNoOutputKeyedById) {
   ASSERT_EQ(da.size(), db.size());
   EXPECT_TRUE(da.count("contacts/i") && da.count("grains/force_drag") && da.count("fluid/alpha"));
   for (const auto& [name, v] : da) EXPECT_TRUE(same_bits(v, db.at(name))) << name;
+  // Grains by id; each pair as (larger id, smaller), sorted, then the walls' rows by grain.
+  const auto& id = da.at("grains/id");
+  for (std::size_t k = 0; k < id.size(); ++k) EXPECT_EQ(id[k], static_cast<double>(k));
+  const auto& ci = da.at("contacts/i");
+  const auto& cj = da.at("contacts/j");
+  std::size_t pairs = 0;
+  while (pairs < ci.size() && cj[pairs] >= 0) ++pairs;
+  EXPECT_GT(pairs, 10u);
+  for (std::size_t k = 0; k < pairs; ++k) {
+    EXPECT_GT(ci[k], cj[k]);
+    if (k > 0) {
+      EXPECT_TRUE(ci[k - 1] < ci[k] || (ci[k - 1] == ci[k] && cj[k - 1] < cj[k]));
+    }
+  }
+  for (std::size_t k = pairs; k < ci.size(); ++k) {  // walls: by grain, then wall index
+    EXPECT_LT(cj[k], 0.0);
+    if (k > pairs) {
+      EXPECT_TRUE(ci[k - 1] < ci[k] || (ci[k - 1] == ci[k] && cj[k - 1] > cj[k]));
+    }
+  }
   // The time series: probes are sums over grains, taken in the new order: equal to round-off.
   const auto ta = datasets((a / "timeseries.h5").string());
   const auto tb = datasets((b / "timeseries.h5").string());
