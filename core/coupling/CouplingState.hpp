@@ -1,8 +1,8 @@
 #pragma once
 // State shared by the coupling effects of one System: the kernel (installed by the void-fraction
 // effect; without it, all of a grain sits in the cell of its centre), the grain-to-cell weights
-// for the current grain positions, and who has written the exchange terms of this fluid step.
-// It lives in System::coupling, so effects need no knowledge of each other or of scene order.
+// for the current grain positions. It lives in System::coupling, so effects need no knowledge of
+// each other.
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -25,8 +25,7 @@ struct CouplingState {
   // The grains' ids in the order the weights list them: a new order (Simulation::reorder) or
   // other grains make them stale even within the same step.
   std::vector<std::int64_t> weights_ids;
-  std::vector<double> cell_volume;   // of the fluid grid, cached
-  std::vector<const void*> writers;  // effects that wrote the exchange terms in this pass
+  std::vector<double> cell_volume;  // of the fluid grid, cached
 };
 
 // The coupling state of `sys`, created on first use.
@@ -34,10 +33,6 @@ CouplingState& coupling_state(System& sys);
 
 // The weights for the grains' current positions (recomputed once per DEM step). Requires a fluid.
 const GrainWeights& grain_weights(System& sys);
-
-// Called by each effect that adds to fluid->beta, beta_up or explicit_force, before it adds:
-// zeroes them at the start of each before_fluid pass (the first writer, whatever the scene order).
-void begin_exchange(System& sys, const void* writer);
 
 // Cell volumes of the fluid grid.
 const std::vector<double>& cell_volumes(System& sys);
