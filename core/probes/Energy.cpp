@@ -128,4 +128,8 @@ void Energy::load(const StateReader& r) {
   first_weight_ = 1.0;  // the restored evaluation's first half is in the saved totals
 }
 
+void Energy::reorder(System& /*sys*/, const Permutation& p) {
+  permute(x_prev_, p);
+}
+
 }  // namespace bedshear

@@ -26,6 +26,7 @@ class Energy final : public Effect {
   std::string_view name() const override { return "energy"; }
   void setup(System& sys) override;
   void grain_forces_added(System& sys) override;
+  void reorder(System& sys, const Permutation& p) override;  // x_prev_ follows the grains
   void probe(const System& sys, std::map<std::string, double>& out) const override;
   void save(StateWriter& w) const override;
   void load(const StateReader& r) override;

@@ -109,6 +109,19 @@ void Simulation::fluid_step(bool advance) {
     timed(cost_.effects[k].to_grains, [&] { effects_[k]->cells_to_grains(sys_); });
 }
 
+void Simulation::reorder(const Permutation& p) {
+  if (p.empty()) return;
+  sys_.grains.permute(p);
+  for (auto& e : effects_) e->reorder(sys_, p);
+  for (auto& r : recorded_) permute(r.force, p);
+  ++reorders_;
+}
+
+void Simulation::keep_grain_order() {
+  if (!keep_order_) return;
+  for (auto& e : effects_) reorder(e->wanted_order(sys_));
+}
+
 void Simulation::initialise() {
   sync_profile();
   for (auto& e : effects_) e->setup(sys_);
@@ -117,6 +130,7 @@ void Simulation::initialise() {
   if (sys_.fluid) fluid_step(false);  // the exchange and samples of the initial state
   sys_.grains.clear_forces();         // as after the first half of every step
   compute_grain_forces(true);
+  keep_grain_order();
   initialised_ = true;
 }
 
@@ -138,6 +152,7 @@ void Simulation::step() {
       });
       compute_grain_forces(record_next_ && s + 1 == c.coupling_interval);
       timed(cost_.integrator, [&] { verlet_second_half(sys_); });
+      timed(cost_.reorder, [&] { keep_grain_order(); });
     }
     ++cost_.dem_steps;
     ++c.step;
