@@ -197,8 +197,11 @@ void read_grains(const h5::File& f, System& s) {
     if (sp[i] < 0 || sp[i] >= static_cast<std::int64_t>(s.species.size()))
       damaged(fmt::format("dataset grains/species row {} is {}, the scene has {} species", i, sp[i],
                           s.species.size()));
-    if (fx[i] != 0 && fx[i] != 1)
-      damaged(fmt::format("dataset grains/fixed row {} is {}, not 0 or 1", i, fx[i]));
+    if (fx[i] != GrainSet::kFree && fx[i] != GrainSet::kHeld && fx[i] != GrainSet::kPrescribed)
+      damaged(
+          fmt::format("dataset grains/fixed row {} is {}, not {} (free), {} (held) or {} "
+                      "(prescribed)",
+                      i, fx[i], GrainSet::kFree, GrainSet::kHeld, GrainSet::kPrescribed));
   }
   std::vector<std::int64_t> sorted = id;
   std::sort(sorted.begin(), sorted.end());

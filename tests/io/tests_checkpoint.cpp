@@ -6,6 +6,8 @@
 // part of its state in save() fails.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <unistd.h>
 #include <cstring>
 #include <filesystem>
@@ -210,6 +212,34 @@ TEST(Checkpoint, RestartContinuesBitForBitInTheShearedScenesSetUp) {
   text.replace(text.find("lid_velocity = [[0.0, 0.05]]"), 28,
                "lid_velocity = [[0.0, 0.0], [0.004, 0.106]]");
   expect_restart_bit_for_bit(text, 150);
+}
+
+TEST(Checkpoint, RestartContinuesBitForBitWithHeldAndPrescribedGrains) {
+  // Every effect, plus a held grain above the bed and one prescribed to drift through the liquid.
+  const auto reg = builtin_effects();
+  const auto names = reg.names();
+  std::string text = scene_with({names.begin(), names.end()}, reg);
+  const std::string extra = R"(
+[[grains]]
+species = "held"
+material = "glass"
+positions = [[0.003, 0.003, 0.012]]
+diameters = [3e-3]
+fixed = true
+
+[[grains]]
+species = "prescribed"
+material = "glass"
+positions = [[0.006, 0.006, 0.02]]
+diameters = [3e-3]
+velocities = [[0.01, 0.0, 0.0]]
+prescribed = true
+)";
+  text.insert(text.find("[effects.gravity]"), extra);
+  const auto sim = expect_restart_bit_for_bit(text, 150);
+  const GrainSet& g = sim->system().grains;
+  EXPECT_EQ(std::count(g.fixed.begin(), g.fixed.end(), GrainSet::kHeld), 1);
+  EXPECT_EQ(std::count(g.fixed.begin(), g.fixed.end(), GrainSet::kPrescribed), 1);
 }
 
 TEST(Checkpoint, SameSceneGivesTheSameBits) {
