@@ -1,9 +1,10 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """The reduced campaign side by side with the paper: reads each run's `bedshear analyze` output
-(analysis.h5), checks that its measured theta/theta_c is the paper's and that a bedload layer
-moves, and writes the Markdown page. Exit status 1 when a check fails (the page is written).
+(analysis.h5), checks that its film and its theta/theta_c are the paper's and that a bedload
+layer moves, and writes the Markdown page and the checks, one line per run ("pass" or "FAIL"),
+to CHECKS. The workflow's `check` rule fails on a FAIL line; the page is kept either way.
 
-    scripts/compare_paper.py workflow/reduced.yaml docs/reduced_campaign.md
+    scripts/compare_paper.py workflow/reduced.yaml docs/reduced_campaign.md CHECKS
 """
 import math
 import sys
@@ -95,7 +96,7 @@ def fmt(x, err=None, digits=3):
     return s + (f" ± {err:.2g}" if err is not None and math.isfinite(err) else "")
 
 
-def main(config_path, page):
+def main(config_path, page, checks_path):
     cfg = yaml.safe_load(open(config_path))
     runs = cfg["runs"]
     rel = cfg["theta_relative_uncertainty"]
@@ -177,11 +178,14 @@ def main(config_path, page):
             "  the /2, which is the d used here (the solid-volume-weighted mean diameter)."]
     with open(page, "w") as fh:
         fh.write("\n".join(out) + "\n")
+    with open(checks_path, "w") as fh:
+        fh.write("\n".join(checks) + "\n")
     print("\n".join(checks))
-    return 1 if failed else 0
+    print("some checks FAIL" if failed else "every check passes")
+    return 0
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 3:
+    if len(sys.argv) != 4:
         sys.exit(__doc__)
-    sys.exit(main(sys.argv[1], sys.argv[2]))
+    sys.exit(main(sys.argv[1], sys.argv[2], sys.argv[3]))
