@@ -14,6 +14,10 @@
 
 namespace bedshear {
 
+// The void fraction of the densest packing of equal spheres, 1 - pi/(3 sqrt 2) (Kepler): a kernel
+// reports less only where cells are smaller than a grain.
+inline constexpr double kDensestPackingAlpha = 0.2595;
+
 struct CouplingState {
   std::unique_ptr<VoidFractionKernel> kernel;  // null: centre cell
   double alpha_min = 0.0;                      // bound on the void fraction (0: no bound)
@@ -26,6 +30,11 @@ struct CouplingState {
   // other grains make them stale even within the same step.
   std::vector<std::int64_t> weights_ids;
   std::vector<double> cell_volume;  // of the fluid grid, cached
+  // The drag's return-flow answer for the pressure-gradient force (Drag, return_flow =
+  // "implicit"): per grain K (1 - alpha)/alpha^2, N s/m, and the velocity the liquid saw, m/s.
+  // Written in add_exchange, read in cells_to_grains of the same fluid step; empty when lagged.
+  std::vector<double> return_flow_k;
+  std::vector<Vec3> return_flow_vref;
 };
 
 // The coupling state of `sys`, created on first use.

@@ -19,16 +19,28 @@ SectionSchema Drag::schema() {
                   "Ergun/Wen-Yu (Gidaspow 1994); beetstra: Beetstra et al. 2007; stokes: 3 pi mu d")
                .def(std::string("difelice")),
            boolean("two_way", "false: the liquid does not feel the drag (one-way, for checks)")
-               .def(true)},
+               .def(true),
+           choice("return_flow", {"implicit", "lagged"},
+                  "implicit: the grains feel at once the return flow their own velocity change "
+                  "drives through a packed bed (drag K (1-alpha)/alpha and, with "
+                  "pressure_gradient, K (1-alpha)/alpha^2 on dv_p since the fluid step); lagged: "
+                  "the liquid answers a fluid step later (unstable in a settled bed when "
+                  "dt_f K/(m alpha^2) >> 1)")
+               .def(std::string("implicit"))},
           {"fluid"}};
 }
 
 Drag::Drag(const Params& p, System&)
-    : law_(make_drag_law(p.text("law"), "drag.law")), two_way_(p.boolean("two_way")) {}
+    : law_(make_drag_law(p.text("law"), "drag.law")),
+      two_way_(p.boolean("two_way")),
+      implicit_return_(p.text("return_flow") == "implicit") {}
 
 void Drag::resize(std::size_t n) {
   if (k_.size() == n) return;
   k_.assign(n, 0.0);
+  kr_.assign(n, 0.0);
+  vseen_.assign(n, {});
+  vsum_.assign(n, {});
   uf_.assign(n, {});
   vref_.assign(n, {});
   ledger_.assign(n, {});
@@ -44,6 +56,9 @@ void Drag::add_exchange(System& sys) {
   const GrainWeights& w = grain_weights(sys);
   const std::vector<double>& vol = cell_volumes(sys);
   const double dt_next = sys.clock.fluid_dt();
+  CouplingState& cs = coupling_state(sys);
+  cs.return_flow_k.assign(implicit_return_ ? g.size() : 0, 0.0);
+  cs.return_flow_vref.assign(implicit_return_ ? g.size() : 0, Vec3{});
   for (std::size_t i = 0; i < g.size(); ++i) {
     // What the grain got during the last interval minus what the liquid gave for it.
     if (!g.fixed[i]) pending_[i] += ledger_[i] - (promised_dt_ * k_[i]) * (uf_[i] - vref_[i]);
@@ -54,6 +69,18 @@ void Drag::add_exchange(System& sys) {
     k_[i] = law_->coefficient({2 * g.radius[i], a, norm(u - v), f.density, f.viscosity});
     vref_[i] = v;
     uf_[i] = u;
+    // The liquid's continuity saw the grains move over the last interval (alpha's change), so
+    // the return flow it drives answers their mean velocity then, not v(t_n).
+    vseen_[i] = vsum_count_ > 0 ? (1.0 / static_cast<double>(vsum_count_)) * vsum_[i] : v;
+    vsum_[i] = {};
+    // A packed bed's alpha: below the densest packing alpha only reflects cells smaller than
+    // a grain.
+    const double ab = std::max(a, kDensestPackingAlpha);
+    kr_[i] = implicit_return_ && !g.fixed[i] ? k_[i] * (1 - ab) / ab : 0.0;
+    if (implicit_return_) {
+      cs.return_flow_k[i] = kr_[i] / ab;
+      cs.return_flow_vref[i] = vseen_[i];
+    }
     if (two_way_) {
       w.spread(i, k_[i], vol, f.beta);
       w.spread(i, k_[i] * v, vol, f.beta_up);
@@ -61,6 +88,7 @@ void Drag::add_exchange(System& sys) {
     }
   }
   promised_dt_ = 0;
+  vsum_count_ = 0;
 }
 
 void Drag::fluid_advanced(System&, double dt) {
@@ -86,10 +114,15 @@ void Drag::add_grain_forces(System& sys) {
   const double h = eval_weight_ * sys.clock.dt;
   for (std::size_t i = 0; i < g.size(); ++i) {
     const Vec3 v = g.motion_velocity(i);
-    const Vec3 F = k_[i] * (uf_[i] - v);
+    // The answer follows the interval's running mean: the return flow answers the grains'
+    // drift, not their rattling within it (which the liquid at the fluid step cannot see).
+    const Vec3 vmean = (1.0 / static_cast<double>(vsum_count_ + 1)) * (vsum_[i] + v);
+    const Vec3 F = k_[i] * (uf_[i] - v) - kr_[i] * (vmean - vseen_[i]);
     g.force[i] += F;
     if (!g.fixed[i]) ledger_[i] += h * F;  // fixed grains pass their drag to their support
+    vsum_[i] += v;
   }
+  ++vsum_count_;
   eval_weight_ = 1.0;
 }
 
@@ -131,7 +164,8 @@ void Drag::probe(const System& sys, std::map<std::string, double>& out) const {
   double kmax = 0;
   for (std::size_t i = 0; i < k_.size() && i < sys.grains.size(); ++i) {
     const Vec3 v = sys.grains.motion_velocity(i);
-    F += k_[i] * (uf_[i] - v);
+    F += k_[i] * (uf_[i] - v) -
+         kr_[i] * ((1.0 / static_cast<double>(vsum_count_)) * vsum_[i] - vseen_[i]);
     kmax = std::max(kmax, k_[i]);
   }
   out["drag/force_x"] = F.x;
@@ -148,6 +182,9 @@ void Drag::save(StateWriter& w) const {
   w.put("drag/pending", flatten(pending_));
   w.put("drag/promised_dt", std::vector<double>{promised_dt_});
   w.put("drag/eval_weight", std::vector<double>{eval_weight_});
+  w.put("drag/vseen", flatten(vseen_));
+  w.put("drag/vsum", flatten(vsum_));
+  w.put("drag/vsum_count", std::vector<double>{static_cast<double>(vsum_count_)});
 }
 
 void Drag::load(const StateReader& r) {
@@ -161,13 +198,26 @@ void Drag::load(const StateReader& r) {
   // A restart evaluates no forces before its first step: the weight goes on as it was.
   eval_weight_ = r.get_real("drag/eval_weight").at(0);
   const std::size_t n = k_.size();
-  if (uf_.size() != n || vref_.size() != n || ledger_.size() != n || pending_.size() != n)
+  kr_.assign(n, 0.0);  // recomputed by add_exchange before the next grain force
+  vseen_.assign(n, {});
+  vsum_.assign(n, {});
+  vsum_count_ = 0;
+  if (r.has("drag/vsum")) {
+    vseen_ = unflatten(r.get_real("drag/vseen"));
+    vsum_ = unflatten(r.get_real("drag/vsum"));
+    vsum_count_ = static_cast<long long>(r.get_real("drag/vsum_count").at(0));
+  }
+  if (uf_.size() != n || vref_.size() != n || vsum_.size() != n || vseen_.size() != n ||
+      ledger_.size() != n || pending_.size() != n)
     throw InputError("drag", "the saved drag arrays differ in length",
                      "restart from a checkpoint written by a run of this scene");
 }
 
 void Drag::reorder(System& /*sys*/, const Permutation& p) {
   permute(k_, p);
+  permute(kr_, p);
+  permute(vseen_, p);
+  permute(vsum_, p);
   permute(uf_, p);
   permute(vref_, p);
   permute(ledger_, p);

@@ -11,6 +11,20 @@
 // Because v_p changes during the DEM steps, what the grains received differs slightly from what
 // the liquid gave; that difference is kept per grain and handed to the liquid (explicit_force)
 // in the next fluid step, so the exchange is exactly equal and opposite over the run.
+//
+// Return flow (return_flow = "implicit"). In a packed bed a grain cannot move without pushing
+// liquid back through its neighbours: with the bed's solid flux (1 - alpha) v_p the liquid
+// returns at u = -(1 - alpha) v_p / alpha, so the drag on the grain changes by
+// -K (1 - alpha)/alpha dv_p and, through the pressure that drives the return flow, the
+// pressure-gradient force by -K (1 - alpha)/alpha^2 dv_p (one-dimensional continuity and the
+// liquid's drag-pressure balance; their sum is the hindered-settling resistance of the mixture).
+// The liquid answers only at the next fluid step, from the grains' motion over the interval
+// before it; held over a step with dt_f K/(m alpha^2) >> 1 that answer overshoots and grows (a
+// settled bed at the paper's 1e-4 s). "implicit" applies it at once on the drift
+// dv_p = <v_p> - v_seen: <v_p> the running mean of the grain's velocity over this interval,
+// v_seen its mean over the last one. It vanishes for steady grains and in clear liquid
+// (alpha -> 1), and the drag part's impulse reaches the liquid by the ledger.
+// docs/coupling.md, "Time stepping and stability".
 #include <memory>
 
 #include "common/Params.hpp"
@@ -47,7 +61,12 @@ class Drag final : public Effect {
   void resize(std::size_t n);
   std::unique_ptr<DragLaw> law_;
   bool two_way_ = true;
+  bool implicit_return_ = true;
   std::vector<double> k_;      // K of each grain for this fluid step, N s/m
+  std::vector<double> kr_;     // K (1 - alpha)/alpha, the return flow's drag, N s/m
+  std::vector<Vec3> vseen_;    // mean grain velocity over the interval before the fluid step
+  std::vector<Vec3> vsum_;     // sum of the grain velocities of this interval's evaluations
+  long long vsum_count_ = 0;   // evaluations in vsum_
   std::vector<Vec3> uf_;       // fluid velocity at each grain, m/s
   std::vector<Vec3> vref_;     // grain velocity the liquid's drag used, m/s
   std::vector<Vec3> ledger_;   // impulse given to each grain since the last fluid step, N s

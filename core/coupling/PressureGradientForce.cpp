@@ -1,5 +1,8 @@
 #include "coupling/PressureGradientForce.hpp"
 
+#include "common/Error.hpp"
+#include "common/Flatten.hpp"
+#include "coupling/CouplingState.hpp"
 #include "coupling/FluidSample.hpp"
 
 namespace bedshear {
@@ -11,18 +14,85 @@ SectionSchema PressureGradientForce::schema() {
           {"fluid"}};
 }
 
+void PressureGradientForce::add_exchange(System& sys) {
+  // Along the periodic directions the pressure's force sums to zero over the box, so the return
+  // flow's answer given to the grains since the last fluid step goes to the liquid over this
+  // step, spread by liquid volume (as a uniform mean pressure gradient would push it). Along z
+  // the walls carry the pressure's momentum: given to the liquid there it would raise a
+  // hydrostatic pressure that pushes the grains again, and that feedback grows (measured).
+  if (impulse_ == Vec3{}) return;
+  FluidField& f = *sys.fluid;
+  const std::vector<double>& vol = cell_volumes(sys);
+  double liquid = 0;
+  for (std::size_t c = 0; c < vol.size(); ++c) liquid += f.alpha[c] * vol[c];
+  Vec3 density = (-1.0 / (sys.clock.fluid_dt() * liquid)) * impulse_;
+  density.z = 0;
+  for (std::size_t c = 0; c < vol.size(); ++c) f.explicit_force[c] += f.alpha[c] * density;
+}
+
+void PressureGradientForce::fluid_advanced(System&, double) {
+  given_z_ += impulse_.z;
+  impulse_ = {};
+}
+
+void PressureGradientForce::probe(const System&, std::map<std::string, double>& out) const {
+  out["pressure_gradient/return_impulse_z"] = given_z_ + impulse_.z;
+}
+
 void PressureGradientForce::cells_to_grains(System& sys) {
   sample_at_grains(sys, sys.fluid->grad_p, grad_p_);
+  const CouplingState& cs = coupling_state(sys);
+  kr_ = cs.return_flow_k;
+  vref_ = cs.return_flow_vref;
+  vsum_.assign(kr_.size(), Vec3{});
+  vcount_ = 0;
 }
 
 void PressureGradientForce::add_grain_forces(System& sys) {
   GrainSet& g = sys.grains;
   if (grad_p_.size() != g.size()) return;
   for (std::size_t i = 0; i < g.size(); ++i) g.force[i] -= g.volume(i) * grad_p_[i];
+  if (kr_.size() == g.size()) {
+    const double h = eval_weight_ * sys.clock.dt;
+    for (std::size_t i = 0; i < g.size(); ++i) {
+      const Vec3 v = g.motion_velocity(i);
+      vsum_[i] += v;
+      const Vec3 F = kr_[i] * ((1.0 / static_cast<double>(vcount_ + 1)) * vsum_[i] - vref_[i]);
+      g.force[i] -= F;
+      impulse_ -= h * F;
+    }
+    ++vcount_;
+  }
+  eval_weight_ = 1.0;
 }
 
 void PressureGradientForce::reorder(System& /*sys*/, const Permutation& p) {
   permute(grad_p_, p);
+  permute(kr_, p);
+  permute(vref_, p);
+  permute(vsum_, p);
+}
+
+void PressureGradientForce::save(StateWriter& w) const {
+  w.put("pressure_gradient/return_impulse",
+        std::vector<double>{impulse_.x, impulse_.y, impulse_.z});
+  w.put("pressure_gradient/eval_weight", std::vector<double>{eval_weight_});
+  w.put("pressure_gradient/given_z", std::vector<double>{given_z_});
+  w.put("pressure_gradient/vsum", flatten(vsum_));
+  w.put("pressure_gradient/vcount", std::vector<double>{static_cast<double>(vcount_)});
+}
+
+void PressureGradientForce::load(const StateReader& r) {
+  if (!r.has("pressure_gradient/return_impulse")) return;
+  const std::vector<double> j = r.get_real("pressure_gradient/return_impulse");
+  if (j.size() != 3)
+    throw InputError("pressure_gradient", "the saved return-flow impulse is not a vector",
+                     "restart from a checkpoint written by a run of this scene");
+  impulse_ = {j[0], j[1], j[2]};
+  eval_weight_ = r.get_real("pressure_gradient/eval_weight").at(0);
+  given_z_ = r.get_real("pressure_gradient/given_z").at(0);
+  vsum_ = unflatten(r.get_real("pressure_gradient/vsum"));
+  vcount_ = static_cast<long long>(r.get_real("pressure_gradient/vcount").at(0));
 }
 
 }  // namespace bedshear

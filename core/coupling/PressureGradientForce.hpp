@@ -15,15 +15,29 @@ class PressureGradientForce final : public Effect {
   PressureGradientForce(const Params&, System&) {}
   std::string_view name() const override { return "pressure_gradient"; }
   bool liquid_side() const override { return true; }
+  void add_exchange(System& sys) override;
+  void fluid_advanced(System& sys, double dt) override;
   void cells_to_grains(System& sys) override;
   void add_grain_forces(System& sys) override;
   void reorder(System& sys, const Permutation& p) override;  // the per-grain arrays follow
+  void probe(const System& sys, std::map<std::string, double>& out) const override;
+  void save(StateWriter& w) const override;
+  void load(const StateReader& r) override;
+  // The return flow's impulse given to the grains that the liquid has not yet taken, N s.
+  Vec3 pending_impulse() const { return impulse_; }
   GrainForce grain_force() const override {
     return {"force_pressure", "fluid", "pressure-gradient force -V_p grad p on each grain"};
   }
 
  private:
   std::vector<Vec3> grad_p_;  // at each grain, Pa/m
+  std::vector<double> kr_;    // the return flow's pressure answer, N s/m (empty: lagged)
+  std::vector<Vec3> vref_;    // the velocity it answers from, m/s
+  std::vector<Vec3> vsum_;    // sum of the grains' velocities over this interval, m/s
+  long long vcount_ = 0;      // evaluations in vsum_
+  Vec3 impulse_;              // of that answer since the last fluid step, N s
+  double eval_weight_ = 0.5;  // the first force evaluation of a run is half-applied by Verlet
+  double given_z_ = 0;        // z impulse of that answer over the finished fluid steps, N s
 };
 
 }  // namespace bedshear

@@ -36,34 +36,31 @@ namespace {
 
 // The divided kernel puts 1/29 of a grain at each satellite point, so alpha jumps whenever a
 // satellite crosses a face, and continuity turns the jump into a liquid jet of about
-// (jump) h / dt_fluid. Measured on a settled bed under the liquid: a jump of 0.04 (the paper's
-// cells) runs; 0.33 (half the paper's cells) drives the liquid to 25-165 m/s at every coupling
-// interval from 100 to 10, so a scene with moving grains is refused (docs/coupling.md).
-constexpr double kMaxSatelliteJump = 0.1;
+// (jump) h / dt_fluid. Measured on the reduced settled bed under the liquid with the implicit
+// return flow: a jump of 0.04 (the paper's cells) gives jets of 1-6 m/s, 0.33 (half the paper's
+// cells) 6-8 m/s, against 0.1 mm/s with the Gaussian kernel (docs/coupling.md).
+constexpr double kMaxSatelliteJump = 0.03;
 
 }  // namespace
 
-void VoidFraction::validate(const System& sys) const {
-  // Fixed grains never cross a face: the divided kernel is safe for them in any cells.
+std::vector<std::string> VoidFraction::advice(const System& sys) const {
+  // Fixed grains never cross a face: the divided kernel is exact for them in any cells.
   const auto& fixed = sys.grains.fixed;
   if (!divided_ || !sys.fluid || std::all_of(fixed.begin(), fixed.end(), [](int f) { return f; }))
-    return;
+    return {};
   const Grid& grid = sys.fluid->grid;
   double cell = grid.volume(0), grain = 0;
   for (int k = 0; k < grid.nz; ++k) cell = std::min(cell, grid.volume(k));
   for (std::size_t i = 0; i < sys.grains.size(); ++i) grain = std::max(grain, sys.grains.volume(i));
   const auto points = static_cast<double>(VoidFractionDivided::unit_offsets().size());
   const double jump = grain / (points * cell);
-  if (jump > kMaxSatelliteJump)
-    throw InputError(
-        "kernel",
-        fmt::format("'divided' with cells of {:.3g} mm^3 and grains up to {:.3g} mm^3: one "
-                    "satellite crossing a face changes alpha by {:.2g} (above {:g}), which the "
-                    "liquid's continuity turns into jets",
-                    cell * 1e9, grain * 1e9, jump, kMaxSatelliteJump),
-        fmt::format("use kernel = \"gaussian\" (mesh-independent), or cells of at least {:.3g} "
-                    "mm^3",
-                    grain / (points * kMaxSatelliteJump) * 1e9));
+  if (jump <= kMaxSatelliteJump) return {};
+  return {fmt::format(
+      "kernel = \"divided\" with cells of {:.3g} mm^3 and grains up to {:.3g} mm^3: one "
+      "satellite crossing a face changes alpha by {:.2g}, which the liquid's continuity turns "
+      "into jets of metres per second that stir the bed; for bed profiles use kernel = "
+      "\"gaussian\" (mesh-independent), or cells of at least {:.3g} mm^3",
+      cell * 1e9, grain * 1e9, jump, grain / (points * kMaxSatelliteJump) * 1e9)};
 }
 
 VoidFraction::VoidFraction(const Params& p, System& sys) {

@@ -17,7 +17,7 @@ class VoidFraction final : public Effect {
   void grains_to_cells(System& sys) override;
   // Refuses the divided kernel for moving grains in cells where one satellite crossing a face
   // changes alpha by more than 0.1 (the liquid answers with jets).
-  void validate(const System& sys) const override;
+  std::vector<std::string> advice(const System& sys) const override;
   void probe(const System& sys, std::map<std::string, double>& out) const override;
   void save(StateWriter& w) const override;
   void load(const StateReader& r) override;

@@ -113,6 +113,8 @@ std::unique_ptr<Simulation> build_simulation(const Scene& scene, const EffectReg
     if (!e) throw Error("effect '" + cfg.name + "' was built under another name");
     try {
       e->validate(sim->system());
+      for (const std::string& a : e->advice(sim->system()))
+        warnings.push_back("[effects." + cfg.name + "] " + a);
     } catch (const InputError& err) {
       const bool probe = registry.find(cfg.name)->probe;
       throw InputError(

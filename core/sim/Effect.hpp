@@ -70,6 +70,9 @@ class Effect {
   // Checks against the whole built system, once, when a scene is built (after every effect is
   // constructed, so no effect relies on another's construction); throws InputError naming a key.
   virtual void validate(const System&) const {}
+  // What a scene should know before it runs but may run with (once, after validate): each
+  // sentence names the effect's key and what to change.
+  virtual std::vector<std::string> advice(const System&) const { return {}; }
 
   // What add_grain_forces adds, for the per-grain force record (Simulation::grain_forces).
   virtual GrainForce grain_force() const { return {}; }

@@ -83,6 +83,7 @@ CaseResult exchange_momentum(const Options& opt) {
       auto* fe = dynamic_cast<FluidEffect*>(sim.find("fluid"));
       auto* drag = dynamic_cast<Drag*>(sim.find("drag"));
       auto* vme = dynamic_cast<VirtualMass*>(sim.find("virtual_mass"));
+      auto* pgf = dynamic_cast<PressureGradientForce*>(sim.find("pressure_gradient"));
       auto total = [&] {
         const System& s = sim.system();
         const GrainSet& g = s.grains;
@@ -94,6 +95,7 @@ CaseResult exchange_momentum(const Options& opt) {
         }
         p -= drag->pending_impulse(s).x;
         if (vme) p -= vme->pending_impulse(s, vs).x;
+        if (pgf) p -= pgf->pending_impulse().x;
         return p;
       };
       const double p0 = total();
