@@ -52,4 +52,22 @@ struct AnalyzeArgs {
 };
 int analyze(const AnalyzeArgs& args);
 
+struct ImportArgs {
+  std::vector<std::string> atoms;     // LIGGGHTS `dump custom` files
+  std::vector<std::string> contacts;  // `dump local` files of compute pair/gran/local
+  std::string contact_keywords;       // that compute's keywords, space separated ("": default)
+  std::string out;                    // the run folder written
+  std::string scene;                  // species, dt and (dry) densities and gravity
+  std::string species;                // names of atom types 1, 2, ... (without --scene)
+  std::optional<double> dt;           // s
+  bool overwrite = false;
+};
+int import_dumps(const ImportArgs& args);
+
+struct ExportArgs {
+  std::string scene;  // a DEM-only scene
+  std::string out;    // folder of the deck
+};
+int export_liggghts(const ExportArgs& args);
+
 }  // namespace bedshear::app

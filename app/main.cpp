@@ -95,6 +95,27 @@ int main(int argc, char** argv) {
   analyze->add_flag("--no-plots", no_plots, "do not call scripts/plot_analysis.py");
   analyze->add_flag("--quiet", aa.quiet, "no progress reports");
 
+  app::ImportArgs ima;
+  auto* import = cli.add_subcommand(
+      "import", "LIGGGHTS dumps (atoms, pair contacts) into a run folder for analyze and render");
+  import->add_option("atoms", ima.atoms, "`dump custom` files of the atoms")->required();
+  import->add_option("--out", ima.out, "the run folder to write")->required();
+  import->add_option("--contacts", ima.contacts, "`dump local` files of compute pair/gran/local");
+  import->add_option("--contact-keywords", ima.contact_keywords,
+                     "keywords of that compute, e.g. \"pos id force_normal force_tangential "
+                     "contactPoint\" (the default: what export-liggghts writes)");
+  import->add_option("--scene", ima.scene, "the run's scene: species, dt, densities, gravity");
+  import->add_option("--species", ima.species, "names of atom types 1, 2, ... (comma separated)");
+  double import_dt = 0;
+  import->add_option("--dt", import_dt, "the run's time step [s] (time = timestep x dt)");
+  import->add_flag("--overwrite", ima.overwrite, "replace another run's output in the folder");
+
+  app::ExportArgs ea;
+  auto* export_lig = cli.add_subcommand(
+      "export-liggghts", "a LIGGGHTS deck (and data file of the grains) of a DEM-only scene");
+  export_lig->add_option("scene", ea.scene, "scene file (TOML) without liquid")->required();
+  export_lig->add_option("--out", ea.out, "folder of the deck")->required();
+
   app::InfoArgs ia;
   auto* info =
       cli.add_subcommand("info", "list every effect and scene key with unit, default, bounds");
@@ -124,6 +145,11 @@ int main(int argc, char** argv) {
       aa.plots = !no_plots;
       return app::analyze(aa);
     }
+    if (*import) {
+      if (import->count("--dt") > 0) ima.dt = import_dt;
+      return app::import_dumps(ima);
+    }
+    if (*export_lig) return app::export_liggghts(ea);
     if (*verify) return app::verify(va);
     if (*info) return app::info(ia);
   } catch (const InputError& e) {

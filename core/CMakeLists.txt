@@ -11,3 +11,4 @@ add_subdirectory(effects)  # the registry: one line per effect
 add_subdirectory(io)       # HDF5 snapshots, time series, XDMF, checkpoints
 add_subdirectory(analysis) # GCI; the bed analysis of a run's snapshots (bedshear analyze)
 add_subdirectory(scene)    # scene files: schema, reader, validation, building a Simulation
+add_subdirectory(interop)  # LIGGGHTS: decks of DEM-only scenes, its dumps into run folders
