@@ -48,6 +48,7 @@ class Lines {
     throw InputError(fmt::format("{}:{}", file_, number_), what, kRemedy);
   }
   int number() const { return number_; }
+  bool at_end() { return in_.peek() == std::char_traits<char>::eof(); }
 
  private:
   std::istringstream in_;
@@ -118,6 +119,11 @@ void read_rows(DumpFrame& f, long long n, Lines& lines) {
       lines.fail(fmt::format("the frame of timestep {} ends after {} of its {} rows (truncated)",
                              f.step, r, n));
     const auto w = words(line);
+    if (w.size() < f.columns.size() && lines.at_end())
+      lines.fail(
+          fmt::format("the file ends inside row {} of {} of the frame of timestep {} "
+                      "({} of its {} values; truncated)",
+                      r + 1, n, f.step, w.size(), f.columns.size()));
     if (w.size() != f.columns.size())
       lines.fail(fmt::format("a row of {} values under a header of {} columns", w.size(),
                              f.columns.size()));

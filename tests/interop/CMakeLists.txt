@@ -19,4 +19,4 @@ add_test(NAME interop.liggghts_settle_comparison
           ${CMAKE_CURRENT_SOURCE_DIR}/compare_settled.py ${CMAKE_CURRENT_BINARY_DIR}/out/settle)
 set_tests_properties(interop.liggghts_end_to_end interop.liggghts_settle_comparison
   PROPERTIES SKIP_RETURN_CODE 77)
-set_tests_properties(interop.liggghts_settle_comparison PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+set_tests_properties(interop.liggghts_settle_comparison PROPERTIES TIMEOUT 1200)

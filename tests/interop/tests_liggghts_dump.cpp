@@ -52,6 +52,13 @@ TEST(LiggghtsDump, TruncatedFrameNamesTheLine) {
   EXPECT_TRUE(has(m, "cut.dump") && has(m, "truncated") && has(m, "remedy")) << m;
   const std::string next = message_of([&] { parse_dump(text + two_atoms(), "cut.dump"); });
   EXPECT_TRUE(has(next, "cut.dump:11") && has(next, "ends after 1 of its 2 rows")) << next;
+  // Cut inside the last row.
+  const std::string whole = two_atoms();
+  const std::string mid =
+      message_of([&] { parse_dump(whole.substr(0, whole.size() - 12), "mid.dump"); });
+  EXPECT_TRUE(has(mid, "mid.dump:11") && has(mid, "ends inside row 2 of 2") &&
+              has(mid, "truncated"))
+      << mid;
 }
 
 TEST(LiggghtsDump, NanNamesLineAndColumn) {
