@@ -70,8 +70,9 @@ TEST(LiggghtsDump, NanNamesLineAndColumn) {
 
 TEST(LiggghtsDump, RowOfTheWrongLengthAndForeignHeadersAreRefused) {
   std::string text = two_atoms();
-  text.replace(text.find(" 0.0015"), 7, "");
-  EXPECT_TRUE(has(message_of([&] { parse_dump(text, "w.dump"); }), "a row of 8 values"));
+  text.replace(text.find(" 0.001\n"), 6, "");  // the first row, not the file's last
+  const std::string m = message_of([&] { parse_dump(text, "w.dump"); });
+  EXPECT_TRUE(has(m, "w.dump:10") && has(m, "a row of 8 values")) << m;
   EXPECT_TRUE(has(message_of([&] { parse_dump("hello\n", "h.dump"); }), "ITEM: TIMESTEP"));
   EXPECT_TRUE(has(message_of([&] { parse_dump("", "e.dump"); }), "no frame"));
 }
