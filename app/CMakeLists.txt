@@ -1,4 +1,4 @@
-add_executable(bedshear main.cpp Run.cpp Verify.cpp Info.cpp Render.cpp Analyze.cpp)
+add_executable(bedshear main.cpp Run.cpp Verify.cpp Info.cpp Render.cpp Analyze.cpp Estimate.cpp CostReport.cpp SceneOptions.cpp)
 target_include_directories(bedshear PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(bedshear PRIVATE bedshear::verification bedshear::scene bedshear::io bedshear::render bedshear::analysis
                       CLI11::CLI11 fmt::fmt bedshear_warnings)

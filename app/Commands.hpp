@@ -19,6 +19,15 @@ struct RunArgs {
 };
 int run(const RunArgs& args);
 
+struct EstimateArgs {
+  std::string scene;
+  std::optional<double> end_time;   // overrides [run] end_time
+  std::optional<long long> grains;  // instead of building the scene's grains (a from_snapshot
+                                    // file that a workflow has not made yet)
+  bool json = false;
+};
+int estimate(const EstimateArgs& args);
+
 struct RenderArgs {
   std::string input;        // a run's output folder, or one snapshot file
   long long snapshot = -1;  // index into the folder's snapshots; negative counts from the end

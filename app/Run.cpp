@@ -1,13 +1,15 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
-#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <limits>
 
 #include "app/Commands.hpp"
+#include "app/CostReport.hpp"
+#include "app/SceneOptions.hpp"
 #include "common/Error.hpp"
+#include "common/MemoryBudget.hpp"
 #include "effects/Registry.hpp"
 #include "io/Checkpoint.hpp"
 #include "io/OutputFolder.hpp"
@@ -15,6 +17,7 @@
 #include "io/RunOutput.hpp"
 #include "io/Trajectories.hpp"
 #include "scene/Build.hpp"
+#include "scene/CostModel.hpp"
 #include "scene/Fingerprint.hpp"
 #include "scene/SceneReader.hpp"
 
@@ -29,9 +32,10 @@ void print_cost(std::ostream& out, const CostProfile& c) {
   if (!(total > 0)) return;
   out << fmt::format(
       "bedshear: cost: grains {:.3g} s ({:.0f} %), liquid and coupling {:.3g} s "
-      "({:.0f} %, {:.0f} % of the grains' time); {} fluid steps, {} DEM steps\n",
+      "({:.0f} %, {:.0f} % of the grains' time); {} fluid steps, {} DEM steps; peak memory {}\n",
       grains, 100 * grains / total, liquid, 100 * liquid / total,
-      grains > 0 ? 100 * liquid / grains : 0.0, c.fluid_steps, c.dem_steps);
+      grains > 0 ? 100 * liquid / grains : 0.0, c.fluid_steps, c.dem_steps,
+      format_bytes(peak_resident_bytes()));
   std::string line =
       fmt::format("  integrator {:.3g} s, grain order {:.3g} s", c.integrator, c.reorder);
   for (const auto& e : c.effects)
@@ -41,13 +45,7 @@ void print_cost(std::ostream& out, const CostProfile& c) {
 
 void apply_overrides(const RunArgs& args, Scene& scene) {
   if (!args.output.empty()) scene.output.folder = args.output;
-  if (args.end_time) {
-    const double t = *args.end_time;
-    if (!std::isfinite(t) || !(t > 0))
-      throw InputError("--end-time", fmt::format("{:g} is not a finite time > 0", t),
-                       "give the simulated end time in s, e.g. --end-time 0.5");
-    scene.run.end_time = t;
-  }
+  apply_end_time(scene, args.end_time);
   if (args.overwrite && !args.restart.empty())
     throw InputError("--overwrite", "cannot be combined with --restart",
                      "--restart continues the run in its folder; --overwrite starts a new one");
@@ -98,6 +96,10 @@ int run(const RunArgs& args) {
       "from t = {:g} s to {:g} s -> {}\n",
       sys.grains.size(), sim->effects().size(), sys.clock.dt, sys.clock.fluid_dt(), sys.clock.time,
       scene.run.end_time, scene.output.folder);
+  // Before the first step: what the cost model expects of the rest of the run.
+  std::cerr << "bedshear: cost model: "
+            << cost_summary(estimate_cost(run_size(scene, sys.grains.size(), sys.clock.time)))
+            << "\n";
 
   RunOutput output(scene.output, record, *sim);
   Progress progress(std::cerr, isatty(fileno(stderr)) != 0, scene.run.end_time,

@@ -25,6 +25,19 @@ int main(int argc, char** argv) {
                 "replace the output of another run in the output folder (else it is refused)");
   run->add_flag("--quiet", ra.quiet, "no progress reports");
 
+  app::EstimateArgs ea;
+  auto* estimate = cli.add_subcommand(
+      "estimate",
+      "the cost model's wall time and peak memory of a scene's run (docs/campaigns.md)");
+  estimate->add_option("scene", ea.scene, "scene file (TOML)")->required();
+  double estimate_end = 0;
+  estimate->add_option("--end-time", estimate_end,
+                       "simulated end time in s (instead of [run] end_time)");
+  long long estimate_grains = 0;
+  estimate->add_option("--grains", estimate_grains,
+                       "number of grains (instead of building them: a from_snapshot not made yet)");
+  estimate->add_flag("--json", ea.json, "one JSON object (for a workflow's resources)");
+
   app::RenderArgs rna;
   auto* render = cli.add_subcommand("render", "off-screen PNG images of a run's snapshots");
   render->add_option("input", rna.input, "a run's output folder, or one snapshot file")->required();
@@ -113,6 +126,11 @@ int main(int argc, char** argv) {
     if (*run) {
       if (run->count("--end-time") > 0) ra.end_time = end_time;
       return app::run(ra);
+    }
+    if (*estimate) {
+      if (estimate->count("--end-time") > 0) ea.end_time = estimate_end;
+      if (estimate->count("--grains") > 0) ea.grains = estimate_grains;
+      return app::estimate(ea);
     }
     if (*render) {
       for (std::size_t i = 0; i < render_keys.params.size(); ++i)

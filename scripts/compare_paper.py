@@ -4,14 +4,17 @@
 layer moves, and writes the Markdown page and the checks, one line per run ("pass" or "FAIL"),
 to CHECKS. The workflow's `check` rule fails on a FAIL line; the page is kept either way.
 
-    scripts/compare_paper.py workflow/reduced.yaml docs/reduced_campaign.md CHECKS
+    scripts/compare_paper.py MANIFEST docs/reduced_campaign.md CHECKS
+
+MANIFEST is the campaign's list of runs (OUT/manifest.json, written by workflow/Snakefile) with
+its campaign file's paper_check: the paper's theta/theta_c of each lid speed, the tolerances.
 """
+import json
 import math
 import sys
 
 import h5py
 import numpy as np
-import yaml
 
 # The paper's stated numbers (Gonzalez & Franklin 2024, section 3), quantity by quantity.
 PAPER = {
@@ -96,13 +99,17 @@ def fmt(x, err=None, digits=3):
     return s + (f" ± {err:.2g}" if err is not None and math.isfinite(err) else "")
 
 
-def main(config_path, page, checks_path):
-    cfg = yaml.safe_load(open(config_path))
-    runs = cfg["runs"]
+def main(manifest_path, page, checks_path):
+    with open(manifest_path) as f:
+        manifest = json.load(f)
+    cfg = manifest["paper_check"]
+    # JSON keys are text: the lid speeds as the campaign file wrote them.
+    ratio = {float(k): v for k, v in cfg["theta_ratio"].items()}
+    runs = {r["id"]: dict(r, theta_ratio=ratio[r["lid"]]) for r in manifest["runs"]}
     rel = cfg["theta_relative_uncertainty"]
     rows, checks, failed = {}, [], False
     for key, r in runs.items():
-        m = measure(f"out/reduced_shear_{key}/analysis/analysis.h5")
+        m = measure(f"{r['folder']}/analysis/analysis.h5")
         rows[key] = m
         want = r["theta_ratio"]
         got, err = m["theta_over_theta_c"]

@@ -7,7 +7,8 @@ pkgs=(cmake g++ make pkg-config clang-tidy
       libfreetype-dev libfontconfig-dev fonts-dejavu-core
       python3 python3-matplotlib python3-h5py python3-numpy
       libxml2-utils paraview python3-paraview  # xmllint and pvpython read run.xmf (tests/io)
-      snakemake python3-yaml)                  # the campaigns (workflow/)
+      snakemake python3-yaml python3-toml      # the campaigns (workflow/)
+      slurm-wlm munge)                         # its SLURM path, tested on a private cluster
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,0 +1,18 @@
+# The campaign workflow (workflow/Snakefile) end to end on the tiny campaign: with Snakemake's
+# local executor, and through the SLURM profile on a private single-node cluster where SLURM is
+# installed and the tests run as root (skipped otherwise). Debian's Python: it has h5py.
+find_program(BEDSHEAR_SNAKEMAKE snakemake)
+if(NOT BEDSHEAR_SNAKEMAKE)
+  message(STATUS "snakemake not found: the campaign tests are not registered")
+  return()
+endif()
+set(campaign ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign.py)
+add_test(NAME workflow.tiny_campaign
+  COMMAND /usr/bin/python3 ${campaign} ${PROJECT_SOURCE_DIR} $<TARGET_FILE:bedshear>
+          ${CMAKE_CURRENT_BINARY_DIR}/tiny_campaign)
+add_test(NAME workflow.tiny_campaign_slurm
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_slurm.sh ${PROJECT_SOURCE_DIR}
+          $<TARGET_FILE:bedshear> ${CMAKE_CURRENT_BINARY_DIR}/tiny_campaign_slurm)
+# Both use two cores: one at a time.
+set_tests_properties(workflow.tiny_campaign workflow.tiny_campaign_slurm PROPERTIES
+  TIMEOUT 600 RESOURCE_LOCK two_cores SKIP_RETURN_CODE 77)
