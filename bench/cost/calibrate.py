@@ -10,12 +10,13 @@ SETTLED_SNAPSHOT: a settled reduced bed, e.g. out/reduced_settle/snapshots/00000
 
 The runs (scenes written in a scratch folder from cases/reduced/shear_053.toml and
 cases/paper/settle.toml):
-  grains      the settled bed without the liquid          -> c_grain
-  coupled     the bed under the liquid, 13 x 6 x 15 cells, coupling_interval 50
-  often       the same with coupling_interval 25           -> per DEM step and per fluid step
-  fine        the same with 26 x 12 x 30 cells            -> b_cell (and how the model does
-                                                             with cells smaller than a grain)
-  big         the paper's 10 000 generated grains, dry, 1 ms -> b_grain (with grains: b_base)
+  grains   the settled bed without the liquid                         c_grain (all four
+  coupled  the bed under the liquid, 13 x 6 x 15 cells, interval 50     bed runs' grain side),
+  often    the same with coupling_interval 25                           c_cell, c_coupled_grain
+  fine     the same with 26 x 12 x 30 cells                             b_cell; and the model's
+                                                                        error on cells finer
+                                                                        than a grain
+  big      the paper's 10 238 generated grains, dry, 1 ms               b_grain, b_base
 Each run's split (bedshear run's cost lines, wall time by phase) is scaled to the process's CPU
 time, so that a loaded machine does not inflate the constants: they are for a core of one's own.
 """
@@ -109,18 +110,21 @@ def main():
     per = [r[k]["grains"] / (r[k]["dem_steps"] * r[k]["N"]) for k in ("grains", "coupled", "fine",
                                                                       "often")]
     c_grain = float(np.mean(per))
-    # liquid = n_dem N c_liquid_grain + n_fluid (M c_cell + N c_coupled_grain). Per DEM step
-    # against per fluid step: coupled and often differ only in the fluid steps.
-    c, o = r["coupled"], r["often"]
+    # liquid = n_fluid (M c_cell + N c_coupled_grain): the liquid's own step (effect "fluid")
+    # per cell, the rest of a fluid step (the exchange, and the liquid-side forces of the DEM
+    # steps it covers) per grain; with cells about a grain wide, as the paper's (coupled, often).
+    pair = (r["coupled"], r["often"])
+    c_cell = float(np.mean([x["fluid"] / (x["fluid_steps"] * x["M"]) for x in pair]))
+    c_cg = float(np.mean([(x["liquid"] / x["fluid_steps"] - x["M"] * c_cell) / x["N"]
+                          for x in pair]))
+    # The liquid-side forces are applied at every DEM step: per DEM step, from the two coupling
+    # intervals (within the noise here, hence not a constant of the model).
+    c, o = pair
     per_fluid = (o["liquid"] - c["liquid"]) / (o["fluid_steps"] - c["fluid_steps"])
-    c_lg = (c["liquid"] - c["fluid_steps"] * per_fluid) / (c["dem_steps"] * c["N"])
-    # The liquid's own step (effect "fluid") per cell, with cells about a grain wide (coupled,
-    # often, as the paper's); the rest of a fluid step is the exchange, per grain.
-    c_cell = float(np.mean([x["fluid"] / (x["fluid_steps"] * x["M"]) for x in (c, o)]))
-    c_cg = (per_fluid - c["M"] * c_cell) / c["N"]
+    per_dem = (c["liquid"] - c["fluid_steps"] * per_fluid) / (c["dem_steps"] * c["N"])
+    print(f"liquid per grain and DEM step (coupled against often): {per_dem:.3g} s")
     fine = r["fine"]
-    model = (fine["dem_steps"] * fine["N"] * c_lg +
-             fine["fluid_steps"] * (fine["M"] * c_cell + fine["N"] * c_cg))
+    model = fine["fluid_steps"] * (fine["M"] * c_cell + fine["N"] * c_cg)
     print(f"fine cells (26 x 12 x 30): liquid {fine['liquid']:.2f} s, model {model:.2f} s")
     b_cell = (r["fine"]["peak"] - r["coupled"]["peak"]) / (r["fine"]["M"] - r["coupled"]["M"])
     b_grain = (r["big"]["peak"] - g["peak"]) / (r["big"]["N"] - g["N"])
@@ -129,7 +133,6 @@ def main():
     print("grain side per grain-step (grains, coupled, fine, often): "
           + ", ".join(f"{x:.3g}" for x in per) + " s")
     print(f"grain_step          = {c_grain:.3g}   # c_grain, s per grain and DEM step")
-    print(f"liquid_grain_step   = {c_lg:.3g}   # c_liquid_grain, s per grain and DEM step")
     print(f"cell_step           = {c_cell:.3g}   # c_cell, s per cell and fluid step")
     print(f"coupled_grain_step  = {c_cg:.3g}   # c_coupled_grain, s per grain and fluid step")
     print(f"base_bytes          = {b_base:.3g}")

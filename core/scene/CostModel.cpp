@@ -35,13 +35,10 @@ RunSize run_size(const Scene& scene, std::size_t grains, double from_time) {
 
 CostEstimate estimate_cost(const RunSize& size, const CostConstants& c) {
   const auto n = static_cast<double>(size.grains), m = static_cast<double>(size.cells);
-  const bool liquid = size.cells > 0;
   CostEstimate e;
   e.size = size;
   e.grain_seconds = size.dem_steps * n * c.grain_step;
-  e.liquid_seconds = liquid ? size.dem_steps * n * c.liquid_grain_step +
-                                  size.fluid_steps * (m * c.cell_step + n * c.coupled_grain_step)
-                            : 0.0;
+  e.liquid_seconds = size.fluid_steps * (m * c.cell_step + n * c.coupled_grain_step);
   e.peak_bytes = c.base_bytes + n * c.grain_bytes + m * c.cell_bytes;
   return e;
 }

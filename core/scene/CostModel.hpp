@@ -2,17 +2,17 @@
 // The cost of a run before it starts, from its size: what `bedshear run` prints first and what
 // `bedshear estimate` gives a workflow to ask a cluster for (docs/campaigns.md, "The cost model").
 //
-//   wall = n_dem N (c_grain + [liquid] c_liquid_grain) + n_fluid (M c_cell + N c_coupled_grain)
+//   wall = n_dem N c_grain + n_fluid (M c_cell + N c_coupled_grain)
 //   peak memory = b_base + N b_grain + M b_cell
 //
 // N grains, M fluid cells (0 without [effects.fluid]), n_dem DEM steps, n_fluid = n_dem /
-// coupling_interval fluid steps. c_grain is the grain side (integrator, contacts, walls, gravity)
-// per grain-step; c_liquid_grain the liquid-side forces (drag, pressure gradient, viscous force,
-// virtual mass) applied at every DEM step, per grain; c_cell the liquid's own step per cell;
-// c_coupled_grain the exchange (void fraction, fluid samples, forces) per grain and fluid step.
-// The constants are measured on one machine by bench/cost/calibrate.sh; a settled, sheared bed
-// of glass spheres is what they describe (a dilute or a very dense bed costs less or more per
-// grain-step).
+// coupling_interval fluid steps (0 without liquid). c_grain is the grain side (integrator,
+// contacts, walls, gravity) per grain-step; c_cell the liquid's own step per cell; c_coupled_grain
+// the rest of a fluid step per grain: the exchange (void fraction, fluid samples) and the
+// liquid-side forces of the DEM steps it covers (measured at coupling_interval 50: per DEM step
+// they are within the calibration's noise). CPU time: the constants are for a core of one's own,
+// measured by bench/cost/calibrate.py on a settled bed of glass spheres with cells about a grain
+// wide (a loose bed costs less per grain-step, cells finer than a grain more per cell).
 #include <cstddef>
 #include <string>
 
@@ -21,13 +21,12 @@
 namespace bedshear {
 
 struct CostConstants {
-  double grain_step = 1.3e-7;          // c_grain, s per grain and DEM step
-  double liquid_grain_step = 3.5e-8;   // c_liquid_grain, s per grain and DEM step
-  double cell_step = 4.0e-6;           // c_cell, s per cell and fluid step
-  double coupled_grain_step = 3.0e-6;  // c_coupled_grain, s per grain and fluid step
-  double base_bytes = 3.0e7;           // b_base: the executable, libraries, HDF5 buffers
-  double grain_bytes = 1.1e3;          // b_grain: grain arrays, contact list and histories
-  double cell_bytes = 4.2e3;           // b_cell: fields, solver vectors and factorisations
+  double grain_step = 1.01e-7;          // c_grain, s per grain and DEM step
+  double cell_step = 2.33e-6;           // c_cell, s per cell and fluid step
+  double coupled_grain_step = 2.15e-6;  // c_coupled_grain, s per grain and fluid step
+  double base_bytes = 6.96e7;           // b_base: the executable, libraries, HDF5 buffers
+  double grain_bytes = 2.05e3;          // b_grain: grain arrays, contact list and histories
+  double cell_bytes = 6.79e3;           // b_cell: fields, solver vectors and factorisations
 };
 
 // What a run of a scene has to do from `from_time` to its end_time.

@@ -102,7 +102,8 @@ TEST(CliEstimate, RunPrintsTheModelBeforeItsFirstStep) {
   ASSERT_EQ(r.status, 0) << r.out;
   const auto model = r.out.find("bedshear: cost model: wall time ~ ");
   ASSERT_NE(model, std::string::npos) << r.out;
-  EXPECT_LT(model, r.out.find("t = ")) << r.out;
+  EXPECT_LT(model, r.out.find("bedshear: estimated wall time of the run")) << r.out;
+  EXPECT_LT(model, r.out.find("\nt = ")) << r.out;  // the first progress line
   EXPECT_TRUE(has(r.out, "2 grains, 0 cells, 200 DEM steps, 0 fluid steps")) << r.out;
   EXPECT_TRUE(has(r.out, "peak memory ")) << r.out;
 }

@@ -25,7 +25,6 @@ Scene scene(const std::string& extra_effects, const std::string& run) {
 CostConstants round_constants() {
   CostConstants c;
   c.grain_step = 1e-7;
-  c.liquid_grain_step = 2e-8;
   c.cell_step = 1e-6;
   c.coupled_grain_step = 2e-6;
   c.base_bytes = 3e7;
@@ -63,10 +62,9 @@ TEST(CostModel, WallTimeAndMemoryFollowTheFormula) {
   const CostEstimate e = estimate_cost(s, round_constants());
   // n_dem N c_grain = 1e4 * 1000 * 1e-7
   EXPECT_NEAR(e.grain_seconds, 1.0, 1e-12);
-  // n_dem N c_liquid_grain + n_fluid (M c_cell + N c_coupled_grain)
-  //   = 1e7 * 2e-8 + 200 * (120 * 1e-6 + 1000 * 2e-6) = 0.2 + 0.424
-  EXPECT_NEAR(e.liquid_seconds, 0.624, 1e-12);
-  EXPECT_NEAR(e.wall_seconds(), 1.624, 1e-12);
+  // n_fluid (M c_cell + N c_coupled_grain) = 200 * (120 * 1e-6 + 1000 * 2e-6)
+  EXPECT_NEAR(e.liquid_seconds, 0.424, 1e-12);
+  EXPECT_NEAR(e.wall_seconds(), 1.424, 1e-12);
   // b_base + N b_grain + M b_cell = 3e7 + 1e6 + 4.8e5
   EXPECT_DOUBLE_EQ(e.peak_bytes, 3.148e7);
 }

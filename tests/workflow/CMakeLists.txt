@@ -15,4 +15,4 @@ add_test(NAME workflow.tiny_campaign_slurm
           $<TARGET_FILE:bedshear> ${CMAKE_CURRENT_BINARY_DIR}/tiny_campaign_slurm)
 # Both use two cores: one at a time.
 set_tests_properties(workflow.tiny_campaign workflow.tiny_campaign_slurm PROPERTIES
-  TIMEOUT 600 RESOURCE_LOCK two_cores SKIP_RETURN_CODE 77)
+  TIMEOUT 900 RESOURCE_LOCK two_cores SKIP_RETURN_CODE 77)

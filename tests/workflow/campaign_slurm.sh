@@ -33,8 +33,10 @@ for path in sorted(glob.glob(f"{scratch}/tiny/estimates/*.json")):
     got = limits.get(f"bedshear-run-{stage}")
     if got is None:
         print(f"FAIL run {stage}: no SLURM job ({sorted(limits)})"); bad += 1; continue
-    t = [int(x) for x in got[0].replace("-", ":").split(":")]
-    minutes = {2: t[0], 3: 60 * t[0] + t[1], 4: 1440 * t[0] + 60 * t[1] + t[2]}[len(t)]
+    # squeue's [days-][hours:]minutes:seconds
+    days, _, hms = got[0].rpartition("-")
+    t = [int(x) for x in hms.split(":")][::-1] + [0, 0]
+    minutes = 1440 * int(days or 0) + 60 * t[2] + t[1] + (t[0] > 0)
     mem = int(got[1].rstrip("M"))
     ok = (minutes, mem) == want
     bad += not ok

@@ -76,6 +76,7 @@ def last_snapshot(folder):
 
 shutil.rmtree(SCRATCH, ignore_errors=True)
 os.makedirs(SCRATCH)
+os.chdir(SCRATCH)  # the campaign's paths (the manifest's folders) are relative to it
 with open(f"{SCRATCH}/campaign.yaml", "w") as f:
     json.dump({"bedshear": BEDSHEAR, "out": "tiny",
                "settle": f"{ROOT}/tests/workflow/tiny_settle.toml",
