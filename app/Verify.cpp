@@ -9,6 +9,7 @@
 #include "common/Error.hpp"
 #include "common/Suggest.hpp"
 #include "verification/Catalogue.hpp"
+#include "verification/ReportDocument.hpp"
 #include "verification/Timer.hpp"
 
 namespace bedshear::app {
@@ -36,17 +37,20 @@ std::string cell_json(const verify::Cell& c) {
 }
 
 // Every table and check, for plots (scripts/plot_report.py) and for comparing runs.
-std::string to_json(const std::vector<verify::CaseResult>& results) {
+std::string to_json(const std::vector<verify::CaseResult>& results,
+                    const std::vector<std::string>& titles) {
   std::string j = "[\n";
   for (std::size_t r = 0; r < results.size(); ++r) {
     const auto& c = results[r];
-    j += fmt::format("{{\"name\": {}, \"passed\": {}, \"wall_seconds\": {:.6g}, \"summary\": {}, "
-                     "\"tables\": [",
-                     quoted(c.name), c.passed() ? "true" : "false", c.wall_seconds,
-                     quoted(c.summary));
+    j += fmt::format(
+        "{{\"name\": {}, \"title\": {}, \"passed\": {}, \"wall_seconds\": {:.6g}, "
+        "\"largest_stable_dt\": {}, \"summary\": {}, \"tables\": [",
+        quoted(c.name), quoted(titles[r]), c.passed() ? "true" : "false", c.wall_seconds,
+        cell_json(c.largest_stable_dt), quoted(c.summary));
     for (std::size_t t = 0; t < c.tables.size(); ++t) {
       const auto& tab = c.tables[t];
-      j += fmt::format("{}{{\"title\": {}, \"columns\": [", t ? ", " : "", quoted(tab.title()));
+      j += fmt::format("{}{{\"title\": {}, \"plot\": {}, \"columns\": [", t ? ", " : "",
+                       quoted(tab.title()), quoted(verify::plot_path(c, t)));
       for (std::size_t k = 0; k < tab.columns().size(); ++k)
         j += (k ? ", " : "") + quoted(tab.columns()[k]);
       j += "], \"rows\": [";
@@ -61,11 +65,12 @@ std::string to_json(const std::vector<verify::CaseResult>& results) {
     j += "], \"checks\": [";
     for (std::size_t k = 0; k < c.checks.size(); ++k) {
       const auto& ch = c.checks[k];
-      j += fmt::format("{}{{\"what\": {}, \"value\": {}, \"reference\": {}, \"tolerance\": {}, "
-                       "\"relative\": {}, \"source\": {}, \"passed\": {}}}",
-                       k ? ", " : "", quoted(ch.what), cell_json(ch.value), cell_json(ch.reference),
-                       cell_json(ch.tolerance), ch.relative ? "true" : "false",
-                       quoted(ch.reference_source), ch.passed() ? "true" : "false");
+      j += fmt::format(
+          "{}{{\"what\": {}, \"value\": {}, \"reference\": {}, \"tolerance\": {}, "
+          "\"relative\": {}, \"source\": {}, \"passed\": {}}}",
+          k ? ", " : "", quoted(ch.what), cell_json(ch.value), cell_json(ch.reference),
+          cell_json(ch.tolerance), ch.relative ? "true" : "false", quoted(ch.reference_source),
+          ch.passed() ? "true" : "false");
     }
     j += fmt::format("]}}{}\n", r + 1 < results.size() ? "," : "");
   }
@@ -117,25 +122,18 @@ int verify(const VerifyArgs& args) {
     results.push_back(std::move(r));
   }
 
+  std::vector<std::string> titles;
+  for (const auto* c : chosen) titles.push_back(c->title);
   int failed = 0;
-  std::string md = "# bedshear verification report\n\n| case | result | wall [s] |\n|---|---|---:|\n";
-  for (const auto& r : results) {
-    failed += r.passed() ? 0 : 1;
-    md += fmt::format("| {} | {} | {:.2f} |\n", r.name, r.passed() ? "pass" : "FAIL", r.wall_seconds);
-  }
-  for (const auto& r : results) {
-    md += fmt::format("\n## {}\n\n{}\n\n", r.name, r.summary);
-    for (const auto& t : r.tables) md += t.markdown() + "\n";
-    md += "| check | value | reference | source | error | tolerance | result |\n"
-          "|---|---:|---:|---|---:|---:|---|\n";
-    for (const auto& c : r.checks)
-      md += fmt::format("| {} | {:.6g} | {:.6g} | {} | {:.3g}{} | {:.3g} | {} |\n", c.what, c.value,
-                        c.reference, c.reference_source, c.error(), c.relative ? " (rel)" : "",
-                        c.tolerance, c.passed() ? "ok" : "FAIL");
-  }
-  const auto path = std::filesystem::path(args.report_dir) / "report.md";
-  std::ofstream(path) << md;
-  std::ofstream(std::filesystem::path(args.report_dir) / "results.json") << to_json(results);
+  for (const auto& r : results) failed += r.passed() ? 0 : 1;
+  const std::filesystem::path dir(args.report_dir);
+  const auto path = dir / "report.md";
+  std::ofstream(path) << verify::report_markdown(results, titles, args.quick);
+  std::ofstream(dir / "summary.md")
+      << fmt::format("{} variant of {} cases: {} passed, {} failed.\n\n",
+                     args.quick ? "Quick" : "Full", results.size(), results.size() - failed, failed)
+      << verify::summary_table(results, titles);
+  std::ofstream(dir / "results.json") << to_json(results, titles);
   std::cout << fmt::format("verification: {} cases, {} passed, {} failed; report: {}\n",
                            results.size(), results.size() - failed, failed, path.string());
   return failed == 0 ? 0 : 1;

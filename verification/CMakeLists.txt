@@ -1,5 +1,5 @@
 # Verification cases: each compares with an independent reference and reports its cost.
-add_library(bedshear_verification Report.cpp Catalogue.cpp)
+add_library(bedshear_verification Report.cpp ReportDocument.cpp Catalogue.cpp)
 add_library(bedshear::verification ALIAS bedshear_verification)
 target_include_directories(bedshear_verification PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bedshear_verification PUBLIC bedshear::scene bedshear::analysis
@@ -19,4 +19,5 @@ add_subdirectory(analysis)  # GCI
 add_subdirectory(dem)       # Hertz impacts, restitution, step convergence, oblique impacts, settled bed
 add_subdirectory(fluid)     # Couette, duct series, GCI
 add_subdirectory(coupling)  # settling sphere, buoyancy, frozen bed, momentum budget
+add_subdirectory(hard)      # the stability suite: hard cases and the largest step that holds
 add_subdirectory(scenes)    # the same checks as plain scene files through the command line

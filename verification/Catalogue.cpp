@@ -22,6 +22,16 @@ CaseResult buoyancy(const Options&);
 CaseResult frozen_bed(const Options&);
 CaseResult exchange_momentum(const Options&);
 CaseResult settled_bed_in_liquid(const Options&);
+// hard: the stability suite
+CaseResult hard_stiff_drag(const Options&);
+CaseResult hard_damping_kept(const Options&);
+CaseResult hard_damping_clipped(const Options&);
+CaseResult hard_small_cells(const Options&);
+CaseResult hard_light_grains(const Options&);
+CaseResult hard_overlap(const Options&);
+CaseResult hard_resuspension(const Options&);
+CaseResult hard_lid(const Options&);
+CaseResult hard_alpha_floor(const Options&);
 
 std::vector<CaseEntry> catalogue() {
   return {
@@ -49,6 +59,23 @@ std::vector<CaseEntry> catalogue() {
       {"settled_bed_in_liquid",
        "The paper's step 2, reduced: a settled bed under the sheared liquid",
        settled_bed_in_liquid},
+      {"hard_stiff_drag",
+       "Stability: implicit drag in a dense bed (alpha 0.36) under the sheared liquid",
+       hard_stiff_drag},
+      {"hard_damping_kept", "Stability: e = 0.051 impacts up to 0.9 m/s, end-of-contact force kept",
+       hard_damping_kept},
+      {"hard_damping_clipped", "Stability: e = 0.051 impacts up to 0.9 m/s, force clipped at zero",
+       hard_damping_clipped},
+      {"hard_small_cells", "Stability: cells of 0.3 grain, Gaussian kernel; divided refused",
+       hard_small_cells},
+      {"hard_light_grains", "Stability: grains of rho_f / 2 rising under implicit virtual mass",
+       hard_light_grains},
+      {"hard_overlap", "Stability: initial overlaps of 20 % of a radius released", hard_overlap},
+      {"hard_resuspension", "Stability: dense bed under a lid started at 534 mm/s",
+       hard_resuspension},
+      {"hard_lid", "Stability: grains pressed against the lid moving at 534 mm/s", hard_lid},
+      {"hard_alpha_floor", "Stability: alpha held at its floor by the void-fraction bound",
+       hard_alpha_floor},
   };
 }
 

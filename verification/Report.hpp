@@ -45,13 +45,14 @@ struct CaseResult {
   std::vector<Table> tables;
   std::vector<Check> checks;
   double wall_seconds = 0;
+  double largest_stable_dt = 0;  // stability cases: the largest DEM step at which all held, s
   bool passed() const;
   std::string text() const;
 };
 
 struct Options {
-  bool quick = false;        // fewer resolutions (for the test suite); the full study otherwise
-  std::string output_dir;    // where a case may write data files, "" for none
+  bool quick = false;      // fewer resolutions (for the test suite); the full study otherwise
+  std::string output_dir;  // where a case may write data files, "" for none
 };
 
 }  // namespace bedshear::verify

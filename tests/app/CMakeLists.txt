@@ -1,3 +1,3 @@
-bedshear_test(app tests_cli.cpp tests_cli_runs.cpp tests_cli_analyze.cpp)
+bedshear_test(app tests_cli.cpp tests_cli_runs.cpp tests_cli_analyze.cpp tests_cli_verify.cpp)
 target_compile_definitions(test_app PRIVATE BEDSHEAR_BINARY="$<TARGET_FILE:bedshear>")
 add_dependencies(test_app bedshear)

@@ -1,4 +1,4 @@
-target_sources(bedshear_verification PRIVATE SettlingSphere.cpp Buoyancy.cpp FrozenBed.cpp
+target_sources(bedshear_verification PRIVATE SettlingSphere.cpp Buoyancy.cpp FrozenBed.cpp MomentumBudget.cpp
                                              ExchangeMomentum.cpp
                                              SettledBedInLiquid.cpp)
 target_link_libraries(bedshear_verification PRIVATE bedshear::coupling bedshear::fluid bedshear::dem bedshear::io

@@ -18,29 +18,9 @@
 #include "verification/Report.hpp"
 #include "verification/Timer.hpp"
 #include "verification/coupling/CouplingScene.hpp"
+#include "verification/coupling/MomentumBudget.hpp"
 
 namespace bedshear::verify {
-
-namespace {
-
-// x-momentum of the liquid on the solver's staggered x-faces: rho alpha_face V_face u_face, with
-// alpha_face the mean of the two cells (as the solver interpolates it).
-double liquid_momentum_x(FluidEffect& fe, const FluidField& f) {
-  const Eigen::VectorXd& u = fe.solver().velocity();
-  const Grid& g = f.grid;
-  double p = 0;
-  for (int k = 0; k < g.nz; ++k)
-    for (int j = 0; j < g.ny; ++j)
-      for (int i = 0; i < g.nx; ++i) {
-        const int im = (i + g.nx - 1) % g.nx;
-        const double a = 0.5 * (f.alpha[g.index(i, j, k)] + f.alpha[g.index(im, j, k)]);
-        const long face = fe.solver().operators().lay.face(0, {i, j, k});
-        p += f.density * a * g.volume(k) * u[face];
-      }
-  return p;
-}
-
-}  // namespace
 
 CaseResult exchange_momentum(const Options& opt) {
   Timer timer;
