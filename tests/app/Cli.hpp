@@ -17,6 +17,14 @@ namespace fs = std::filesystem;
 
 inline const std::string kBin = BEDSHEAR_BINARY;
 
+// The whole text of a file ("" when it cannot be read).
+inline std::string text_of(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
 // Scratch paths of this test process: ctest runs the tests of this file in parallel.
 inline fs::path scratch(const std::string& name) {
   return fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()));

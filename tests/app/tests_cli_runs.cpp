@@ -18,13 +18,6 @@ using namespace bedshear::test;
 
 namespace {
 
-std::string text_of(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 // Two grains settling through a liquid with drag, snapshots every 1e-4 s.
 std::string fluid_scene(const std::string& out, double end) {
   std::string s = scene(out, "", 1e-6, end);

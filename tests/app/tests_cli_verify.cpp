@@ -7,9 +7,7 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <regex>
-#include <sstream>
 
 #include "tests/app/Cli.hpp"
 #include "verification/ReportDocument.hpp"
@@ -18,17 +16,6 @@ using namespace bedshear::test;
 using namespace bedshear::verify;
 namespace fs = std::filesystem;
 
-namespace {
-
-std::string read(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-}  // namespace
-
 TEST(VerifyReport, OpensWithTheSummaryAndTheOverviewAndEmbedsEveryPlot) {
   const fs::path dir = scratch("bedshear_verify_report");
   fs::remove_all(dir);
@@ -36,13 +23,13 @@ TEST(VerifyReport, OpensWithTheSummaryAndTheOverviewAndEmbedsEveryPlot) {
       run("verify --quick --case gci_celik --case couette_startup --case hard_lid --report " +
           dir.string());
   ASSERT_EQ(r.status, 0) << r.out;
-  const std::string md = read(dir / "report.md");
+  const std::string md = text_of(dir / "report.md");
   const auto first_case = md.find("\n## gci_celik");
   ASSERT_NE(first_case, std::string::npos);
   for (const char* name : {"`gci_celik`", "`couette_startup`", "`hard_lid`", kOverviewPlot})
     EXPECT_LT(md.find(name), first_case) << name;
   // Every plot results.json names is embedded, by its relative path.
-  const std::string json = read(dir / "results.json");
+  const std::string json = text_of(dir / "results.json");
   const std::regex plot("\"plot\": \"(plots/[^\"]+)\"");
   int plots = 0;
   for (std::sregex_iterator i(json.begin(), json.end(), plot), end; i != end; ++i, ++plots)
@@ -65,7 +52,7 @@ TEST(VerifyReport, OpensWithTheSummaryAndTheOverviewAndEmbedsEveryPlot) {
                     stability),
             std::string::npos);
   // summary.md is the table the README shows: one row per case run.
-  const std::string summary = read(dir / "summary.md");
+  const std::string summary = text_of(dir / "summary.md");
   EXPECT_NE(summary.find("| `couette_startup` |"), std::string::npos);
   EXPECT_EQ(summary.find("## "), std::string::npos);
 }
