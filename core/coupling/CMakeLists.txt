@@ -7,6 +7,7 @@ add_library(bedshear_coupling
   VoidFractionDivided.cpp
   VoidFractionKernelGaussian.cpp
   DragLaw.cpp
+  SelfInducedBalachandar2019.cpp
   VoidFraction.cpp
   Drag.cpp
   PressureGradientForce.cpp

@@ -19,12 +19,19 @@ SectionSchema Drag::schema() {
                   "Ergun/Wen-Yu (Gidaspow 1994); beetstra: Beetstra et al. 2007; stokes: 3 pi mu d")
                .def(std::string("difelice")),
            boolean("two_way", "false: the liquid does not feel the drag (one-way, for checks)")
-               .def(true)},
+               .def(true),
+           choice("self_induced", self_induced_names(),
+                  "none: the drag sees the liquid velocity sampled at the grain; balachandar2019: "
+                  "minus the grain's own disturbance (Balachandar, Liu & Lakhote 2019, unsteady "
+                  "Stokes; see docs/coupling.md)")
+               .def(std::string("none"))},
           {"fluid"}};
 }
 
 Drag::Drag(const Params& p, System&)
-    : law_(make_drag_law(p.text("law"), "drag.law")), two_way_(p.boolean("two_way")) {}
+    : law_(make_drag_law(p.text("law"), "drag.law")),
+      two_way_(p.boolean("two_way")),
+      self_(make_self_induced(p.text("self_induced"), "drag.self_induced")) {}
 
 void Drag::resize(std::size_t n) {
   if (k_.size() == n) return;
@@ -33,6 +40,8 @@ void Drag::resize(std::size_t n) {
   vref_.assign(n, {});
   ledger_.assign(n, {});
   pending_.assign(n, {});
+  us_.assign(n, {});
+  if (self_) self_->resize(n);
   promised_dt_ = 0;
 }
 
@@ -47,16 +56,24 @@ void Drag::add_exchange(System& sys) {
   for (std::size_t i = 0; i < g.size(); ++i) {
     // What the grain got during the last interval minus what the liquid gave for it.
     if (!g.fixed[i]) pending_[i] += ledger_[i] - (promised_dt_ * k_[i]) * (uf_[i] - vref_[i]);
-    ledger_[i] = {};
     const double a = std::clamp(w.sample(i, f.alpha), 1e-6, 1.0);
-    const Vec3 u = w.sample(i, f.u);
+    if (self_) {
+      const double s2 = spread_variance(w, i, g.position[i], f.grid);
+      // The grain pushed the liquid with minus the drag it received over the interval.
+      if (promised_dt_ > 0)
+        self_->advance(i, (-1.0 / promised_dt_) * ledger_[i], promised_dt_, s2,
+                       f.viscosity / f.density);
+      us_[i] = self_->velocity(i, s2, f.density, a);
+    }
+    ledger_[i] = {};
+    const Vec3 u = w.sample(i, f.u) - us_[i];
     const Vec3 v = g.motion_velocity(i);
     k_[i] = law_->coefficient({2 * g.radius[i], a, norm(u - v), f.density, f.viscosity});
     vref_[i] = v;
     uf_[i] = u;
     if (two_way_) {
       w.spread(i, k_[i], vol, f.beta);
-      w.spread(i, k_[i] * v, vol, f.beta_up);
+      w.spread(i, k_[i] * (v + us_[i]), vol, f.beta_up);
       w.spread(i, (-1.0 / dt_next) * pending_[i], vol, f.explicit_force);
     }
   }
@@ -77,7 +94,7 @@ void Drag::cells_to_grains(System& sys) {
   if (g.empty()) return;
   const GrainWeights& w = grain_weights(sys);
   // The velocity the liquid's drag acted on: the grains then get exactly the opposite.
-  for (std::size_t i = 0; i < g.size(); ++i) uf_[i] = w.sample(i, sys.fluid->u_exchange);
+  for (std::size_t i = 0; i < g.size(); ++i) uf_[i] = w.sample(i, sys.fluid->u_exchange) - us_[i];
 }
 
 void Drag::add_grain_forces(System& sys) {
@@ -148,6 +165,10 @@ void Drag::save(StateWriter& w) const {
   w.put("drag/pending", flatten(pending_));
   w.put("drag/promised_dt", std::vector<double>{promised_dt_});
   w.put("drag/eval_weight", std::vector<double>{eval_weight_});
+  if (self_) {
+    w.put("drag/self_velocity", flatten(us_));
+    self_->save(w, "drag/self_induced_");
+  }
 }
 
 void Drag::load(const StateReader& r) {
@@ -161,7 +182,13 @@ void Drag::load(const StateReader& r) {
   // A restart evaluates no forces before its first step: the weight goes on as it was.
   eval_weight_ = r.get_real("drag/eval_weight").at(0);
   const std::size_t n = k_.size();
-  if (uf_.size() != n || vref_.size() != n || ledger_.size() != n || pending_.size() != n)
+  us_.assign(n, {});
+  if (self_ && r.has("drag/self_velocity")) {
+    us_ = unflatten(r.get_real("drag/self_velocity"));
+    self_->load(r, "drag/self_induced_");
+  }
+  if (uf_.size() != n || vref_.size() != n || ledger_.size() != n || pending_.size() != n ||
+      us_.size() != n)
     throw InputError("drag", "the saved drag arrays differ in length",
                      "restart from a checkpoint written by a run of this scene");
 }
@@ -172,6 +199,8 @@ void Drag::reorder(System& /*sys*/, const Permutation& p) {
   permute(vref_, p);
   permute(ledger_, p);
   permute(pending_, p);
+  permute(us_, p);
+  if (self_) self_->reorder(p);
 }
 
 }  // namespace bedshear

@@ -11,10 +11,14 @@
 // Because v_p changes during the DEM steps, what the grains received differs slightly from what
 // the liquid gave; that difference is kept per grain and handed to the liquid (explicit_force)
 // in the next fluid step, so the exchange is exactly equal and opposite over the run.
+//
+// With `self_induced`, the velocity the drag uses (on both sides) is the sampled one minus the
+// grain's own disturbance (SelfInducedBalachandar2019), held over the fluid step.
 #include <memory>
 
 #include "common/Params.hpp"
 #include "coupling/DragLaw.hpp"
+#include "coupling/SelfInducedBalachandar2019.hpp"
 #include "sim/Effect.hpp"
 
 namespace bedshear {
@@ -47,9 +51,11 @@ class Drag final : public Effect {
   void resize(std::size_t n);
   std::unique_ptr<DragLaw> law_;
   bool two_way_ = true;
-  std::vector<double> k_;      // K of each grain for this fluid step, N s/m
-  std::vector<Vec3> uf_;       // fluid velocity at each grain, m/s
-  std::vector<Vec3> vref_;     // grain velocity the liquid's drag used, m/s
+  std::unique_ptr<SelfInducedBalachandar2019> self_;  // null: the sampled velocity as it is
+  std::vector<Vec3> us_;                              // its disturbance at each grain, m/s
+  std::vector<double> k_;                             // K of each grain for this fluid step, N s/m
+  std::vector<Vec3> uf_;                              // fluid velocity at each grain, m/s
+  std::vector<Vec3> vref_;                            // grain velocity the liquid's drag used, m/s
   std::vector<Vec3> ledger_;   // impulse given to each grain since the last fluid step, N s
   std::vector<Vec3> pending_;  // correction owed to the liquid, N s
   double promised_dt_ = 0;     // the liquid took K (u_f - vref) over this time

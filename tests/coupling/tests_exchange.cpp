@@ -49,7 +49,8 @@ Vec3 grain_momentum_after_pending_kick(const System& sys, std::vector<Vec3>& v_s
   return p;
 }
 
-void run_and_check_conservation(const std::string& kernel, bool virtual_mass) {
+void run_and_check_conservation(const std::string& kernel, bool virtual_mass,
+                                const std::string& self_induced = "none") {
   Box box(40, 2e-5, 10);
   System& sys = box.sys;
   std::vector<std::unique_ptr<Effect>> effects;
@@ -58,7 +59,7 @@ void run_and_check_conservation(const std::string& kernel, bool virtual_mass) {
   std::uniform_real_distribution<double> u(-1, 1);
   for (auto& x : sys.fluid->u) x = {0.1 * u(rng), 0.1 * u(rng), 0.1 * u(rng)};
   effects.push_back(make_effect<VoidFraction>(sys, {{"kernel", kernel}}));
-  effects.push_back(make_effect<Drag>(sys));
+  effects.push_back(make_effect<Drag>(sys, {{"self_induced", self_induced}}));
   if (virtual_mass) effects.push_back(make_effect<VirtualMass>(sys));
   Simulation sim(std::move(sys), std::move(effects));
   sim.initialise();
@@ -101,6 +102,12 @@ TEST(Exchange, DragConservesMomentumDividedKernel) {
 }
 TEST(Exchange, DragAndVirtualMassConserveMomentumGaussianKernel) {
   run_and_check_conservation("gaussian", true);
+}
+
+TEST(Exchange, DragWithSelfInducedCorrectionConservesMomentum) {
+  // The corrected velocity is used on both sides: the liquid takes K (u - u_self - v_p).
+  run_and_check_conservation("gaussian", true, "balachandar2019");
+  run_and_check_conservation("divided", false, "balachandar2019");
 }
 
 TEST(Exchange, BetaSpreadsEachGrainsCoefficientWithItsWeights) {

@@ -214,6 +214,22 @@ TEST(Checkpoint, RestartContinuesBitForBitInTheShearedScenesSetUp) {
   expect_restart_bit_for_bit(text, 150);
 }
 
+TEST(Checkpoint, RestartContinuesBitForBitWithTheSelfInducedCorrection) {
+  // Every effect with the drag's self-induced velocity correction on: its per-grain history
+  // continues to the bit, with each kernel.
+  const auto reg = builtin_effects();
+  const auto names = reg.names();
+  for (const std::string kernel : {"divided", "gaussian", "centre"}) {
+    SCOPED_TRACE("kernel " + kernel);
+    std::string text = scene_with({names.begin(), names.end()}, reg);
+    text.replace(text.find("[effects.void_fraction]"), 23,
+                 "[effects.void_fraction]\nkernel = \"" + kernel + "\"");
+    text.replace(text.find("[effects.drag]"), 14,
+                 "[effects.drag]\nself_induced = \"balachandar2019\"");
+    expect_restart_bit_for_bit(text, 150);
+  }
+}
+
 TEST(Checkpoint, RestartContinuesBitForBitWithHeldAndPrescribedGrains) {
   // Every effect, plus a held grain above the bed and one prescribed to drift through the liquid.
   const auto reg = builtin_effects();
