@@ -1,10 +1,14 @@
 #!/usr/bin/env python3
 """Plots of the verification report: for every table with an error column and a wall-time
 column, error against wall time (the accuracy-cost curve), log-log, points joined in the table's order
-(coarse to fine); one PNG per table.
+(coarse to fine); one PNG per table. A case may also write NAME.series.csv beside results.json
+(first column the abscissa, one column per curve): each becomes NAME.png, every curve against
+the first column.
 
 usage: plot_report.py out/verification/results.json out/verification/plots
 """
+import csv
+import glob
 import json
 import math
 import os
@@ -67,6 +71,29 @@ def main(results_path, out_dir):
             plt.close(fig)
             written += 1
     print(f"plot_report: {written} accuracy-cost plots in {out_dir}")
+    series = sorted(glob.glob(os.path.join(os.path.dirname(results_path), "*.series.csv")))
+    for path in series:
+        plot_series(path, out_dir)
+    print(f"plot_report: {len(series)} series plots in {out_dir}")
+
+
+def plot_series(path, out_dir):
+    with open(path) as f:
+        rows = list(csv.reader(f))
+    head, data = rows[0], [[float(x) for x in r] for r in rows[1:] if r]
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    styles = ["-", "--", ":", "-."]
+    for c in range(1, len(head)):
+        ax.plot([r[0] for r in data], [r[c] for r in data], styles[(c - 1) % len(styles)],
+                label=head[c], lw=1.2)
+    name = os.path.basename(path)[: -len(".series.csv")]
+    ax.set_xlabel(head[0])
+    ax.set_title(name, fontsize=9)
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=6, ncol=2)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out_dir, name + ".png"), dpi=130)
+    plt.close(fig)
 
 
 if __name__ == "__main__":

@@ -18,6 +18,7 @@ CaseResult duct_box(const Options&);
 CaseResult duct_gci(const Options&);
 // coupling
 CaseResult settling_sphere(const Options&);
+CaseResult settling_sphere_steady(const Options&);
 CaseResult buoyancy(const Options&);
 CaseResult frozen_bed(const Options&);
 CaseResult exchange_momentum(const Options&);
@@ -42,6 +43,9 @@ std::vector<CaseEntry> catalogue() {
       {"duct_gci", "GCI of the duct study; the lid force reported as not converging", duct_gci},
       {"settling_sphere", "One grain settling: Stokes + added mass, drag law, cell size",
        settling_sphere},
+      {"settling_sphere_steady",
+       "Two-way settling to the box's steady state, with the self-induced velocity correction",
+       settling_sphere_steady},
       {"buoyancy", "Grains resting in still liquid feel rho_f V_p g", buoyancy},
       {"frozen_bed", "Couette over a fixed porous layer: slip velocity, model A, GCI", frozen_bed},
       {"exchange_momentum", "Momentum budget of grains and liquid with the staggered solver",

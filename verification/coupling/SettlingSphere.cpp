@@ -8,101 +8,15 @@
 //     coupling moves the terminal velocity (the grain sees its own wake and its own volume in
 //     alpha), with wall times.
 #include <cmath>
-#include <numbers>
+#include <string>
 
-#include "coupling/CouplingState.hpp"
-#include "coupling/Drag.hpp"
-#include "coupling/DragLaw.hpp"
-#include "coupling/PressureGradientForce.hpp"
-#include "coupling/VirtualMass.hpp"
-#include "coupling/ViscousForce.hpp"
-#include "coupling/VoidFraction.hpp"
-#include "dem/Gravity.hpp"
-#include "fluid/FluidEffect.hpp"
 #include "verification/Report.hpp"
 #include "verification/Timer.hpp"
-#include "verification/coupling/CouplingScene.hpp"
+#include "verification/coupling/SettlingRun.hpp"
 
 namespace bedshear::verify {
 
-namespace {
-
-constexpr double kD = 0.003, kRhoP = 2500, kRhoF = 931, kMu = 0.651, kG = 9.81;
-
-struct Settling {
-  std::string law = "stokes";
-  bool two_way = false;
-  std::string kernel;     // "" for no void-fraction effect (alpha = 1)
-  double cell_ratio = 2;  // cell size / grain diameter (two-way)
-  double t_end = 0.02;
-};
-
-struct SettlingResult {
-  std::vector<double> t, v;  // downward speed, m/s
-  double alpha = 1;          // void fraction at the grain at the end
-  double slip_fluid = 0;     // downward liquid velocity at the grain at the end, m/s
-  double wall = 0;
-  int cells = 0;
-};
-
-SettlingResult settle(const Settling& s) {
-  Timer timer;
-  System sys;
-  int n_xy, n_z;
-  Vec3 size;
-  if (s.two_way) {
-    // 12 d wide (periodic), 16 d tall: the grain starts at mid-height.
-    n_xy = static_cast<int>(std::lround(12 / s.cell_ratio));
-    n_z = static_cast<int>(std::lround(16 / s.cell_ratio));
-    size = {12 * kD, 12 * kD, 16 * kD};
-  } else {
-    n_xy = 2;
-    n_z = 4;
-    size = {4 * kD, 4 * kD, 8 * kD};
-  }
-  periodic_box(sys, size);
-  sys.clock.dt = 1e-6;
-  sys.clock.coupling_interval = 100;  // the paper's steps
-  sys.grains.add(0, {0.5 * size.x + 0.1 * kD, 0.5 * size.y + 0.1 * kD, 0.55 * size.z}, kD, kRhoP,
-                 0);
-  std::vector<std::unique_ptr<Effect>> effects;
-  effects.push_back(make_effect<Gravity>(sys));
-  effects.push_back(make_effect<FluidEffect>(sys, {{"cells", cells(n_xy, n_xy, n_z)}}));
-  if (!s.kernel.empty()) effects.push_back(make_effect<VoidFraction>(sys, {{"kernel", s.kernel}}));
-  effects.push_back(make_effect<Drag>(sys, {{"law", s.law}, {"two_way", s.two_way}}));
-  effects.push_back(make_effect<PressureGradientForce>(sys));
-  effects.push_back(make_effect<ViscousForce>(sys));
-  effects.push_back(make_effect<VirtualMass>(sys, {{"two_way", s.two_way}}));
-  Simulation sim(std::move(sys), std::move(effects));
-  SettlingResult r;
-  r.cells = n_xy * n_xy * n_z;
-  while (sim.system().clock.time < s.t_end - 1e-9) {
-    sim.step();
-    r.t.push_back(sim.system().clock.time);
-    r.v.push_back(-sim.system().grains.velocity[0].z);
-    if (!std::isfinite(r.v.back())) break;
-  }
-  System& fs = sim.system();
-  const GrainWeights& w = grain_weights(fs);
-  r.alpha = w.sample(0, fs.fluid->alpha);
-  r.slip_fluid = -w.sample(0, fs.fluid->u).z;
-  r.wall = timer.seconds();
-  return r;
-}
-
-// Terminal velocity of the law at alpha: K(v) v = (rho_p - rho_f) V g.
-double law_terminal_velocity(const std::string& law, double alpha) {
-  const auto drag = make_drag_law(law);
-  const double weight = (kRhoP - kRhoF) * std::numbers::pi / 6 * kD * kD * kD * kG;
-  double lo = 0, hi = 1;
-  for (int it = 0; it < 200; ++it) {
-    const double v = 0.5 * (lo + hi);
-    (drag->coefficient({kD, alpha, v, kRhoF, kMu}) * v > weight ? hi : lo) = v;
-  }
-  return 0.5 * (lo + hi);
-}
-
-}  // namespace
+using namespace settling;
 
 CaseResult settling_sphere(const Options& opt) {
   Timer timer;
