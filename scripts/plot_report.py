@@ -86,6 +86,13 @@ def plot_series(path, out_dir):
     for c in range(1, len(head)):
         ax.plot([r[0] for r in data], [r[c] for r in data], styles[(c - 1) % len(styles)],
                 label=head[c], lw=1.2)
+    # Spikes (e.g. liquid jets of a kernel at its limits) may not hide the curves: the axis
+    # spans the 1st to 99th percentile of all values.
+    values = sorted(v for r in data for v in r[1:] if math.isfinite(v))
+    if values:
+        lo, hi = values[len(values) // 100], values[-1 - len(values) // 100]
+        pad = 0.05 * (hi - lo or 1)
+        ax.set_ylim(lo - pad, hi + pad)
     name = os.path.basename(path)[: -len(".series.csv")]
     ax.set_xlabel(head[0])
     ax.set_title(name, fontsize=9)
