@@ -2,8 +2,8 @@
 # Ablation of the drag's self-induced velocity correction on a settling dense bed: the loose
 # thin bed of tests/analysis/loose_bed_sheared.toml (427 grains of 2-3 mm, Gaussian kernel, cells
 # of 2.5 mm, about one grain) settling from rest in the liquid, run with self_induced = none and
-# = balachandar2019. Prints the grains' mean sedimentation velocity -P_z / M and their mean
-# height at a few times, and the wall time of each run (docs/coupling.md, "Ablation").
+# = balachandar2019. Prints, every 0.05 s, the grains' mean height and mean settling speed
+# (all, 3 mm and 2 mm), and the wall time of each run (docs/coupling.md, "Ablation").
 # usage: scripts/ablation_self_induced.sh [end_time_s=0.3] [build_dir=build]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -14,7 +14,6 @@ mkdir -p "$out"
 for corr in none balachandar2019; do
   scene=$out/$corr.toml
   sed -e "s|^law = \"difelice\"|law = \"difelice\"\nself_induced = \"$corr\"|" \
-      -e "s|^\[run\]|[probes.momentum]\n\n[run]|" \
       -e "s|^snapshot_interval = .*|snapshot_interval = 0.05|" \
       tests/analysis/loose_bed_sheared.toml >"$scene"
   start=$(date +%s.%N)
@@ -26,15 +25,14 @@ import glob, os, sys
 import h5py
 import numpy as np
 out = sys.argv[1]
+print("run, t [s]: mean grain height [mm], mean settling speed -v_z [mm/s], same for 3 mm / 2 mm")
 for corr in ("none", "balachandar2019"):
-    with h5py.File(os.path.join(out, corr, "timeseries.h5"), "r") as f:
-        t = f["timeseries/time"][()]
-        pz = f["timeseries/momentum/grains_z"][()]
-    heights = []
     for s in sorted(glob.glob(os.path.join(out, corr, "snapshots", "*.h5"))):
         with h5py.File(s, "r") as f:
-            heights.append((float(f.attrs["time"]) if "time" in f.attrs else float("nan"),
-                            float(np.mean(f["grains/position"][()][:, 2]))))
-    print(corr, "t [s], -P_z [kg m/s]:", [(round(float(a), 3), float(-b)) for a, b in zip(t[::10], pz[::10])])
-    print(corr, "t [s], mean grain height [mm]:", [(round(a, 3), round(1e3 * z, 4)) for a, z in heights])
+            t = float(f.attrs["time"])
+            z = f["grains/position"][()][:, 2]
+            w = -f["grains/velocity"][()][:, 2]
+            large = f["grains/radius"][()] > 1.25e-3
+        print(f"{corr:16s} {t:5.2f}: {1e3 * z.mean():7.3f} {1e3 * w.mean():7.3f} | "
+              f"{1e3 * w[large].mean():7.3f} {1e3 * w[~large].mean():7.3f}")
 PY

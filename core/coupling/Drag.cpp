@@ -23,7 +23,8 @@ SectionSchema Drag::schema() {
            choice("self_induced", self_induced_names(),
                   "none: the drag sees the liquid velocity sampled at the grain; balachandar2019: "
                   "minus the grain's own disturbance (Balachandar, Liu & Lakhote 2019, unsteady "
-                  "Stokes; see docs/coupling.md)")
+                  "Stokes), for isolated or dilute grains: it over-corrects in beds "
+                  "(docs/coupling.md)")
                .def(std::string("none"))},
           {"fluid"}};
 }
