@@ -59,6 +59,8 @@ SettlingResult settle(const Settling& s) {
     sim.step();
     r.t.push_back(sim.system().clock.time);
     r.v.push_back(-sim.system().grains.velocity[0].z);
+    if (s.two_way)
+      r.alpha_t.push_back(grain_weights(sim.system()).sample(0, sim.system().fluid->alpha));
     if (!std::isfinite(r.v.back())) break;
   }
   System& fs = sim.system();

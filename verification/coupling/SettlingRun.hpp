@@ -24,9 +24,10 @@ struct Settling {
 };
 
 struct SettlingResult {
-  std::vector<double> t, v;  // downward speed, m/s
-  double alpha = 1;          // void fraction at the grain at the end
-  double slip_fluid = 0;     // downward liquid velocity at the grain at the end, m/s
+  std::vector<double> t, v;     // downward speed, m/s
+  std::vector<double> alpha_t;  // void fraction at the grain at each t (two-way runs)
+  double alpha = 1;             // void fraction at the grain at the end
+  double slip_fluid = 0;        // downward liquid velocity at the grain at the end, m/s
   double wall = 0;
   int cells = 0;
 };

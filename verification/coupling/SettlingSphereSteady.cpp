@@ -28,11 +28,14 @@ using namespace settling;
 
 namespace {
 
-// v at time t (the last sample at or before it), m/s.
-double speed_at(const SettlingResult& run, double t) {
+// The sample of `q` (speed or alpha) at time t: the last one at or before it.
+double value_at(const SettlingResult& run, const std::vector<double>& q, double t) {
   double v = 0;
-  for (std::size_t k = 0; k < run.t.size() && run.t[k] <= t + 1e-12; ++k) v = run.v[k];
+  for (std::size_t k = 0; k < run.t.size() && run.t[k] <= t + 1e-12; ++k) v = q[k];
   return v;
+}
+double speed_at(const SettlingResult& run, double t) {
+  return value_at(run, run.v, t);
 }
 
 struct Series {
@@ -87,8 +90,8 @@ CaseResult settling_sphere_steady(const Options& opt) {
                       "v_t = {:.4f} mm/s, tau = {:.3f} ms",
                       own * 1e3, tau * 1e3),
           {"kernel", "cell/grain", "self_induced", "8 tau", "26 tau", "100 ms", end_label,
-           "drift, last 10 % [% v_t/ms]", "alpha at grain", "v_t(law, alpha) / v_t - 1 [%]",
-           "error at 8 tau vs v_t(law, alpha) [%]", "wall [s]"});
+           "drift, last 10 % [% v_t/ms]", "alpha at grain (end)", "v_t(law, alpha) / v_t - 1 [%]",
+           "error at 8 tau vs v_t(law, alpha at 8 tau) [%]", "wall [s]"});
   std::vector<Series> series;
   struct Variant {
     std::string kernel, corr;
@@ -112,11 +115,13 @@ CaseResult settling_sphere_steady(const Options& opt) {
       const double drift = 100 * (v_end - speed_at(run, 0.9 * t_end)) / own / (0.1 * t_end * 1e3);
       const double at_alpha = law_terminal_velocity("difelice", run.alpha);
       const double v8 = speed_at(run, 8 * tau);
+      const double at_alpha8 =
+          law_terminal_velocity("difelice", value_at(run, run.alpha_t, 8 * tau));
       t.add_row({kernel_label, ratio, var.corr, 100 * (v8 / own - 1),
                  100 * (speed_at(run, 26 * tau) / own - 1),
                  t_end >= 0.1 ? Cell(100 * (speed_at(run, 0.1) / own - 1)) : Cell(std::string("-")),
                  100 * (v_end / own - 1), drift, run.alpha, 100 * (at_alpha / own - 1),
-                 100 * (v8 / at_alpha - 1), run.wall});
+                 100 * (v8 / at_alpha8 - 1), run.wall});
       Series ser{fmt::format("{} {:g} {}", kernel_label, ratio, var.corr), {}, {}};
       for (std::size_t k = 9; k < run.t.size(); k += 10) {
         ser.t.push_back(run.t[k]);
@@ -133,7 +138,7 @@ CaseResult settling_sphere_steady(const Options& opt) {
             {fmt::format("corrected terminal velocity at 8 tau (gaussian sigma = cell, "
                          "cell/grain {:g})",
                          ratio),
-             v8, at_alpha, 0.01, true, "root of K(v, alpha) v = (rho_p - rho_f) V g"});
+             v8, at_alpha8, 0.01, true, "root of K(v, alpha) v = (rho_p - rho_f) V g"});
     }
   r.tables.push_back(t);
   write_series(opt.output_dir, series);
