@@ -123,11 +123,11 @@ int main(int argc, char** argv) {
   import->add_option("--dt", import_dt, "the run's time step [s] (time = timestep x dt)");
   import->add_flag("--overwrite", ima.overwrite, "replace another run's output in the folder");
 
-  app::ExportArgs ea;
+  app::ExportArgs xa;
   auto* export_lig = cli.add_subcommand(
       "export-liggghts", "a LIGGGHTS deck (and data file of the grains) of a DEM-only scene");
-  export_lig->add_option("scene", ea.scene, "scene file (TOML) without liquid")->required();
-  export_lig->add_option("--out", ea.out, "folder of the deck")->required();
+  export_lig->add_option("scene", xa.scene, "scene file (TOML) without liquid")->required();
+  export_lig->add_option("--out", xa.out, "folder of the deck")->required();
 
   app::InfoArgs ia;
   auto* info =
@@ -167,7 +167,7 @@ int main(int argc, char** argv) {
       if (import->count("--dt") > 0) ima.dt = import_dt;
       return app::import_dumps(ima);
     }
-    if (*export_lig) return app::export_liggghts(ea);
+    if (*export_lig) return app::export_liggghts(xa);
     if (*verify) return app::verify(va);
     if (*info) return app::info(ia);
   } catch (const InputError& e) {

@@ -6,8 +6,13 @@
 - for every table that has an error column and a wall-time column, error against wall time
   (the accuracy-cost curve), log-log, points joined in the table's order (coarse to fine).
 
+- for every NAME.series.csv a case writes beside results.json (first column the abscissa, one
+  column per curve): plots/NAME.png, every curve against the first column.
+
 usage: plot_report.py out/verification/results.json out/verification
 """
+import csv
+import glob
 import json
 import math
 import os
@@ -99,6 +104,33 @@ def table_plot(case, table, path):
     plt.close(fig)
 
 
+def plot_series(path, out_dir):
+    with open(path) as f:
+        rows = list(csv.reader(f))
+    head, data = rows[0], [[float(x) for x in r] for r in rows[1:] if r]
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    styles = ["-", "--", ":", "-."]
+    for c in range(1, len(head)):
+        ax.plot([r[0] for r in data], [r[c] for r in data], styles[(c - 1) % len(styles)],
+                label=head[c], lw=1.2)
+    # Spikes (e.g. liquid jets of a kernel at its limits) may not hide the curves: the axis
+    # spans the 1st to 99th percentile of all values.
+    values = sorted(v for r in data for v in r[1:] if math.isfinite(v))
+    if values:
+        lo, hi = values[len(values) // 100], values[-1 - len(values) // 100]
+        pad = 0.05 * (hi - lo or 1)
+        ax.set_ylim(lo - pad, hi + pad)
+    name = os.path.basename(path)[: -len(".series.csv")]
+    ax.set_xlabel(head[0])
+    ax.set_title(name, fontsize=9)
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=6, ncol=2)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out_dir, name + ".png"), dpi=130)
+    plt.close(fig)
+
+
+
 def main(results_path, report_dir):
     with open(results_path) as f:
         results = json.load(f)
@@ -110,6 +142,9 @@ def main(results_path, report_dir):
             if table.get("plot"):
                 table_plot(case, table, os.path.join(report_dir, table["plot"]))
                 written += 1
+    for path in sorted(glob.glob(os.path.join(os.path.dirname(results_path), "*.series.csv"))):
+        plot_series(path, os.path.join(report_dir, "plots"))
+        written += 1
     print(f"plot_report: {written} plots in {os.path.join(report_dir, 'plots')}")
 
 

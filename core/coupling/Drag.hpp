@@ -25,10 +25,14 @@
 // v_seen its mean over the last one. It vanishes for steady grains and in clear liquid
 // (alpha -> 1), and the drag part's impulse reaches the liquid by the ledger.
 // docs/coupling.md, "Time stepping and stability".
+//
+// With `self_induced`, the velocity the drag uses (on both sides) is the sampled one minus the
+// grain's own disturbance (SelfInducedBalachandar2019), held over the fluid step.
 #include <memory>
 
 #include "common/Params.hpp"
 #include "coupling/DragLaw.hpp"
+#include "coupling/SelfInducedBalachandar2019.hpp"
 #include "sim/Effect.hpp"
 
 namespace bedshear {
@@ -62,13 +66,15 @@ class Drag final : public Effect {
   std::unique_ptr<DragLaw> law_;
   bool two_way_ = true;
   bool implicit_return_ = true;
-  std::vector<double> k_;      // K of each grain for this fluid step, N s/m
-  std::vector<double> kr_;     // K (1 - alpha)/alpha, the return flow's drag, N s/m
-  std::vector<Vec3> vseen_;    // mean grain velocity over the interval before the fluid step
-  std::vector<Vec3> vsum_;     // sum of the grain velocities of this interval's evaluations
-  long long vsum_count_ = 0;   // evaluations in vsum_
-  std::vector<Vec3> uf_;       // fluid velocity at each grain, m/s
-  std::vector<Vec3> vref_;     // grain velocity the liquid's drag used, m/s
+  std::unique_ptr<SelfInducedBalachandar2019> self_;  // null: the sampled velocity as it is
+  std::vector<Vec3> us_;                              // its disturbance at each grain, m/s
+  std::vector<double> k_;     // K of each grain for this fluid step, N s/m
+  std::vector<double> kr_;    // K (1 - alpha)/alpha, the return flow's drag, N s/m
+  std::vector<Vec3> vseen_;   // mean grain velocity over the interval before the fluid step
+  std::vector<Vec3> vsum_;    // sum of the grain velocities of this interval's evaluations
+  long long vsum_count_ = 0;  // evaluations in vsum_
+  std::vector<Vec3> uf_;      // fluid velocity at each grain, m/s
+  std::vector<Vec3> vref_;    // grain velocity the liquid's drag used, m/s
   std::vector<Vec3> ledger_;   // impulse given to each grain since the last fluid step, N s
   std::vector<Vec3> pending_;  // correction owed to the liquid, N s
   double promised_dt_ = 0;     // the liquid took K (u_f - vref) over this time
