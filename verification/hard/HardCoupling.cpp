@@ -62,27 +62,36 @@ HardScene few_grains(double dt, double rho, double cell, int n_xy, int n_z,
 
 }  // namespace
 
-// The dense bed at the fluid step that holds (5e-5 s) and, shown, at the paper's 1e-4 s.
+// The dense bed at the paper's fluid step and at half of it, and, shown, with the return flow
+// lagged at the paper's step.
 std::vector<HardVariant> dense_bed(double lid, double height = 0.016) {
   const double end_time = 0.01;
-  return {
-      {"fluid step 5e-5 s",
-       [=](double dt) {
-         return bed(dt, lid, end_time, "kernel = \"divided\"", 0.3, 5e-5, height);
-       }},
-      {"fluid step 1e-4 s (paper)",
-       [=](double dt) { return bed(dt, lid, end_time, "kernel = \"divided\"", 0.3, 1e-4, height); },
-       Expect::reported}};
+  return {{"fluid step 1e-4 s (paper)",
+           [=](double dt) {
+             return bed(dt, lid, end_time, "kernel = \"divided\"", 0.3, 1e-4, height);
+           }},
+          {"fluid step 5e-5 s",
+           [=](double dt) {
+             return bed(dt, lid, end_time, "kernel = \"divided\"", 0.3, 5e-5, height);
+           }},
+          {"fluid step 1e-4 s, return flow lagged",
+           [=](double dt) {
+             HardScene hs = bed(dt, lid, end_time, "kernel = \"divided\"", 0.3, 1e-4, height);
+             const std::string drag = "[effects.drag]\n";
+             hs.toml.replace(hs.toml.find(drag), drag.size(), drag + "return_flow = \"lagged\"\n");
+             return hs;
+           },
+           Expect::reported}};
 }
 
 constexpr const char* kPressureLimit =
-    " At the paper's fluid step of 1e-4 s this bed is not stable: a disturbance grows by about "
-    "1.7 per fluid step until a grain leaves at metres per second within 2 ms (the table's "
-    "'fluid step 1e-4 s' rows); without the pressure-gradient force it holds. The bed is not yet "
-    "a contact network (its lattice leaves 0.04 mm between neighbours), so nothing but the "
-    "liquid resists a grain moving into its neighbours' pores, and the pressure the liquid "
-    "builds as it is squeezed out reaches the grains a fluid step late. At 5e-5 s it holds: the "
-    "checks are at that step.";
+    " With the drag's return_flow = \"lagged\" this bed is not stable at the paper's fluid step "
+    "of 1e-4 s: a disturbance grows by about 1.7 per fluid step until a grain leaves at metres "
+    "per second within 2 ms (the table's 'return flow lagged' rows). The bed is not yet a contact "
+    "network (its lattice leaves 0.04 mm between neighbours), so nothing but the liquid resists "
+    "a grain moving into its neighbours' pores, and the pressure the liquid builds as it is "
+    "squeezed out reaches the grains a fluid step late. The implicit return flow (the default) "
+    "gives the grains that answer at once: the checks are at 1e-4 and 5e-5 s.";
 
 CaseResult hard_stiff_drag(const Options& opt) {
   return bed_case("hard_stiff_drag",
@@ -129,12 +138,10 @@ CaseResult hard_small_cells(const Options& opt) {
       "hard_small_cells",
       "Cells smaller than a third of a grain: four 3 mm glass grains (one on the floor, three "
       "settling from mid-height) in cells of 0.9 mm (0.3 d; 8 x 8 x 16 cells), 10 ms, Gaussian "
-      "kernel: a grain covers dozens of cells and alpha must stay bounded. The divided kernel is "
-      "refused at these cells when the scene is built (one satellite point crossing a face would "
-      "change alpha by 0.67, which the liquid's continuity turns into jets); the check asserts "
-      "the refusal.",
-      {{"divided", [](double dt) { return few_grains(dt, 2500, 0.0009, 8, 16, "divided"); },
-        Expect::refused},
+      "kernel: a grain covers dozens of cells and alpha must stay bounded. The divided kernel runs "
+      "too (the scene is built with a warning: one satellite point crossing a face changes alpha "
+      "by 0.67, which the liquid's continuity turns into jets); it must stay bounded as well.",
+      {{"divided", [](double dt) { return few_grains(dt, 2500, 0.0009, 8, 16, "divided"); }},
        {"gaussian", [](double dt) { return few_grains(dt, 2500, 0.0009, 8, 16, "gaussian"); }}},
       opt);
 }
