@@ -15,6 +15,7 @@
 #include <string>
 
 #include "io/Hdf5.hpp"
+#include "io/SnapshotWriter.hpp"
 #include "tests/render/SyntheticBed.hpp"
 
 namespace fs = std::filesystem;
@@ -93,28 +94,12 @@ int main(int argc, char** argv) {
       contact[i] = {-drag, 0, (2500 - 931) * vol * g};
       force[i] = fluid[i] + contact[i] + Vec3{0, 0, -2500 * vol * g};
     }
+    gr.force_fluid = fluid;
+    gr.force_contact = contact;
+    s.step = static_cast<long long>(500000) * k;
     h5::AtomicFile af((folder / "snapshots" / fmt::format("{:06d}.h5", k)).string());
-    h5::File& f = af.file();
-    f.write("grains/id", gr.id);
-    f.write("grains/position", gr.position, "m");
-    f.write("grains/velocity", gr.velocity, "m/s");
-    f.write("grains/omega", gr.omega, "rad/s");
-    f.write("grains/radius", gr.radius, 1, "m");
-    f.write("grains/species", gr.species);
-    f.write("grains/force", force, "N");
-    f.write("grains/force_fluid", fluid, "N");
-    f.write("grains/force_contact", contact, "N");
-    const auto& c = s.contacts;
-    f.write("contacts/i", c.i);
-    f.write("contacts/j", c.j);
-    f.write("contacts/point", c.point, "m");
-    f.write("contacts/force_normal", c.force_normal, "N");
-    f.write("contacts/force_tangential", c.force_tangential, "N");
-    f.write_strings("species", s.species_names);
-    f.write("box/lo", std::vector<double>{s.box_lo.x, s.box_lo.y, s.box_lo.z}, 1, "m");
-    f.write("box/hi", std::vector<double>{s.box_hi.x, s.box_hi.y, s.box_hi.z}, 1, "m");
-    f.attribute("/", "time", s.time);
-    f.attribute("/", "step", static_cast<long long>(500000) * k);
+    write_snapshot_layout(af.file(), s, true);
+    af.file().write("grains/force", force, "N");
     af.commit();
   }
   std::cout << fmt::format("{}: {} snapshots of {} grains and {} contacts\n", folder.string(),

@@ -9,6 +9,7 @@
 #include "common/Error.hpp"
 #include "io/Hdf5.hpp"
 #include "io/OutputFolder.hpp"
+#include "io/SnapshotWriter.hpp"
 #include "io/Xdmf.hpp"
 
 namespace bedshear {
@@ -38,38 +39,16 @@ void write_frame(const ImportedFrame& fr, const std::string& path) {
   h5::AtomicFile af(path);
   h5::File& f = af.file();
   const Snapshot& s = fr.snapshot;
-  const GrainsSnapshot& g = s.grains;
-  f.write("grains/id", g.id);
-  f.write("grains/position", g.position, "m");
-  f.write("grains/velocity", g.velocity, "m/s");
-  f.write("grains/omega", g.omega, "rad/s");
-  f.write("grains/radius", g.radius, 1, "m");
-  f.write("grains/species", g.species);
-  auto part = [&](const std::string& name, const std::vector<Vec3>& v, const std::string& doc) {
-    if (v.empty()) return;
-    f.write(name, v, "N");
-    f.attribute(name, "doc", doc);
-  };
-  part("grains/force", fr.force, "LIGGGHTS's f: the total force on the grain");
-  part("grains/force_gravity", fr.force_gravity, "m g (dry run: from the species' density)");
-  part("grains/force_contact", g.force_contact, "F_c = f - m g (dry run)");
-  part("grains/force_contact_grains", fr.force_contact_grains,
-       "the sum of the grain's pair contacts of the local dump");
-  part("grains/force_contact_walls", fr.force_contact_walls,
-       "F_c less the pair contacts: the walls' (dry run)");
-  if (!s.contacts.i.empty() || !fr.force_contact_grains.empty()) {
-    const ContactsSnapshot& c = s.contacts;
-    f.write("contacts/i", c.i);
-    f.write("contacts/j", c.j);
-    f.write("contacts/point", c.point, "m");
-    f.write("contacts/force_normal", c.force_normal, "N");
-    f.write("contacts/force_tangential", c.force_tangential, "N");
-  }
-  f.write_strings("species", s.species_names);
-  f.write("box/lo", std::vector<double>{s.box_lo.x, s.box_lo.y, s.box_lo.z}, 1, "m");
-  f.write("box/hi", std::vector<double>{s.box_hi.x, s.box_hi.y, s.box_hi.z}, 1, "m");
-  f.attribute("/", "time", s.time);
-  f.attribute("/", "step", s.step);
+  write_snapshot_layout(f, s, !s.contacts.i.empty() || !fr.force_contact_grains.empty());
+  if (!s.grains.force_contact.empty())
+    f.attribute("grains/force_contact", "doc", "F_c = f - m g (dry run)");
+  write_force_part(f, "grains/force", fr.force, "LIGGGHTS's f: the total force on the grain");
+  write_force_part(f, "grains/force_gravity", fr.force_gravity,
+                   "m g (dry run: from the species' density)");
+  write_force_part(f, "grains/force_contact_grains", fr.force_contact_grains,
+                   "the sum of the grain's pair contacts of the local dump");
+  write_force_part(f, "grains/force_contact_walls", fr.force_contact_walls,
+                   "F_c less the pair contacts: the walls' (dry run)");
   af.commit();
 }
 

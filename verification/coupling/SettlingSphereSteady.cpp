@@ -8,11 +8,14 @@
 // disturbance: at 8 tau the grain has relaxed to its terminal speed (to e^-8) while its
 // disturbance has diffused only sqrt(nu t) = 3.5 mm, far from the walls (22-26 mm), so the speed
 // must be the law's (at the void fraction the grain sees): checked to 1 % with the Gaussian
-// kernel resolved by the grid (sigma = the cell size), cell/grain 2 and 4 (1 is reported). Run
-// on (full variant, 0.3 s; the quick one stops at 26 tau, cell/grain 2 and 4), the
-// corrected grain slows as the walls' hindrance builds up, as a sphere between walls should.
+// kernel resolved by the grid and not narrower than 1.5 d (sigma = max(cell, 1.5 d)), cell/grain
+// 1, 2 and 4. Narrower, the disturbance ~ 1/s0 and with it the correction's error grow: sigma = d
+// at cell/grain 1 gives -1.00 % (docs/coupling.md). Run on (full variant, 0.3 s; the quick one
+// stops at 26 tau, cell/grain 2 and 4, and 1 for the checked variant), the corrected grain slows
+// as the walls' hindrance builds up, as a sphere between walls should.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -95,22 +98,25 @@ CaseResult settling_sphere_steady(const Options& opt) {
   std::vector<Series> series;
   struct Variant {
     std::string kernel, corr;
-    bool resolved;  // Gaussian sigma = the cell size (else the kernel's default)
+    bool resolved;  // Gaussian sigma = max(cell, kMinResolvedWidth d) (else the kernel's default)
   };
+  // The narrowest kernel, in grain diameters, at which the correction is checked (header).
+  constexpr double kMinResolvedWidth = 1.5;
   const std::vector<Variant> variants{{"gaussian", "none", false},
                                       {"divided", "none", false},
                                       {"gaussian", "balachandar2019", false},
                                       {"divided", "balachandar2019", false},
                                       {"gaussian", "none", true},
                                       {"gaussian", "balachandar2019", true}};
-  const std::vector<double> ratios =
-      opt.quick ? std::vector<double>{2, 4} : std::vector<double>{1, 2, 4};
-  for (const Variant& var : variants)
-    for (double ratio : ratios) {
+  const std::vector<double> all_ratios{1, 2, 4};
+  const std::vector<double> quick_ratios{2, 4};
+  for (const Variant& var : variants) {
+    const bool checked = var.resolved && var.corr != "none";
+    for (double ratio : opt.quick && !checked ? quick_ratios : all_ratios) {
+      const double width = var.resolved ? std::max(ratio, kMinResolvedWidth) : 0.0;
       const std::string kernel_label =
-          var.resolved ? fmt::format("gaussian sigma={:g}d", ratio) : var.kernel;
-      const SettlingResult run =
-          settle(two_way_run(var.kernel, ratio, t_end, var.corr, var.resolved ? ratio : 0.0));
+          var.resolved ? fmt::format("gaussian sigma={:g}d", width) : var.kernel;
+      const SettlingResult run = settle(two_way_run(var.kernel, ratio, t_end, var.corr, width));
       const double v_end = run.v.back();
       const double drift = 100 * (v_end - speed_at(run, 0.9 * t_end)) / own / (0.1 * t_end * 1e3);
       const double at_alpha = law_terminal_velocity("difelice", run.alpha);
@@ -131,15 +137,14 @@ CaseResult settling_sphere_steady(const Options& opt) {
       if (!std::isfinite(v_end))
         r.checks.push_back(
             {"run finite (" + kernel_label + ", " + var.corr + ")", 0, 1, 0, false, "-"});
-      // At cell/grain 1 the corrected speed is 1.00 % low at 8 tau (the full table): reported,
-      // not asserted; see docs/coupling.md.
-      if (var.resolved && var.corr != "none" && ratio >= 2)
+      if (checked)
         r.checks.push_back(
-            {fmt::format("corrected terminal velocity at 8 tau (gaussian sigma = cell, "
+            {fmt::format("corrected terminal velocity at 8 tau (gaussian sigma = max(cell, 1.5 d), "
                          "cell/grain {:g})",
                          ratio),
              v8, at_alpha8, 0.01, true, "root of K(v, alpha) v = (rho_p - rho_f) V g"});
     }
+  }
   r.tables.push_back(t);
   write_series(opt.output_dir, series);
   r.wall_seconds = timer.seconds();
