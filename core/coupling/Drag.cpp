@@ -82,14 +82,18 @@ void Drag::add_exchange(System& sys) {
     }
     ledger_[i] = {};
     const Vec3 u = w.sample(i, f.u) - us_[i];
-    const Vec3 v = g.motion_velocity(i);
+    // The liquid's continuity saw the grains move over the last interval (alpha's change), so
+    // the return flow it drives answers their mean velocity then, not v(t_n).
+    vseen_[i] = vsum_count_ > 0 ? (1.0 / static_cast<double>(vsum_count_)) * vsum_[i]
+                                : g.motion_velocity(i);
+    vsum_[i] = {};
+    // The liquid drags towards that same mean: a sample v(t_n) of a grain rattling on its
+    // contacts (period ~2 fluid steps in a settled bed) is in phase opposition to the alpha
+    // change the liquid sees, and the two together drive the rattling (docs/coupling.md).
+    const Vec3 v = vseen_[i];
     k_[i] = law_->coefficient({2 * g.radius[i], a, norm(u - v), f.density, f.viscosity});
     vref_[i] = v;
     uf_[i] = u;
-    // The liquid's continuity saw the grains move over the last interval (alpha's change), so
-    // the return flow it drives answers their mean velocity then, not v(t_n).
-    vseen_[i] = vsum_count_ > 0 ? (1.0 / static_cast<double>(vsum_count_)) * vsum_[i] : v;
-    vsum_[i] = {};
     // A packed bed's alpha: below the densest packing alpha only reflects cells smaller than
     // a grain.
     const double ab = std::max(a, kDensestPackingAlpha);
@@ -181,8 +185,10 @@ void Drag::probe(const System& sys, std::map<std::string, double>& out) const {
   double kmax = 0;
   for (std::size_t i = 0; i < k_.size() && i < sys.grains.size(); ++i) {
     const Vec3 v = sys.grains.motion_velocity(i);
-    F += k_[i] * (uf_[i] - v) -
-         kr_[i] * ((1.0 / static_cast<double>(vsum_count_)) * vsum_[i] - vseen_[i]);
+    // No evaluation yet in this interval (or a checkpoint from before the count): no drift.
+    const Vec3 drift =
+        vsum_count_ > 0 ? (1.0 / static_cast<double>(vsum_count_)) * vsum_[i] - vseen_[i] : Vec3{};
+    F += k_[i] * (uf_[i] - v) - kr_[i] * drift;
     kmax = std::max(kmax, k_[i]);
   }
   out["drag/force_x"] = F.x;

@@ -34,11 +34,20 @@ void report_solver_failure(const System& sys, double fluid_dt, const FluidSettin
         fmt::format("lower the lid velocity, or the fluid step (coupling_interval x dt) below "
                     "{:.3g} s",
                     h / lid));
+  // An adaptive integrator that failed has already tried smaller steps: suggesting them again
+  // would not help; its tolerances, or the fixed step, are what is left to change.
+  const std::string integrator =
+      settings.integrator == "adaptive"
+          ? "[effects.fluid] integrator = \"fixed\" (now \"adaptive\"), or looser rtol and atol "
+            "for the adaptive steps"
+          : fmt::format(
+                "[effects.fluid] integrator = \"adaptive\" (now \"{}\"), which lets "
+                "the solver take smaller steps",
+                settings.integrator);
   throw NumericalError(fmt::format(
       "{}\n  likely cause: the flow or the exchange with the grains changes too fast for a fluid "
-      "step of {:g} s\n  try: a smaller [run] coupling_interval or dt; [effects.fluid] integrator "
-      "= \"adaptive\" (now \"{}\"), which lets the solver take smaller steps{}{}",
-      what, fluid_dt, settings.integrator,
+      "step of {:g} s\n  try: a smaller [run] coupling_interval or dt; {}{}{}",
+      what, fluid_dt, integrator,
       settings.method == "euler" ? "; method = \"ark324\" (now \"euler\")" : "", tail));
 }
 

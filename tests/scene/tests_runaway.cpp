@@ -139,6 +139,14 @@ TEST(Runaway, SolverFailureNamesTheStepAndWhatToTry) {
   EXPECT_TRUE(has(n, "integrator = \"adaptive\" (now \"fixed\")")) << n;
   EXPECT_TRUE(has(n, "method = \"ark324\" (now \"euler\")")) << n;
   EXPECT_TRUE(has(n, "solver: ARKODE's words")) << n;
+  // An adaptive integrator that failed is not told to take smaller steps again.
+  const std::string a = test::message_of<NumericalError>([&] {
+    report_solver_failure(sys, 1e-4, {"ark324", "adaptive"}, "ARK_TOO_MUCH_WORK");
+  });
+  EXPECT_TRUE(has(a, "integrator = \"fixed\" (now \"adaptive\"), or looser rtol and atol")) << a;
+  EXPECT_FALSE(has(a, "integrator = \"adaptive\"")) << a;
+  EXPECT_FALSE(has(a, "method = \"ark324\" (now")) << a;
+  EXPECT_TRUE(has(a, "the snapshots and the checkpoint written before it stay")) << a;
 }
 
 TEST(Runaway, DragTooStiffForTheStepIsRefused) {

@@ -6,11 +6,13 @@
 // Gaussian and the divided kernel, at the paper's cell size (2.3 x 2.5 x 2 mm) and at half of
 // it, at the paper's fluid step of 1e-4 s (100 DEM steps). Checks on every run: it
 // completes, the solid volume on the grid and the liquid's mass residual stay at round-off, and
-// the bound on alpha keeps each grain's weights to a bounded number of cells. One more run
-// shows the cause: with the drag's return_flow = "lagged" the same bed blows up within a few
-// ms. Backward Euler in the finer cells stops too, lagged or implicit: listed, and open. Reported:
-// linear iterations per step, the liquid's largest speed (the divided kernel's jets), the bound's
-// sweeps, and the cost per simulated second.
+// the bound on alpha keeps each grain's weights to a bounded number of cells, and with the
+// Gaussian kernel the liquid is no faster than the lid that drives it (the divided kernel's jets
+// are its own, docs/coupling.md). One more run shows the cause: with the drag's return_flow =
+// "lagged" the same bed blows up within a few ms. Backward Euler with the Gaussian kernel
+// completes but its liquid outruns the lid (a vertical rattling mode of the bed that grows and
+// then decays): shown, and kept out of the speed check only (open). Reported: linear iterations
+// per step, the liquid's largest speed, the bound's sweeps, and the cost per simulated second.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -41,6 +43,8 @@ poisson_ratio = 0.245
 restitution = 0.051
 friction = 0.6
 )";
+
+constexpr double kLid = 0.106;  // m/s, the lid's velocity in the wet scene
 
 struct Footprint {
   double lx, ly;
@@ -94,8 +98,8 @@ struct Config {
   int refine;          // 1: the paper's cell size, 2: half of it
   int interval = 100;  // DEM steps per fluid step
   std::string return_flow = "implicit";
-  bool blows_up = false;  // expected to stop with a numerical error (the lagged coupling)
-  bool open = false;      // a known open failure: shown, and kept out of the checks
+  bool blows_up = false;    // expected to stop with a numerical error (the lagged coupling)
+  bool speed_open = false;  // a known open failure of the speed bound: shown, not checked
   int coupling() const { return interval; }
 };
 
@@ -113,7 +117,7 @@ size = [{0}, {1}, 0.03]
 periodic_x = true
 periodic_y = true
 lid = true
-lid_velocity = [[0.0, 0.106]]
+lid_velocity = [[0.0, {15}]]
 {2}{3}{4}
 [effects.gravity]
 [effects.contacts]
@@ -144,7 +148,7 @@ timeseries_interval = {11}
                      fp.lx, fp.ly, kGlass, fmt::format(fmt::runtime(batch), "large", snapshot),
                      fmt::format(fmt::runtime(batch), "small", snapshot), fp.nx * c.refine,
                      fp.ny * c.refine, 15 * c.refine, c.method, c.integrator, c.kernel, t_end,
-                     folder, c.coupling(), c.return_flow);
+                     folder, c.coupling(), c.return_flow, kLid);
 }
 
 // Runs a scene as `bedshear run` does, keeping the largest value of each probe.
@@ -182,7 +186,8 @@ CaseResult settled_bed_in_liquid(const Options& opt) {
       "The paper's step 2, reduced ({:g} x {:g} x 30 mm box): a bed settled dry for 0.35 s, "
       "loaded with from_snapshot under the full liquid with the lid at 106 mm/s, run for {:g} s "
       "with every fluid integrator and both kernels at the paper's cell size and at half of it. "
-      "Checks: the run completes, solid volume and mass residual at round-off, bounded weights.",
+      "Checks: the run completes, solid volume and mass residual at round-off, bounded weights, "
+      "with the Gaussian kernel a liquid no faster than the lid.",
       fp.lx * 1e3, fp.ly * 1e3, t_end);
   const std::filesystem::path dir =
       std::filesystem::path(opt.output_dir.empty() ? std::filesystem::temp_directory_path().string()
@@ -196,19 +201,17 @@ CaseResult settled_bed_in_liquid(const Options& opt) {
   const std::vector<Config> configs = {
       {"ark324 fixed", "ark324", "fixed", "gaussian", 1},
       {"ark324 adaptive", "ark324", "adaptive", "gaussian", 1},
-      {"euler", "euler", "fixed", "gaussian", 1},
+      // Open: backward Euler's liquid outruns the lid on this bed (docs/coupling.md).
+      {"euler (speed open)", "euler", "fixed", "gaussian", 1, 100, "implicit", false, true},
       {"ark324 fixed", "ark324", "fixed", "divided", 1},
       {"ark324 adaptive", "ark324", "adaptive", "divided", 1},
       {"euler", "euler", "fixed", "divided", 1},
       {"ark324 fixed", "ark324", "fixed", "gaussian", 2},
       {"ark324 adaptive", "ark324", "adaptive", "gaussian", 2},
-      // Open: backward Euler in these cells stops within 5-8 ms on this bed at 1e-4 and 5e-5 s,
-      // with the lagged return flow as with the implicit one (grains shot through a wall). The
-      // rows show it; docs/coupling.md, "Notes and limits".
-      {"euler (open)", "euler", "fixed", "gaussian", 2, 100, "implicit", false, true},
+      {"euler (speed open)", "euler", "fixed", "gaussian", 2, 100, "implicit", false, true},
       {"ark324 fixed", "ark324", "fixed", "divided", 2},
       {"ark324 adaptive", "ark324", "adaptive", "divided", 2},
-      {"euler (open)", "euler", "fixed", "divided", 2, 100, "implicit", false, true},
+      {"euler", "euler", "fixed", "divided", 2},
       {"ark324 fixed, lagged return flow", "ark324", "fixed", "gaussian", 1, 100, "lagged", true},
   };
   Table t(fmt::format("{} grains under the liquid, lid 106 mm/s, {:g} s", grains, t_end),
@@ -216,7 +219,7 @@ CaseResult settled_bed_in_liquid(const Options& opt) {
            "solid volume off by (relative)", "mass residual [1/s]", "linear its / step",
            "liquid's largest speed [m/s]", "bound sweeps", "weights / grain",
            "wall per simulated s [s]"});
-  double worst_solid = 0, worst_mass = 0, worst_weights = 0;
+  double worst_solid = 0, worst_mass = 0, worst_weights = 0, worst_speed = 0;
   long long failed = 0;
   for (std::size_t k = 0; k < configs.size(); ++k) {
     const Config& c = configs[k];
@@ -232,13 +235,13 @@ CaseResult settled_bed_in_liquid(const Options& opt) {
       if (c.blows_up) ++failed;
     } catch (const NumericalError& e) {
       done = (c.blows_up ? "stops, as expected: " : "no: ") + std::string(e.what()).substr(0, 90);
-      if (!c.blows_up && !c.open) ++failed;
+      if (!c.blows_up) ++failed;
     } catch (const std::exception& e) {
       done = std::string("no: ") + e.what();
       ++failed;
     }
-    // A run that stopped has no state of the scheme: keep it, and the open rows, out of the checks.
-    if (c.blows_up || c.open) {
+    // A run that stopped has no state of the scheme: keep it out of the checks.
+    if (c.blows_up || done != "yes") {
       t.add_row({c.label, c.kernel, cells, 1e-6 * c.coupling(), done, "-", "-", "-", "-", "-", "-",
                  run_timer.seconds() / t_end});
       continue;
@@ -253,6 +256,8 @@ CaseResult settled_bed_in_liquid(const Options& opt) {
     worst_mass =
         std::max(worst_mass, p["fluid/max_mass_residual"] / (p["fluid/max_velocity"] / h_min));
     worst_weights = std::max(worst_weights, p["void_fraction/bound_growth"]);
+    if (c.kernel == "gaussian" && !c.speed_open)
+      worst_speed = std::max(worst_speed, p["fluid/max_velocity"] / kLid);
     t.add_row({c.label, c.kernel, cells, fluid_dt, done, p["void_fraction/solid_volume_error"],
                p["fluid/max_mass_residual"], p["fluid/sundials_linear_iterations"] / steps,
                p["fluid/max_velocity"], static_cast<long long>(p["void_fraction/bound_sweeps"]),
@@ -260,10 +265,9 @@ CaseResult settled_bed_in_liquid(const Options& opt) {
   }
   r.tables.push_back(t);
   std::filesystem::remove_all(dir);
-  r.checks.push_back(
-      {"runs that did not end as expected", static_cast<double>(failed), 0, 0, false,
-       "a settled bed under the liquid is the normal state: every implicit "
-       "run completes, the lagged one stops (euler in the finer cells: shown, open)"});
+  r.checks.push_back({"runs that did not end as expected", static_cast<double>(failed), 0, 0, false,
+                      "a settled bed under the liquid is the normal state: every implicit "
+                      "run completes, the lagged one stops"});
   r.checks.push_back({"largest solid volume error on the grid", worst_solid, 0, 1e-12, false,
                       "conservation of solid volume (round-off)"});
   r.checks.push_back({"largest mass residual / (u_max / h_min)", worst_mass, 0, 1e-11, false,
@@ -273,6 +277,12 @@ CaseResult settled_bed_in_liquid(const Options& opt) {
   // neighbours, so the bound spreads a grain's share in it over at most seven cells.
   r.checks.push_back({"largest growth of the weights by the bound", worst_weights, 1, 6, false,
                       "bounded memory: each share reaches its cell and at most six neighbours"});
+  // A viscous flow driven by a wall is no faster than the wall (maximum principle); grains
+  // settling or sheared in it add speeds of mm/s.
+  r.checks.push_back({"largest liquid speed over the lid's, Gaussian kernel", worst_speed, 0, 1,
+                      false,
+                      "bounded speeds: the lid drives the liquid (euler: shown, open, "
+                      "docs/coupling.md)"});
   r.wall_seconds = timer.seconds();
   return r;
 }
