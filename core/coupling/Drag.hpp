@@ -3,10 +3,14 @@
 // reaction on the liquid.
 //
 // Before the fluid step each grain's K is computed from alpha and the slip at the grain, and
-// spread as beta = sum K w / dV, beta_up = sum K v_p w / dV, so the solver takes the drag
-// implicitly (f_exch = beta u - beta_up). After it, u_f at each grain is the kernel average of
-// the new u (the same weights). Each DEM step then applies K (u_f - v_p) with the grain's CURRENT
-// velocity, which keeps grains in a dense bed stable at 100 DEM steps per fluid step.
+// spread as beta = sum K w / dV, beta_up = sum K v_ref w / dV, so the solver takes the drag
+// implicitly (f_exch = beta u - beta_up). v_ref is the grain's mean velocity over the interval
+// before, the motion alpha's change shows the liquid's continuity: with the sample v(t_n) a
+// settled bed's rattling at two fluid steps' period is dragged one way and pushed back the same
+// way, and grows (docs/coupling.md, "The liquid drags towards the velocity its continuity saw").
+// After it, u_f at each grain is the kernel average of the new u (the same weights). Each DEM step
+// then applies K (u_f - v_p) with the grain's CURRENT velocity, which keeps grains in a dense bed
+// stable at 100 DEM steps per fluid step.
 //
 // Because v_p changes during the DEM steps, what the grains received differs slightly from what
 // the liquid gave; that difference is kept per grain and handed to the liquid (explicit_force)
@@ -68,13 +72,13 @@ class Drag final : public Effect {
   bool implicit_return_ = true;
   std::unique_ptr<SelfInducedBalachandar2019> self_;  // null: the sampled velocity as it is
   std::vector<Vec3> us_;                              // its disturbance at each grain, m/s
-  std::vector<double> k_;     // K of each grain for this fluid step, N s/m
-  std::vector<double> kr_;    // K (1 - alpha)/alpha, the return flow's drag, N s/m
-  std::vector<Vec3> vseen_;   // mean grain velocity over the interval before the fluid step
-  std::vector<Vec3> vsum_;    // sum of the grain velocities of this interval's evaluations
-  long long vsum_count_ = 0;  // evaluations in vsum_
-  std::vector<Vec3> uf_;      // fluid velocity at each grain, m/s
-  std::vector<Vec3> vref_;    // grain velocity the liquid's drag used, m/s
+  std::vector<double> k_;                             // K of each grain for this fluid step, N s/m
+  std::vector<double> kr_;     // K (1 - alpha)/alpha, the return flow's drag, N s/m
+  std::vector<Vec3> vseen_;    // mean grain velocity over the interval before the fluid step
+  std::vector<Vec3> vsum_;     // sum of the grain velocities of this interval's evaluations
+  long long vsum_count_ = 0;   // evaluations in vsum_
+  std::vector<Vec3> uf_;       // fluid velocity at each grain, m/s
+  std::vector<Vec3> vref_;     // grain velocity the liquid's drag used, m/s
   std::vector<Vec3> ledger_;   // impulse given to each grain since the last fluid step, N s
   std::vector<Vec3> pending_;  // correction owed to the liquid, N s
   double promised_dt_ = 0;     // the liquid took K (u_f - vref) over this time
