@@ -34,6 +34,9 @@ struct RenderArgs {
   bool frames = false;      // one image per snapshot (movie frames) instead of one picture
   std::string out;          // image file (or frames folder); default under <folder>/images
   std::vector<std::pair<std::string, std::string>> options;  // render keys as given
+  bool tracked = false;  // mark the analysis' tracked grains by layer (the paper's Fig. 7)
+  bool roses = false;    // the analysis' contact-angle roses above the picture (Fig. 8)
+  std::string analysis;  // the run's analysis folder or file; default <folder>/analysis
 };
 int render(const RenderArgs& args);
 

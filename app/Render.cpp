@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "app/Commands.hpp"
+#include "app/RenderFigures.hpp"
 #include "common/Error.hpp"
 #include "io/Snapshot.hpp"
 #include "render/Render.hpp"
@@ -59,6 +60,17 @@ int render(const RenderArgs& args) {
                      "give a run's output folder or a snapshot");
   }
   const std::string view = render::view_name(opt.view);
+  std::vector<render::MarkGroup> marks;
+  std::vector<render::Rose> roses;
+  if (args.tracked || args.roses) {
+    if (args.frames)
+      throw InputError("--frames", "--tracked and --roses make single pictures",
+                       "drop --frames, or render the frames without them");
+    const std::string file = analysis_file(
+        args.analysis.empty() ? (fs::path(folder) / "analysis").string() : args.analysis);
+    if (args.tracked) marks = tracked_marks(file);
+    if (args.roses) roses = contact_roses(file);
+  }
 
   if (args.frames) {
     const std::string dir =
@@ -84,9 +96,11 @@ int render(const RenderArgs& args) {
                              .string()
                        : args.out;
   if (!fs::path(out).parent_path().empty()) fs::create_directories(fs::path(out).parent_path());
-  render::write_png(render::render_snapshot(snap, opt), out);
+  render::Image img = render::render_snapshot(snap, opt, marks);
+  if (!roses.empty()) img = render::with_roses(img, roses, opt);
+  render::write_png(img, out);
   std::cout << fmt::format("wrote {} ({} x {}, t = {:g} s, {} grains, {} contacts)\n", out,
-                           opt.width, opt.height, snap.time, snap.grains.id.size(),
+                           img.width, img.height, snap.time, snap.grains.id.size(),
                            snap.contacts.i.size());
   return 0;
 }

@@ -45,6 +45,12 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   render->add_flag("--frames", rna.frames, "one image per snapshot in [t_begin, t_end] (movies)");
   render->add_option("--out", rna.out, "image file, or folder for --frames");
+  render->add_flag("--tracked", rna.tracked,
+                   "mark the tracked grains of the run's analysis by starting layer (Fig. 7)");
+  render->add_flag("--roses", rna.roses,
+                   "contact-angle roses of the analysis' layers above the picture (Fig. 8)");
+  render->add_option("--analysis", rna.analysis,
+                     "the analysis output for --tracked and --roses (default FOLDER/analysis)");
   // Every render key of the schema is an option; values are validated by the same schema.
   const SectionSchema render_keys = render::options_schema();
   std::vector<std::string> render_values(render_keys.params.size());

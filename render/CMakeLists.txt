@@ -4,9 +4,9 @@ find_package(Freetype REQUIRED)
 find_package(Fontconfig REQUIRED)
 
 add_library(bedshear_render
-  RenderOptions.cpp ColourMap.cpp ColourMapData.cpp Image.cpp Png.cpp Camera.cpp DrawList.cpp
+  RenderOptions.cpp ColourMap.cpp ColourMapData.cpp Image.cpp Png.cpp Camera.cpp Marks.cpp DrawList.cpp
   OsMesaContext.cpp ImpostorShaders.cpp ImpostorPass.cpp AmbientOcclusion.cpp Text.cpp Overlay.cpp
-  Renderer.cpp
+  Renderer.cpp AngleRose.cpp
   Frames.cpp)
 add_library(bedshear::render ALIAS bedshear_render)
 target_include_directories(bedshear_render PUBLIC ${PROJECT_SOURCE_DIR})

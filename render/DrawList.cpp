@@ -169,15 +169,29 @@ SlabRange slab_range(const Snapshot& s, const RenderOptions& o) {
   return {yc - 0.5 * o.slab_thickness, yc + 0.5 * o.slab_thickness};
 }
 
-DrawList build_draw_list(const Snapshot& s, const RenderOptions& o) {
+DrawList build_draw_list(const Snapshot& s, const RenderOptions& o,
+                         const std::vector<MarkGroup>& marks) {
   check_sizes(s);
   const auto& g = s.grains;
   const std::size_t n = g.position.size();
   const std::vector<Rgb> pal = species_palette(s, o);
+  const std::vector<int> mark = mark_index(g, marks);
   auto colour_of = [&](std::size_t k) {
+    if (mark[k] >= 0) return marks[static_cast<std::size_t>(mark[k])].colour;
     return g.species[k] >= 0 && static_cast<std::size_t>(g.species[k]) < pal.size()
                ? pal[static_cast<std::size_t>(g.species[k])]
                : k_palette[k_palette_size - 1];
+  };
+  std::vector<std::size_t> shown;  // grains that appear (for bounds and the legend)
+  // Slab and network views with marks: the marked grains over the faded rest, in any y.
+  const bool mark_layer = !marks.empty() && (o.view == View::Slab || o.view == View::Network);
+  DrawLayer marked;
+  double marked_ylo = 1e300, marked_yhi = -1e300;
+  auto take_marked = [&](std::size_t k) {
+    marked.spheres.push_back({g.position[k], g.radius[k], colour_of(k)});
+    marked_ylo = std::min(marked_ylo, g.position[k].y - g.radius[k]);
+    marked_yhi = std::max(marked_yhi, g.position[k].y + g.radius[k]);
+    shown.push_back(k);
   };
   DrawList dl;
   dl.mean_radius = mean_radius(g);
@@ -188,7 +202,6 @@ DrawList build_draw_list(const Snapshot& s, const RenderOptions& o) {
     return g.position[k].y >= slab.lo && g.position[k].y <= slab.hi;
   };
 
-  std::vector<std::size_t> shown;  // grains that appear (for bounds and the legend)
   std::vector<char> in(n, 0);
   for (std::size_t k = 0; k < n; ++k)
     if (o.view == View::Bed || in_slab(k)) in[k] = 1;
@@ -224,15 +237,21 @@ DrawList build_draw_list(const Snapshot& s, const RenderOptions& o) {
   if (o.view == View::Bed || o.view == View::Slab) {
     DrawLayer l;
     for (std::size_t k = 0; k < n; ++k)
-      if (in[k]) {
-        l.spheres.push_back({g.position[k], g.radius[k], colour_of(k)});
+      if (mark_layer && mark[k] >= 0) {
+        take_marked(k);
+      } else if (in[k]) {
+        const Rgb c = mark_layer ? mix(colour_of(k), o.background, o.fade) : colour_of(k);
+        l.spheres.push_back({g.position[k], g.radius[k], c});
         shown.push_back(k);
       }
     dl.layers.push_back(std::move(l));
+    if (mark_layer) dl.layers.push_back(std::move(marked));
   } else if (o.view == View::Network) {
     DrawLayer grains, contacts;
     for (std::size_t k = 0; k < n; ++k)
-      if (in[k]) {
+      if (mark_layer && mark[k] >= 0) {
+        take_marked(k);
+      } else if (in[k]) {
         grains.spheres.push_back(
             {g.position[k], g.radius[k], mix(colour_of(k), o.background, o.fade)});
         shown.push_back(k);
@@ -246,6 +265,7 @@ DrawList build_draw_list(const Snapshot& s, const RenderOptions& o) {
     }
     dl.shows_contacts = true;
     dl.layers.push_back(std::move(grains));
+    if (mark_layer) dl.layers.push_back(std::move(marked));
     dl.layers.push_back(std::move(contacts));
   } else {  // Highlight
     std::unordered_set<std::int64_t> hl(o.highlight.begin(), o.highlight.end());
@@ -310,6 +330,10 @@ DrawList build_draw_list(const Snapshot& s, const RenderOptions& o) {
     dl.bounds.lo = {s.box_lo.x, o.view == View::Bed ? s.box_lo.y : slab.lo, s.box_lo.z};
     dl.bounds.hi = {s.box_hi.x, o.view == View::Bed ? s.box_hi.y : slab.hi,
                     std::max(top, s.box_lo.z + 1e-9)};
+    if (marked_yhi >= marked_ylo) {  // marked grains outside the slab stay inside the frustum
+      dl.bounds.lo.y = std::min(dl.bounds.lo.y, marked_ylo);
+      dl.bounds.hi.y = std::max(dl.bounds.hi.y, marked_yhi);
+    }
   }
   // A snapshot without a usable box: frame the grains themselves.
   for (int a = 0; a < 3; ++a)
@@ -334,7 +358,13 @@ DrawList build_draw_list(const Snapshot& s, const RenderOptions& o) {
     if (seen[sp])
       dl.legend.push_back(
           {sp < s.species_names.size() ? s.species_names[sp] : "species " + std::to_string(sp),
-           o.view == View::Network ? mix(pal[sp], o.background, o.fade) : pal[sp]});  // as drawn
+           o.view == View::Network || mark_layer ? mix(pal[sp], o.background, o.fade)
+                                                 : pal[sp]});  // as drawn
+  std::vector<char> marked_seen(marks.size(), 0);
+  for (int group : mark)
+    if (group >= 0) marked_seen[static_cast<std::size_t>(group)] = 1;
+  for (std::size_t group = 0; group < marks.size(); ++group)
+    if (marked_seen[group]) dl.legend.push_back({marks[group].label, marks[group].colour});
   return dl;
 }
 

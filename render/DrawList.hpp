@@ -7,6 +7,7 @@
 
 #include "io/Snapshot.hpp"
 #include "render/Camera.hpp"
+#include "render/Marks.hpp"
 #include "render/RenderOptions.hpp"
 
 namespace bedshear::render {
@@ -62,7 +63,10 @@ ForceScale force_scale(const Snapshot& s, const RenderOptions& o);
 CapsuleInstance contact_style(double f, const ForceScale& fs, double mean_radius,
                               const RenderOptions& o);
 
-DrawList build_draw_list(const Snapshot& s, const RenderOptions& o);
+// Marked grains (slab and network views) are drawn in their group colour in a layer of their own
+// over the faded slab, wherever they lie in y; in the other views they only take that colour.
+DrawList build_draw_list(const Snapshot& s, const RenderOptions& o,
+                         const std::vector<MarkGroup>& marks = {});
 
 // y range of the slab of a view (the highlight view centres it on the highlighted grains).
 struct SlabRange {

@@ -10,7 +10,6 @@
 
 namespace bedshear::render {
 
-namespace {
 Pixel to_pixel(const Rgb& c) {
   auto b = [](float v) {
     return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255));
@@ -18,11 +17,12 @@ Pixel to_pixel(const Rgb& c) {
   return {b(c[0]), b(c[1]), b(c[2])};
 }
 
-// Ink that reads on the background: near-black on light, near-white on dark.
 Pixel ink(const Rgb& bg) {
   const double l = 0.2126 * bg[0] + 0.7152 * bg[1] + 0.0722 * bg[2];
   return l > 0.5 ? Pixel{25, 25, 30} : Pixel{235, 235, 235};
 }
+
+namespace {
 
 // Axis-aligned rectangle with fractional (anti-aliased) edges.
 void fill_rect(Image& img, double x0, double y0, double x1, double y1, Pixel c) {

@@ -32,6 +32,10 @@ double nice_below(double x);
 std::pair<std::string, double> force_unit(double top);
 std::pair<std::string, double> length_unit(double length);
 
+Pixel to_pixel(const Rgb& c);  // sRGB in [0, 1] -> 8 bit
+// Ink that reads on the background: near-black on light, near-white on dark.
+Pixel ink(const Rgb& background);
+
 void draw_overlays(Image& img, const Layout& lay, const DrawList& dl, const Camera& cam,
                    double time, const RenderOptions& o, const Font& font);
 

@@ -52,20 +52,22 @@ struct Renderer::Impl {
 Renderer::Renderer() : impl_(std::make_unique<Impl>()) {}
 Renderer::~Renderer() = default;
 
-Image render_snapshot(const Snapshot& s, const RenderOptions& o) {
+Image render_snapshot(const Snapshot& s, const RenderOptions& o,
+                      const std::vector<MarkGroup>& marks) {
   Renderer r;
-  return r.render(s, o);
+  return r.render(s, o, marks);
 }
 
-Camera view_camera(const Snapshot& s, const RenderOptions& o) {
+Camera view_camera(const Snapshot& s, const RenderOptions& o, const std::vector<MarkGroup>& marks) {
   validate(o);
-  const DrawList dl = build_draw_list(s, o);
+  const DrawList dl = build_draw_list(s, o, marks);
   return frame(dl, make_layout(o, dl), o);
 }
 
-Image Renderer::render(const Snapshot& s, const RenderOptions& o) {
+Image Renderer::render(const Snapshot& s, const RenderOptions& o,
+                       const std::vector<MarkGroup>& marks) {
   validate(o);
-  DrawList dl = build_draw_list(s, o);
+  DrawList dl = build_draw_list(s, o, marks);
   const Layout lay = make_layout(o, dl);
   const Camera cam = frame(dl, lay, o);
   sort_front_to_back(dl.layers, cam.view);

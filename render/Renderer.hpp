@@ -8,6 +8,7 @@
 #include "io/Snapshot.hpp"
 #include "render/Camera.hpp"
 #include "render/Image.hpp"
+#include "render/Marks.hpp"
 #include "render/RenderOptions.hpp"
 
 namespace bedshear::render {
@@ -19,7 +20,7 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  Image render(const Snapshot& s, const RenderOptions& o);
+  Image render(const Snapshot& s, const RenderOptions& o, const std::vector<MarkGroup>& marks = {});
 
  private:
   struct Impl;
@@ -27,9 +28,11 @@ class Renderer {
 };
 
 // One picture of one snapshot (a Renderer made and dropped).
-Image render_snapshot(const Snapshot& s, const RenderOptions& o);
+Image render_snapshot(const Snapshot& s, const RenderOptions& o,
+                      const std::vector<MarkGroup>& marks = {});
 
 // The camera a render of (s, o) uses: world point -> output pixel. No OpenGL needed.
-Camera view_camera(const Snapshot& s, const RenderOptions& o);
+Camera view_camera(const Snapshot& s, const RenderOptions& o,
+                   const std::vector<MarkGroup>& marks = {});
 
 }  // namespace bedshear::render

@@ -11,6 +11,7 @@ its campaign file's paper_check: the paper's theta/theta_c of each lid speed, th
 """
 import json
 import math
+import os
 import sys
 
 import h5py
@@ -99,6 +100,33 @@ def fmt(x, err=None, digits=3):
     return s + (f" ± {err:.2g}" if err is not None and math.isfinite(err) else "")
 
 
+FIGURES = (("fig7_tracked_start", "Fig. 7, start"), ("fig7_tracked_end", "Fig. 7, end"),
+           ("fig8_network_roses", "Fig. 8"))
+
+
+def figures_section(page, runs):
+    """The runs' Fig. 7 and 8 images that the workflow copied beside the page (img/PAGE/)."""
+    stem = os.path.splitext(os.path.basename(page))[0]
+    here = os.path.dirname(page)
+    lines = []
+    for key, r in runs.items():
+        cells = [(f"img/{stem}/{key}_{name}.png", label) for name, label in FIGURES]
+        cells = [(rel, label) for rel, label in cells if os.path.isfile(os.path.join(here, rel))]
+        if cells:
+            lines += [f"**{1000 * r['lid']:.0f} mm/s.** " +
+                      " ".join(f"![{label}, {1000 * r['lid']:.0f} mm/s]({rel})"
+                               for rel, label in cells), ""]
+    if not lines:
+        return []
+    return ["", "## The paper's Figs. 7 and 8", "",
+            "`bedshear render` from each run and its analysis (rule `figures`, "
+            "[render.md](render.md)). Fig. 7: the tracked large grains marked by starting layer",
+            "(creep red, bedload bottom violet, middle blue, top green) over the faded 5 mm slab,",
+            "at the first and the last snapshot. Fig. 8: the contact network with the same grains",
+            "marked, under the contact-angle roses of the large grains of each layer (0° downstream,",
+            "90° up; petal length: the bin's frequency over the rose's largest).", "", *lines]
+
+
 def main(manifest_path, page, checks_path):
     with open(manifest_path) as f:
         manifest = json.load(f)
@@ -183,6 +211,7 @@ def main(manifest_path, page, checks_path):
             "  θ/θ_c = 1.5–3.2 are compared here.",
             "* The paper writes d = (0.4 d_l + 0.6 d_s)/2 = 2.4 mm; 0.4 d_l + 0.6 d_s = 2.4 mm without",
             "  the /2, which is the d used here (the solid-volume-weighted mean diameter)."]
+    out += figures_section(page, runs)
     with open(page, "w") as fh:
         fh.write("\n".join(out) + "\n")
     with open(checks_path, "w") as fh:

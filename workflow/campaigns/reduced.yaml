@@ -18,3 +18,5 @@ paper_check:
   theta_relative_uncertainty: 0.094
   film_range: [0.0053, 0.0058]
   page: docs/reduced_campaign.md
+# Per run, the paper's Figs. 7 and 8 (rule figures); small copies beside the page, which shows them.
+figures: true

@@ -1,0 +1,277 @@
+#!/usr/bin/python3
+"""The reduction study's page (docs/reduction.md): each reduction of the reduced bed against the
+fuller run it reduces, quantity by quantity with the analyses' error bars, and what it saves.
+
+    scripts/reduction_compare.py OUT REDUCED_RUN PAGE
+
+OUT holds one campaign per study (OUT/baseline, OUT/footprint, ... written by
+workflow/campaigns/reduction/*.yaml) and OUT/shear_time/toT/, the analyses of REDUCED_RUN (the
+reduced campaign's 106 mm/s run, 3 s of shear) over the windows [0.2 s, T].
+A quantity "holds" when the two runs differ by at most twice their combined error bar
+(sqrt(e1^2 + e2^2)); a profile holds when at most a tenth of the compared z bins differ by more.
+"""
+import glob
+import json
+import math
+import os
+import re
+import sys
+
+import h5py
+import numpy as np
+
+SCALARS = ("z_s_over_d", "z_c_over_d", "theta_over_theta_c", "film", "surface_velocity")
+
+
+def scalar(f, name):
+    return (float(np.ravel(f["scalars/" + name][()])[0]),
+            float(np.ravel(f["scalars/" + name + "_error"][()])[0]))
+
+
+def band(z, q, e, lo, hi):
+    """Mean of q over the finite bins lo <= z < hi and its error (independent bins)."""
+    sel = (z >= lo) & (z < hi) & np.isfinite(q) & np.isfinite(e)
+    if not sel.any():
+        return math.nan, math.nan
+    return float(np.mean(q[sel])), float(math.sqrt(np.sum(e[sel] ** 2)) / sel.sum())
+
+
+def measure(path):
+    m = {}
+    with h5py.File(path, "r") as f:
+        for name in SCALARS:
+            m[name] = scalar(f, name)
+        d = scalar(f, "d")[0]
+        p = f["profiles"]
+        z = p["z"][()] / d
+        m["profile"] = {k: (p[f"all/{k}"][()], p[f"all/{k}_error"][()])
+                        for k in ("phi", "vx", "coordination")}
+        m["z"] = z
+        zs, zc = m["z_s_over_d"][0], m["z_c_over_d"][0]
+        zz, ze = m["profile"]["coordination"]
+        m["Z_creep"] = band(z, zz, ze, 1.0, zc)
+        m["Z_surface"] = band(z, zz, ze, zs - 1.5, zs - 0.5)
+        ph, pe = m["profile"]["phi"]
+        m["phi_bulk"] = band(z, ph, pe, 1.0, zs - 2.0)
+        seg = f["segregation"]
+        m["alpha_end"] = (float(seg["alpha"][()][-1]), math.nan)
+    return m
+
+
+def run_cost(folder, stage, out):
+    """(measured s from the run's cost line, the cost model's estimate s)."""
+    measured = math.nan
+    log = f"{out}/logs/run_{stage}.log"
+    if os.path.isfile(log):
+        for line in open(log):
+            hit = re.search(r"cost: grains ([\d.e+]+) s .*liquid and coupling ([\d.e+]+) s", line)
+            if hit:
+                measured = float(hit.group(1)) + float(hit.group(2))
+    est = math.nan
+    est_path = f"{out}/estimates/{stage}.json"
+    if os.path.isfile(est_path):
+        with open(est_path) as fh:
+            est = json.load(fh)["wall_seconds"]
+    return measured, est
+
+
+def campaign(out, study):
+    """The study's one run: (analysis file, measured s, estimated s), None when not run."""
+    man = f"{out}/{study}/manifest.json"
+    if not os.path.isfile(man):
+        return None
+    with open(man) as fh:
+        r = json.load(fh)["runs"][0]
+    h5 = f"{r['folder']}/analysis/analysis.h5"
+    if not os.path.isfile(h5):
+        return None
+    return (h5, *run_cost(r["folder"], r["id"], f"{out}/{study}"))
+
+
+def holds(a, b):
+    (va, ea), (vb, eb) = a, b
+    if not (math.isfinite(va) and math.isfinite(vb)):
+        return None
+    tol = 2 * math.hypot(ea if math.isfinite(ea) else 0, eb if math.isfinite(eb) else 0)
+    return abs(va - vb) <= tol
+
+
+def profile_diff(ref, red, key, log=False):
+    """Bins below the surface compared on depth (z_s - z)/d: (bins off by > 2 sigma, compared,
+    largest |difference|). V_x is compared as log10 where both are positive."""
+    zr = ref["z_s_over_d"][0] - ref["z"]
+    zd = red["z_s_over_d"][0] - red["z"]
+    qr, er = ref["profile"][key]
+    qd, ed = red["profile"][key]
+    top = min(ref["z_s_over_d"][0], red["z_s_over_d"][0]) - 1.0  # 1 d above the floor
+    sel = (zr >= 0.25) & (zr <= top) & np.isfinite(qr) & np.isfinite(er)
+    # The reduced run's profile at the reference's depths (bins of equal width in d).
+    order = np.argsort(zd)
+    qi = np.interp(zr[sel], zd[order], qd[order])
+    ei = np.interp(zr[sel], zd[order], ed[order])
+    a, ea = qr[sel], er[sel]
+    if log:
+        ok = (a > 0) & (qi > 0)
+        a, ea, qi, ei = a[ok], ea[ok], qi[ok], ei[ok]
+        ea, ei = ea / (a * math.log(10)), ei / (qi * math.log(10))
+        a, qi = np.log10(a), np.log10(qi)
+    diff = np.abs(a - qi)
+    off = int(np.sum(diff > 2 * np.hypot(ea, ei)))
+    return off, int(diff.size), float(diff.max()) if diff.size else math.nan
+
+
+def fmt(v, digits=3):
+    x, e = v
+    if not math.isfinite(x):
+        return "–"
+    return f"{x:.{digits}g}" + (f" ± {e:.2g}" if math.isfinite(e) and e > 0 else "")
+
+
+ROWS = (("z_s/d", "z_s_over_d"), ("z_c/d", "z_c_over_d"), ("θ/θ_c", "theta_over_theta_c"),
+        ("film [mm]", "film"), ("surface V_x [mm/s]", "surface_velocity"),
+        ("⟨φ⟩ bulk", "phi_bulk"), ("⟨Z⟩ creep", "Z_creep"), ("⟨Z⟩ surface", "Z_surface"),
+        ("α at the end", "alpha_end"))
+SCALE = {"film": 1e3, "surface_velocity": 1e3}
+
+
+def compare(name, what, ref, red, cost_ref, cost_red):
+    lines = [f"### {name}", "", what, "",
+             "| quantity | fuller | reduced | holds (2σ) |", "|---|---:|---:|---|"]
+    verdict = {}
+    for label, key in ROWS:
+        s = SCALE.get(key, 1)
+        a = (ref[key][0] * s, ref[key][1] * s)
+        b = (red[key][0] * s, red[key][1] * s)
+        h = holds(a, b) if key != "alpha_end" else None
+        verdict[key] = h
+        lines.append(f"| {label} | {fmt(a)} | {fmt(b)} | "
+                     f"{'–' if h is None else ('yes' if h else 'no')} |")
+    for label, key, log in (("φ(z)", "phi", False), ("V_x(z), log10", "vx", True),
+                            ("Z(z)", "coordination", False)):
+        off, n, worst = profile_diff(ref, red, key, log)
+        h = n > 0 and off <= max(1, n // 10)
+        verdict[key] = h
+        lines.append(f"| {label}: bins off by > 2σ | {n} compared | {off} (largest "
+                     f"\\|Δ\\| {worst:.2g}) | {'yes' if h else 'no'} |")
+    if cost_ref and cost_red:
+        lines += ["", f"Cost: fuller {cost_ref}, reduced {cost_red}."]
+    return lines + [""], verdict
+
+
+def cost_text(c):
+    measured, est = c
+    parts = []
+    if math.isfinite(est):
+        parts.append(f"{est:.0f} s estimated")
+    if math.isfinite(measured):
+        parts.append(f"{measured:.0f} s measured")
+    return ", ".join(parts) or "–"
+
+
+def saving(c_ref, c_red):
+    (m_ref, e_ref), (m_red, e_red) = c_ref, c_red
+    est = 1 - e_red / e_ref if math.isfinite(e_ref) and math.isfinite(e_red) else math.nan
+    mea = 1 - m_red / m_ref if math.isfinite(m_ref) and math.isfinite(m_red) else math.nan
+    return est, mea
+
+
+def main(out, reduced_run, page):
+    studies = {s: campaign(out, s) for s in ("baseline", "footprint", "depth", "stiffness",
+                                             "dem_step")}
+    if studies["baseline"] is None:
+        print("reduction_compare: error: no analysed baseline in " + out +
+              "; remedy: run scripts/reduction_study.sh", file=sys.stderr)
+        return 2
+    base = measure(studies["baseline"][0])
+    base_cost = studies["baseline"][1:]
+    body, table = [], []
+    spec = (("footprint", "Footprint: 30 × 15 mm against 60 × 15 mm", "footprint", True),
+            ("depth", "Bed depth: 7 d against 10 d", "depth", False),
+            ("stiffness", "Grain stiffness: E = 46 MPa with dt = 2.5e-6 s against 460 MPa with "
+             "1e-6 s", "stiffness", False),
+            ("dem_step", "DEM step: 2e-6 s against 1e-6 s", "dem_step", False))
+    for key, title, study, reduced_is_base in spec:
+        s = studies[study]
+        if s is None:
+            body += [f"### {title}", "", "Not run yet (scripts/reduction_study.sh runs it).", ""]
+            continue
+        other, other_cost = measure(s[0]), s[1:]
+        ref, red = (other, base) if reduced_is_base else (base, other)
+        c_ref, c_red = (other_cost, base_cost) if reduced_is_base else (base_cost, other_cost)
+        est, mea = saving(c_ref, c_red)
+        what = (f"Saves {100 * est:.0f} % of the run's time by the cost model"
+                + (f" ({100 * mea:.0f} % measured here)" if math.isfinite(mea) else "") + ".")
+        lines, v = compare(title, what, ref, red, cost_text(c_ref), cost_text(c_red))
+        body += lines
+        table.append((title.split(":")[0], v, est))
+    # Shear time: windows of one 3 s run.
+    windows = sorted(glob.glob(f"{out}/shear_time/to*/analysis.h5"),
+                     key=lambda p: float(re.search(r"to([\d.]+)", p).group(1)))
+    if windows:
+        full = measure(windows[-1])
+        t_full = float(re.search(r"to([\d.]+)", windows[-1]).group(1)) - 0.2
+        for w in windows[:-1]:
+            t = float(re.search(r"to([\d.]+)", w).group(1)) - 0.2
+            title = f"Shear time: {t:g} s against {t_full:g} s"
+            lines, v = compare(title, f"Saves {100 * (1 - t / t_full):.0f} % of the shear "
+                               "phase (the windows [0.2 s, 0.2 s + t] of one run).", full,
+                               measure(w), None, None)
+            body += lines
+            table.append((f"Shear time {t:g} s", v, 1 - t / t_full))
+    keys = [k for _, k in ROWS if k != "alpha_end"] + ["phi", "vx", "coordination"]
+    labels = [l for l, k in ROWS if k != "alpha_end"] + ["φ(z)", "V_x(z)", "Z(z)"]
+    conclusion = ["| reduction | saves | " + " | ".join(labels) + " |",
+                  "|---|---:|" + "---|" * len(labels)]
+    for name, v, est in table:
+        cells = ["–" if v.get(k) is None else ("safe" if v[k] else "**changes**") for k in keys]
+        conclusion.append(f"| {name} | {100 * est:.0f} % | " + " | ".join(cells) + " |")
+    with open(page, "w") as fh:
+        fh.write("\n".join(header(base, reduced_run) + conclusion + [""] + body +
+                           footer()) + "\n")
+    print(f"wrote {page}")
+    return 0
+
+
+def header(base, reduced_run):
+    return ["<!-- Written by scripts/reduction_compare.py from the study's analyses: do not edit "
+            "the tables; the text is in the script. -->",
+            "# Which reductions are safe for which quantity", "",
+            "The reduced campaign ([cases.md](cases.md), \"The reduced campaign\") shrinks the",
+            "paper's run in footprint and shear time and keeps its depth, film, grains and steps.",
+            "This study varies one reduction at a time on the reduced bed at 106 mm/s",
+            "(θ/θ_c = 3.2), all runs 0.2 s at rest and 0.5 s of shear, analysed over the shear",
+            "(`bedshear analyze --from 0.2`), and says what each changes in φ(z), V_x(z), z_s, z_c,",
+            "⟨Z⟩ and α(t), with the analyses' error bars (blocking standard errors), and what it",
+            "saves in time.", "",
+            "Regenerate (about 45 core-minutes in a quiet moment here, one run at a time):", "",
+            "```sh", "scripts/reduction_study.sh", "```", "",
+            "It runs the campaigns `workflow/campaigns/reduction/*.yaml` (baseline, footprint,",
+            "depth, stiffness, dem_step) with the campaign workflow ([campaigns.md](campaigns.md)),",
+            f"analyses the reduced campaign's 3 s run at 106 mm/s (`{reduced_run}`) over shorter",
+            "windows for the shear time, and writes this page (`scripts/reduction_compare.py`).", "",
+            "**How to read it.** \"fuller\" is the run without the reduction, \"reduced\" the run",
+            "with it. A scalar is safe when the two differ by at most twice their combined error",
+            "bar; a profile when at most a tenth of the z bins compared (on the depth below z_s,",
+            "from d/4 below it to 1 d above the floor of the shallower bed) differ by more. Half a",
+            "second of shear gives 10 snapshots per window: the error bars are short-run ones, and",
+            "α (not given an error bar by `analyze`) is listed, not judged.", "",
+            "## Conclusion", ""]
+
+
+def footer():
+    return ["## Notes", "",
+            "* The depth variant keeps the film (lid = its z_s + 5.74 mm, z_s measured on its",
+            "  settled bed), so its θ is the baseline's; its cells keep the baseline's size (11",
+            "  in z). The footprint variant doubles the grains and the cells in x.",
+            "* The stiffness variant settles and shears with the soft grains (a bed in",
+            "  equilibrium with its own stiffness); the DEM-step variant shears the baseline's",
+            "  settled bed. Both keep the fluid step at 1e-4 s (40 and 50 DEM steps per fluid step).",
+            "* The cost model ([campaigns.md](campaigns.md), \"The cost model\") prices each run",
+            "  from its grains, cells and steps, independent of the machine's load; the measured",
+            "  times are this machine's under the load of the moment and vary by a factor ~2."]
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 4:
+        sys.exit(__doc__)
+    sys.exit(main(*sys.argv[1:4]))
