@@ -239,7 +239,7 @@ def header(base, reduced_run):
             "The reduced campaign ([cases.md](cases.md), \"The reduced campaign\") shrinks the",
             "paper's run in footprint and shear time and keeps its depth, film, grains and steps.",
             "This study varies one reduction at a time on the reduced bed at 106 mm/s",
-            "(θ/θ_c = 3.2), all runs 0.2 s at rest and 0.5 s of shear, analysed over the shear",
+            "(θ/θ_c = 3.2), all runs 0.2 s at rest and 1 s of shear, analysed over the shear",
             "(`bedshear analyze --from 0.2`), and says what each changes in φ(z), V_x(z), z_s, z_c,",
             "⟨Z⟩ and α(t), with the analyses' error bars (blocking standard errors), and what it",
             "saves in time.", "",
@@ -252,8 +252,8 @@ def header(base, reduced_run):
             "**How to read it.** \"fuller\" is the run without the reduction, \"reduced\" the run",
             "with it. A scalar is safe when the two differ by at most twice their combined error",
             "bar; a profile when at most a tenth of the z bins compared (on the depth below z_s,",
-            "from d/4 below it to 1 d above the floor of the shallower bed) differ by more. Half a",
-            "second of shear gives 10 snapshots per window: the error bars are short-run ones, and",
+            "from d/4 below it to 1 d above the floor of the shallower bed) differ by more. One",
+            "second of shear gives 20 snapshots per window: the error bars are short-run ones, and",
             "α (not given an error bar by `analyze`) is listed, not judged.", "",
             "## Conclusion", ""]
 

@@ -1,6 +1,10 @@
 # The campaign workflow (workflow/Snakefile) end to end on the tiny campaign: with Snakemake's
 # local executor, and through the SLURM profile on a private single-node cluster where SLURM is
 # installed and the tests run as root (skipped otherwise). Debian's Python: it has h5py.
+# The reduction study's page writer and the figure shrinker on files the test builds (seconds).
+add_test(NAME workflow.reduction_scripts
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_reduction_scripts.py
+          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/reduction_scripts)
 find_program(BEDSHEAR_SNAKEMAKE snakemake)
 if(NOT BEDSHEAR_SNAKEMAKE)
   message(STATUS "snakemake not found: the campaign tests are not registered")

@@ -1,0 +1,108 @@
+#!/usr/bin/python3
+"""The reduction study's page writer and the figure shrinker on files built here:
+  * scripts/reduction_compare.py: a variant equal to the baseline holds everywhere; one whose
+    z_s lies 10 error bars away and whose phi(z) is 0.05 higher changes in exactly those; the
+    saving is 1 - (the variant's estimated wall time) / (the baseline's); no baseline: exit 2;
+  * scripts/campaign_figures.py: a 1200 x 1000 picture becomes at most 900 wide with its aspect
+    kept, under 200 kB, the same bytes twice; a missing image: exit 2 naming it.
+
+    tests/workflow/test_reduction_scripts.py ROOT SCRATCH
+"""
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+import h5py
+import numpy as np
+from PIL import Image
+
+ROOT, SCRATCH = (os.path.abspath(a) for a in sys.argv[1:3])
+failures = []
+
+
+def check(ok, what):
+    print(("ok   " if ok else "FAIL ") + what)
+    if not ok:
+        failures.append(what)
+
+
+D = 0.0024
+
+
+def analysis(path, z_s=0.024, phi_shift=0.0):
+    """A bed of phi 0.6 up to z_s, V_x exponential in z, Z 4.5, with small error bars."""
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    z = (np.arange(48) + 0.5) * D / 4
+    with h5py.File(path, "w") as f:
+        def sc(name, v, e):
+            f[f"scalars/{name}"] = [v]
+            f[f"scalars/{name}_error"] = [e]
+        sc("d", D, 0)
+        sc("z_s", z_s, 1e-6)
+        sc("z_s_over_d", z_s / D, 1e-3)
+        sc("z_c_over_d", 7.0, 0.4)
+        sc("theta_over_theta_c", 3.2, 0.001)
+        sc("film", 0.0299 - z_s, 1e-6)
+        sc("surface_velocity", 1.4e-3, 3e-5)
+        phi = np.where(z < z_s, 0.6, 0.0) + phi_shift
+        f["profiles/z"] = z
+        for key, q, e in (("phi", phi, 0.002), ("vx", 1e-3 * np.exp((z - z_s) / D), 1e-6),
+                          ("coordination", np.full_like(z, 4.5), 0.05)):
+            f[f"profiles/all/{key}"] = q
+            f[f"profiles/all/{key}_error"] = np.full_like(z, e)
+        f["segregation/alpha"] = np.linspace(0, 1e-4, 5)
+
+
+def study(out, name, est, **kw):
+    folder = f"{out}/{name}/run"
+    analysis(f"{folder}/analysis/analysis.h5", **kw)
+    os.makedirs(f"{out}/{name}/estimates")
+    with open(f"{out}/{name}/manifest.json", "w") as f:
+        json.dump({"runs": [{"id": "run", "folder": folder}]}, f)
+    with open(f"{out}/{name}/estimates/run.json", "w") as f:
+        json.dump({"wall_seconds": est}, f)
+
+
+shutil.rmtree(SCRATCH, ignore_errors=True)
+os.makedirs(SCRATCH)
+out = f"{SCRATCH}/reduction"
+page = f"{SCRATCH}/reduction.md"
+cmd = ["/usr/bin/python3", f"{ROOT}/scripts/reduction_compare.py", out, "RUN", page]
+r = subprocess.run(cmd, capture_output=True, text=True)
+check(r.returncode == 2 and "baseline" in r.stderr, f"no baseline: exit 2 ({r.stderr.strip()})")
+study(out, "baseline", 400.0)
+study(out, "dem_step", 300.0)                                   # the same bed, cheaper
+study(out, "stiffness", 100.0, z_s=0.024 + 10 * 1e-3 * D, phi_shift=0.05)
+subprocess.run(cmd, check=True, capture_output=True)
+text = open(page).read()
+rows = {line.split("|")[1].strip(): [c.strip() for c in line.split("|")[2:-1]]
+        for line in text.splitlines() if line.startswith("| DEM step |") or
+        line.startswith("| Grain stiffness |")}
+dem, stiff = rows.get("DEM step"), rows.get("Grain stiffness")
+check(dem is not None and dem[0] == "25 %" and all(c == "safe" for c in dem[1:]),
+      f"equal variant: 25 % saved, safe everywhere ({dem})")
+# Columns: saves, z_s, z_c, theta, film, surface V_x, phi bulk, Z creep, Z surface, phi, V_x, Z.
+want = ["75 %", "**changes**", "safe", "safe", "**changes**", "safe", "**changes**", "safe",
+        "safe", "**changes**", "safe", "safe"]
+check(stiff == want, f"shifted variant changes in z_s, film and phi only ({stiff})")
+check("Not run yet" in text, "a study not run is said so")
+
+# The figure shrinker.
+src, dst = f"{SCRATCH}/big.png", f"{SCRATCH}/small.png"
+y, x = np.mgrid[0:1000, 0:1200]
+Image.fromarray(np.stack([(x % 256), (y % 256), ((x + y) % 256)], -1).astype(np.uint8)).save(src)
+shrink = ["/usr/bin/python3", f"{ROOT}/scripts/campaign_figures.py", src, dst]
+subprocess.run(shrink, check=True)
+first = open(dst, "rb").read()
+with Image.open(dst) as im:
+    check(im.size == (900, 750), f"scaled to 900 x 750 ({im.size})")
+check(len(first) < 200_000, f"under 200 kB ({len(first)} bytes)")
+subprocess.run(shrink, check=True)
+check(open(dst, "rb").read() == first, "the same bytes twice")
+r = subprocess.run(shrink[:2] + [f"{SCRATCH}/none.png", dst], capture_output=True, text=True)
+check(r.returncode == 2 and "none.png" in r.stderr, f"missing image: exit 2 ({r.stderr.strip()})")
+
+print(f"{len(failures)} failures")
+sys.exit(1 if failures else 0)
