@@ -7,7 +7,7 @@ settle_set: {"domain.size": [0.06, 0.015, 0.07], "grains.0.solid_volume": 5.08e-
              "grains.1.region_hi": [0.06, 0.015, 0.07]}
 scene: cases/reduced/shear_106.toml
 lid_speeds: [0.106]
-set: {"run.end_time": [0.7], "domain.size": [[0.06, 0.015, 0.0299]],
+set: {"run.end_time": [1.2], "domain.size": [[0.06, 0.015, 0.0299]],
       "effects.fluid.cells": [[26, 6, 15]]}
 analyze: ["--from", "0.2"]
 render: false

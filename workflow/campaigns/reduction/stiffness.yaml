@@ -7,7 +7,7 @@ settle: cases/reduced/settle.toml
 settle_set: {"materials.0.youngs_modulus": 0.046e9, "run.dt": 2.5e-6}
 scene: cases/reduced/shear_106.toml
 lid_speeds: [0.106]
-set: {"run.end_time": [0.7], "materials.0.youngs_modulus": [0.046e9], "run.dt": [2.5e-6],
+set: {"run.end_time": [1.2], "materials.0.youngs_modulus": [0.046e9], "run.dt": [2.5e-6],
       "run.coupling_interval": [40]}
 analyze: ["--from", "0.2"]
 render: false
