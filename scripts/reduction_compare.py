@@ -137,20 +137,20 @@ SCALE = {"film": 1e3, "surface_velocity": 1e3}
 def compare(name, what, ref, red, cost_ref, cost_red):
     lines = [f"### {name}", "", what, "",
              "| quantity | fuller | reduced | holds (2σ) |", "|---|---:|---:|---|"]
-    verdict = {}
+    verdict = {}  # quantity: (holds or None, |difference|)
     for label, key in ROWS:
         s = SCALE.get(key, 1)
         a = (ref[key][0] * s, ref[key][1] * s)
         b = (red[key][0] * s, red[key][1] * s)
         h = holds(a, b) if key != "alpha_end" else None
-        verdict[key] = h
+        verdict[key] = (h, abs(a[0] - b[0]))
         lines.append(f"| {label} | {fmt(a)} | {fmt(b)} | "
                      f"{'–' if h is None else ('yes' if h else 'no')} |")
     for label, key, log in (("φ(z)", "phi", False), ("V_x(z), log10", "vx", True),
                             ("Z(z)", "coordination", False)):
         off, n, worst = profile_diff(ref, red, key, log)
         h = n > 0 and off <= max(1, n // 10)
-        verdict[key] = h
+        verdict[key] = (h, worst)
         lines.append(f"| {label}: bins off by > 2σ | {n} compared | {off} (largest "
                      f"\\|Δ\\| {worst:.2g}) | {'yes' if h else 'no'} |")
     if cost_ref and cost_red:
@@ -210,6 +210,10 @@ def main(out, reduced_run, page):
     if windows:
         full = measure(windows[-1])
         t_full = float(re.search(r"to([\d.]+)", windows[-1]).group(1)) - 0.2
+        body += [f"The shear-time rows: windows of the reduced campaign's 3 s run at 106 mm/s, "
+                 f"whose film is {1e3 * full['film'][0]:.2f} mm (θ/θ_c "
+                 f"{full['theta_over_theta_c'][0]:.3g}); the windows share their start, so "
+                 "each difference is what the bed does after the shorter window.", ""]
         for w in windows[:-1]:
             t = float(re.search(r"to([\d.]+)", w).group(1)) - 0.2
             title = f"Shear time: {t:g} s against {t_full:g} s"
@@ -223,7 +227,8 @@ def main(out, reduced_run, page):
     conclusion = ["| reduction | saves | " + " | ".join(labels) + " |",
                   "|---|---:|" + "---|" * len(labels)]
     for name, v, est in table:
-        cells = ["–" if v.get(k) is None else ("safe" if v[k] else "**changes**") for k in keys]
+        cells = ["–" if v[k][0] is None else
+                 ("safe" if v[k][0] else f"**changes** ({v[k][1]:.2g})") for k in keys]
         conclusion.append(f"| {name} | {100 * est:.0f} % | " + " | ".join(cells) + " |")
     with open(page, "w") as fh:
         fh.write("\n".join(header(base, reduced_run) + conclusion + [""] + body +
@@ -250,7 +255,9 @@ def header(base, reduced_run):
             f"analyses the reduced campaign's 3 s run at 106 mm/s (`{reduced_run}`) over shorter",
             "windows for the shear time, and writes this page (`scripts/reduction_compare.py`).", "",
             "**How to read it.** \"fuller\" is the run without the reduction, \"reduced\" the run",
-            "with it. A scalar is safe when the two differ by at most twice their combined error",
+            "with it. In the conclusion, \"changes\" gives the difference (film and surface V_x",
+            "in mm and mm/s; for a profile the largest over its bins, V_x in decades of log10).",
+            "A scalar is safe when the two differ by at most twice their combined error",
             "bar; a profile when at most a tenth of the z bins compared (on the depth below z_s,",
             "from d/4 below it to 1 d above the floor of the shallower bed) differ by more. One",
             "second of shear gives 20 snapshots per window: the error bars are short-run ones, and",

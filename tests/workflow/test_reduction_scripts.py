@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """The reduction study's page writer and the figure shrinker on files built here:
   * scripts/reduction_compare.py: a variant equal to the baseline holds everywhere; one whose
-    z_s lies 10 error bars away and whose phi(z) is 0.05 higher changes in exactly those; the
+    z_s lies 10 error bars away and whose phi(z) is 0.05 higher changes in exactly those (and
+    the film), each by that difference; the
     saving is 1 - (the variant's estimated wall time) / (the baseline's); no baseline: exit 2;
   * scripts/campaign_figures.py: a 1200 x 1000 picture becomes at most 900 wide with its aspect
     kept, under 200 kB, the same bytes twice; a missing image: exit 2 naming it.
@@ -84,9 +85,10 @@ dem, stiff = rows.get("DEM step"), rows.get("Grain stiffness")
 check(dem is not None and dem[0] == "25 %" and all(c == "safe" for c in dem[1:]),
       f"equal variant: 25 % saved, safe everywhere ({dem})")
 # Columns: saves, z_s, z_c, theta, film, surface V_x, phi bulk, Z creep, Z surface, phi, V_x, Z.
-want = ["75 %", "**changes**", "safe", "safe", "**changes**", "safe", "**changes**", "safe",
-        "safe", "**changes**", "safe", "safe"]
-check(stiff == want, f"shifted variant changes in z_s, film and phi only ({stiff})")
+# The differences given: z_s 10 error bars of 1e-3 d, the film as much in mm, phi 0.05.
+want = ["75 %", "**changes** (0.01)", "safe", "safe", "**changes** (0.024)", "safe",
+        "**changes** (0.05)", "safe", "safe", "**changes** (0.05)", "safe", "safe"]
+check(stiff == want, f"shifted variant changes in z_s, film and phi only, by as much ({stiff})")
 check("Not run yet" in text, "a study not run is said so")
 
 # The figure shrinker.
