@@ -31,7 +31,8 @@ h5::File open(const std::string& file) {
 }  // namespace
 
 std::string analysis_file(const std::string& analysis) {
-  const fs::path p = fs::is_directory(analysis) ? fs::path(analysis) / "analysis.h5" : analysis;
+  const fs::path p =
+      fs::is_directory(analysis) ? fs::path(analysis) / "analysis.h5" : fs::path(analysis);
   if (!fs::exists(p))
     throw InputError("--analysis " + analysis, "no analysis output " + p.string(),
                      "run `bedshear analyze RUN` first (it writes RUN/analysis/analysis.h5), "

@@ -16,9 +16,9 @@ namespace {
 fs::path two_grain_run(const std::string& name) {
   const fs::path out = scratch(name);
   fs::remove_all(out);
-  EXPECT_EQ(run("run " + write_scene(name + ".toml", scene(out.string())).string() + " --quiet")
-                .status,
-            0);
+  EXPECT_EQ(
+      run("run " + write_scene(name + ".toml", scene(out.string())).string() + " --quiet").status,
+      0);
   return out;
 }
 
@@ -64,7 +64,8 @@ TEST(CliRender, FiguresFromTheAnalysisAddTheRosesStrip) {
   const fs::path png = out / "fig8.png";
   const Result r = run("render " + out.string() +
                        " --view network --tracked --roses --width 320 --height 240 "
-                       "--supersample 1 --out " + png.string());
+                       "--supersample 1 --out " +
+                       png.string());
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_GT(fs::file_size(png), 0U);
   // The printed size: the picture's 320 x 240 and the strip of one rose above it.

@@ -11,21 +11,14 @@
 #include "render/DrawList.hpp"
 #include "render/Overlay.hpp"
 #include "render/Render.hpp"
+#include "tests/render/PixelChecks.hpp"
 #include "tests/render/SyntheticBed.hpp"
 
 using namespace bedshear;
 using namespace bedshear::render;
+using namespace bedshear::render::test;
 
 namespace {
-
-Snapshot empty_box() {
-  Snapshot s;
-  s.time = 1.5;
-  s.species_names = {"large", "small"};
-  s.box_lo = {0, 0, 0};
-  s.box_hi = {0.1, 0.04, 0.03};
-  return s;
-}
 
 void add_grain(Snapshot& s, Vec3 p, double r, int species) {
   s.grains.id.push_back(static_cast<std::int64_t>(s.grains.id.size()));
@@ -42,35 +35,6 @@ void add_contact(Snapshot& s, std::int64_t i, std::int64_t j, double f) {
   s.contacts.point.push_back(0.5 * (a + b));
   s.contacts.force_normal.push_back((b - a) * (f / norm(b - a)));
   s.contacts.force_tangential.push_back({});
-}
-
-RenderOptions flat_options(View v) {
-  RenderOptions o;
-  o.view = v;
-  o.width = 640;
-  o.height = 360;
-  o.supersample = 2;
-  o.shading = Shading::Flat;
-  o.species_colours = {{0.8f, 0.2f, 0.1f}, {0.1f, 0.3f, 0.9f}};
-  o.colour_bar = o.scale_bar = o.legend = o.time_label = false;
-  return o;
-}
-
-Pixel to8(const Rgb& c) {
-  return {static_cast<std::uint8_t>(std::lround(c[0] * 255)),
-          static_cast<std::uint8_t>(std::lround(c[1] * 255)),
-          static_cast<std::uint8_t>(std::lround(c[2] * 255))};
-}
-
-bool near(Pixel a, Pixel b, int tol = 1) {
-  for (int k = 0; k < 3; ++k)
-    if (std::abs(int(a[k]) - int(b[k])) > tol) return false;
-  return true;
-}
-
-Pixel pixel_at(const Image& img, const Camera& cam, Vec3 p) {
-  const Vec3 q = cam.to_pixel(p);
-  return img.at(static_cast<int>(q.x), static_cast<int>(q.y));
 }
 
 }  // namespace

@@ -8,20 +8,18 @@
 #include "render/ColourMap.hpp"
 #include "render/DrawList.hpp"
 #include "render/Render.hpp"
+#include "tests/render/PixelChecks.hpp"
 
 using namespace bedshear;
 using namespace bedshear::render;
+using namespace bedshear::render::test;
 
 namespace {
 
 constexpr double k_pi = 3.14159265358979323846;
 
 Snapshot three_grains() {
-  Snapshot s;
-  s.time = 0.5;
-  s.species_names = {"large", "small"};
-  s.box_lo = {0, 0, 0};
-  s.box_hi = {0.03, 0.015, 0.03};
+  Snapshot s = empty_box({0.03, 0.015, 0.03});
   // Grains 0 and 1 in the default slab (y = 7.5 +- 2.5 mm), grain 2 well outside it.
   const Vec3 p[] = {{0.008, 0.0075, 0.01}, {0.022, 0.0075, 0.01}, {0.015, 0.002, 0.02}};
   for (int k = 0; k < 3; ++k) {
@@ -34,32 +32,7 @@ Snapshot three_grains() {
 }
 
 RenderOptions flat(View v) {
-  RenderOptions o;
-  o.view = v;
-  o.width = 480;
-  o.height = 480;
-  o.supersample = 2;
-  o.shading = Shading::Flat;
-  o.species_colours = {{0.8f, 0.2f, 0.1f}, {0.1f, 0.3f, 0.9f}};
-  o.colour_bar = o.scale_bar = o.legend = o.time_label = false;
-  return o;
-}
-
-Pixel to8(const Rgb& c) {
-  return {static_cast<std::uint8_t>(std::lround(c[0] * 255)),
-          static_cast<std::uint8_t>(std::lround(c[1] * 255)),
-          static_cast<std::uint8_t>(std::lround(c[2] * 255))};
-}
-
-bool same(Pixel a, Pixel b, int tol = 1) {
-  for (int k = 0; k < 3; ++k)
-    if (std::abs(int(a[k]) - int(b[k])) > tol) return false;
-  return true;
-}
-
-Pixel at_grain(const Image& img, const Camera& cam, const Vec3& p) {
-  const Vec3 q = cam.to_pixel(p);
-  return img.at(static_cast<int>(q.x), static_cast<int>(q.y));
+  return flat_options(v, 480, 480);
 }
 
 // 36 bins centred on -175, -165, ..., 175 deg (the analysis' bins), peaked at `peak`.
@@ -80,7 +53,7 @@ double petal_length(const Image& img, const RoseCell& c, double deg, Pixel colou
   for (double rho = 2; rho < 1.2 * c.radius; rho += 0.25) {
     const double x = c.cx + rho * std::cos(deg * k_pi / 180);
     const double y = c.cy - rho * std::sin(deg * k_pi / 180);
-    if (!same(img.at(static_cast<int>(x), static_cast<int>(y)), colour, 2)) break;
+    if (!near(img.at(static_cast<int>(x), static_cast<int>(y)), colour, 2)) break;
     len = rho;
   }
   return len;
@@ -95,16 +68,16 @@ TEST(RenderFigures, MarkedGrainsTakeTheirGroupColourOverTheFadedSlab) {
   const Image img = render_snapshot(s, o, marks);
   const Camera cam = view_camera(s, o, marks);
   // Grain 12 lies outside the slab and is drawn all the same, in the group colour.
-  EXPECT_TRUE(same(at_grain(img, cam, s.grains.position[1]), to8(marks[0].colour)));
-  EXPECT_TRUE(same(at_grain(img, cam, s.grains.position[2]), to8(marks[0].colour)));
+  EXPECT_TRUE(near(pixel_at(img, cam, s.grains.position[1]), to8(marks[0].colour)));
+  EXPECT_TRUE(near(pixel_at(img, cam, s.grains.position[2]), to8(marks[0].colour)));
   // The unmarked grain is its species colour faded towards the background by `fade`.
-  EXPECT_TRUE(same(at_grain(img, cam, s.grains.position[0]),
+  EXPECT_TRUE(near(pixel_at(img, cam, s.grains.position[0]),
                    to8(mix(o.species_colours[0], o.background, o.fade))));
   // Without marks the slab view leaves out grain 12 and keeps the full species colour.
   const Image plain = render_snapshot(s, o);
   const Camera plain_cam = view_camera(s, o);
-  EXPECT_TRUE(same(at_grain(plain, plain_cam, s.grains.position[0]), to8(o.species_colours[0])));
-  EXPECT_TRUE(same(at_grain(plain, plain_cam, s.grains.position[2]), {255, 255, 255}));
+  EXPECT_TRUE(near(pixel_at(plain, plain_cam, s.grains.position[0]), to8(o.species_colours[0])));
+  EXPECT_TRUE(near(pixel_at(plain, plain_cam, s.grains.position[2]), {255, 255, 255}));
 }
 
 TEST(RenderFigures, MarkedGrainsLieOverTheNetworksGrainsAndEnterTheLegend) {
@@ -113,7 +86,7 @@ TEST(RenderFigures, MarkedGrainsLieOverTheNetworksGrainsAndEnterTheLegend) {
   const std::vector<MarkGroup> marks{{"bedload top", {0.9f, 0.8f, 0.1f}, {10}}};
   const Image img = render_snapshot(s, o, marks);
   EXPECT_TRUE(
-      same(at_grain(img, view_camera(s, o, marks), s.grains.position[0]), to8(marks[0].colour)));
+      near(pixel_at(img, view_camera(s, o, marks), s.grains.position[0]), to8(marks[0].colour)));
   const DrawList dl = build_draw_list(s, o, marks);
   ASSERT_EQ(dl.legend.size(), 2U);  // the species, then the group
   EXPECT_EQ(dl.legend[1].name, "bedload top");

@@ -5,6 +5,6 @@ out: out/reduction/dem_step
 settle: cases/reduced/settle.toml
 scene: cases/reduced/shear_106.toml
 lid_speeds: [0.106]
-set: {"run.end_time": [1.2], "run.dt": [2e-6], "run.coupling_interval": [50]}
+set: {"run.end_time": [1.2], "run.dt": [2.0e-6], "run.coupling_interval": [50]}
 analyze: ["--from", "0.2"]
 render: false

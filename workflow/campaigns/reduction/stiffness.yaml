@@ -4,10 +4,10 @@
 # fluid step (the baseline's 1e-4 s fluid step).
 out: out/reduction/stiffness
 settle: cases/reduced/settle.toml
-settle_set: {"materials.0.youngs_modulus": 0.046e9, "run.dt": 2.5e-6}
+settle_set: {"materials.0.youngs_modulus": 4.6e+7, "run.dt": 2.5e-6}
 scene: cases/reduced/shear_106.toml
 lid_speeds: [0.106]
-set: {"run.end_time": [1.2], "materials.0.youngs_modulus": [0.046e9], "run.dt": [2.5e-6],
+set: {"run.end_time": [1.2], "materials.0.youngs_modulus": [4.6e+7], "run.dt": [2.5e-6],
       "run.coupling_interval": [40]}
 analyze: ["--from", "0.2"]
 render: false
