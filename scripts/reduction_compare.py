@@ -48,6 +48,7 @@ def measure(path):
                         for k in ("phi", "vx", "coordination")}
         m["z"] = z
         zs, zc = m["z_s_over_d"][0], m["z_c_over_d"][0]
+        m["bedload"] = (zs - zc, math.hypot(m["z_s_over_d"][1], m["z_c_over_d"][1]))
         zz, ze = m["profile"]["coordination"]
         m["Z_creep"] = band(z, zz, ze, 1.0, zc)
         m["Z_surface"] = band(z, zz, ze, zs - 1.5, zs - 0.5)
@@ -127,14 +128,16 @@ def fmt(v, digits=3):
     return f"{x:.{digits}g}" + (f" ± {e:.2g}" if math.isfinite(e) and e > 0 else "")
 
 
-ROWS = (("z_s/d", "z_s_over_d"), ("z_c/d", "z_c_over_d"), ("θ/θ_c", "theta_over_theta_c"),
+ROWS = (("z_s/d", "z_s_over_d"), ("z_c/d", "z_c_over_d"), ("(z_s − z_c)/d", "bedload"),
+        ("θ/θ_c", "theta_over_theta_c"),
         ("film [mm]", "film"), ("surface V_x [mm/s]", "surface_velocity"),
         ("⟨φ⟩ bulk", "phi_bulk"), ("⟨Z⟩ creep", "Z_creep"), ("⟨Z⟩ surface", "Z_surface"),
         ("α at the end", "alpha_end"))
 SCALE = {"film": 1e3, "surface_velocity": 1e3}
 
 
-def compare(name, what, ref, red, cost_ref, cost_red):
+def compare(name, what, ref, red, cost_ref, cost_red, designed=()):
+    """The table of one reduction; `designed`: quantities the reduction sets (not judged)."""
     lines = [f"### {name}", "", what, "",
              "| quantity | fuller | reduced | holds (2σ) |", "|---|---:|---:|---|"]
     verdict = {}  # quantity: (holds or None, |difference|)
@@ -142,10 +145,11 @@ def compare(name, what, ref, red, cost_ref, cost_red):
         s = SCALE.get(key, 1)
         a = (ref[key][0] * s, ref[key][1] * s)
         b = (red[key][0] * s, red[key][1] * s)
-        h = holds(a, b) if key != "alpha_end" else None
-        verdict[key] = (h, abs(a[0] - b[0]))
+        h = holds(a, b) if key != "alpha_end" and key not in designed else None
+        verdict[key] = ("set" if key in designed else h, abs(a[0] - b[0]))
+        judged = "set by the reduction" if key in designed else "–"
         lines.append(f"| {label} | {fmt(a)} | {fmt(b)} | "
-                     f"{'–' if h is None else ('yes' if h else 'no')} |")
+                     f"{judged if h is None else ('yes' if h else 'no')} |")
     for label, key, log in (("φ(z)", "phi", False), ("V_x(z), log10", "vx", True),
                             ("Z(z)", "coordination", False)):
         off, n, worst = profile_diff(ref, red, key, log)
@@ -185,12 +189,12 @@ def main(out, reduced_run, page):
     base = measure(studies["baseline"][0])
     base_cost = studies["baseline"][1:]
     body, table = [], []
-    spec = (("footprint", "Footprint: 30 × 15 mm against 60 × 15 mm", "footprint", True),
-            ("depth", "Bed depth: 7 d against 10 d", "depth", False),
-            ("stiffness", "Grain stiffness: E = 46 MPa with dt = 2.5e-6 s against 460 MPa with "
-             "1e-6 s", "stiffness", False),
-            ("dem_step", "DEM step: 2e-6 s against 1e-6 s", "dem_step", False))
-    for key, title, study, reduced_is_base in spec:
+    spec = (("Footprint: 30 × 15 mm against 60 × 15 mm", "footprint", True, ()),
+            ("Bed depth: 7 d against 10 d", "depth", False, ("z_s_over_d", "z_c_over_d")),
+            ("Grain stiffness: E = 46 MPa with dt = 2.5e-6 s against 460 MPa with 1e-6 s",
+             "stiffness", False, ()),
+            ("DEM step: 2e-6 s against 1e-6 s", "dem_step", False, ()))
+    for title, study, reduced_is_base, designed in spec:
         s = studies[study]
         if s is None:
             body += [f"### {title}", "", "Not run yet (scripts/reduction_study.sh runs it).", ""]
@@ -201,7 +205,7 @@ def main(out, reduced_run, page):
         est, mea = saving(c_ref, c_red)
         what = (f"Saves {100 * est:.0f} % of the run's time by the cost model"
                 + (f" ({100 * mea:.0f} % measured here)" if math.isfinite(mea) else "") + ".")
-        lines, v = compare(title, what, ref, red, cost_text(c_ref), cost_text(c_red))
+        lines, v = compare(title, what, ref, red, cost_text(c_ref), cost_text(c_red), designed)
         body += lines
         table.append((title.split(":")[0], v, est))
     # Shear time: windows of one 3 s run.
@@ -227,7 +231,7 @@ def main(out, reduced_run, page):
     conclusion = ["| reduction | saves | " + " | ".join(labels) + " |",
                   "|---|---:|" + "---|" * len(labels)]
     for name, v, est in table:
-        cells = ["–" if v[k][0] is None else
+        cells = ["–" if v[k][0] is None else "set by it" if v[k][0] == "set" else
                  ("safe" if v[k][0] else f"**changes** ({v[k][1]:.2g})") for k in keys]
         conclusion.append(f"| {name} | {100 * est:.0f} % | " + " | ".join(cells) + " |")
     with open(page, "w") as fh:

@@ -145,7 +145,7 @@ TEST(RenderFigures, RoseWithoutContactsHasNoPetalsAndBadBinsAreRefused) {
   std::fill(empty.frequency.begin(), empty.frequency.end(), 0.0);
   const Image img = with_roses(Image(300, 200, {255, 255, 255}), {empty}, flat(View::Network));
   const RoseCell c = rose_cells(300, 200, 1)[0];
-  const double a = 30 * k_pi / 180;
+  const double a = -150 * k_pi / 180;  // lower left: clear of the "no contacts" text
   EXPECT_EQ(img.at(static_cast<int>(c.cx + 0.5 * c.radius * std::cos(a)),
                    static_cast<int>(c.cy - 0.5 * c.radius * std::sin(a))),
             (Pixel{255, 255, 255}));

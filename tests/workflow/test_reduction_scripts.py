@@ -84,11 +84,14 @@ rows = {line.split("|")[1].strip(): [c.strip() for c in line.split("|")[2:-1]]
 dem, stiff = rows.get("DEM step"), rows.get("Grain stiffness")
 check(dem is not None and dem[0] == "25 %" and all(c == "safe" for c in dem[1:]),
       f"equal variant: 25 % saved, safe everywhere ({dem})")
-# Columns: saves, z_s, z_c, theta, film, surface V_x, phi bulk, Z creep, Z surface, phi, V_x, Z.
+# Columns: saves, z_s, z_c, z_s - z_c, theta, film, surface V_x, phi bulk, Z creep, Z surface,
+# phi, V_x, Z.
 # The differences given: z_s 10 error bars of 1e-3 d, the film as much in mm, phi 0.05.
-want = ["75 %", "**changes** (0.01)", "safe", "safe", "**changes** (0.024)", "safe",
+# z_s - z_c moves by 0.01 too, inside its error bar (z_c's 0.4): safe.
+want = ["75 %", "**changes** (0.01)", "safe", "safe", "safe", "**changes** (0.024)", "safe",
         "**changes** (0.05)", "safe", "safe", "**changes** (0.05)", "safe", "safe"]
-check(stiff == want, f"shifted variant changes in z_s, film and phi only, by as much ({stiff})")
+check(stiff == want,
+      f"shifted variant changes in z_s, film and phi only, by as much ({stiff})")
 check("Not run yet" in text, "a study not run is said so")
 
 # The figure shrinker.
