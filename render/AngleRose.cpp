@@ -112,7 +112,8 @@ Image with_roses(const Image& picture, const std::vector<Rose>& roses, const Ren
     font.draw(out, "0°", c.cx + c.radius + 0.25 * a, c.cy + 0.5 * a, text);
     font.draw(out, "90°", c.cx - 0.5 * font.width("90°"), c.cy - c.radius - 0.3 * a, text);
     if (!(fmax > 0))  // inside the empty ring: the label below keeps the cell's width
-      font.draw(out, "no contacts", c.cx + 0.25 * c.radius, c.cy - 0.5 * c.radius, text);
+      font.draw(out, "no contacts", c.cx - 0.5 * font.width("no contacts"), c.cy - 0.35 * c.radius,
+                text);
     font.draw(out, r.label, c.cx - 0.5 * font.width(r.label), c.cy + c.radius + 1.6 * a, text);
   }
   return out;

@@ -26,7 +26,7 @@ def shrink(src, dst, width):
 
 def main(argv):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--width", type=int, default=900)
+    ap.add_argument("--width", type=int, default=640)
     ap.add_argument("pairs", nargs="+", metavar="SRC DST")
     a = ap.parse_args(argv)
     if len(a.pairs) % 2 or a.width < 16:

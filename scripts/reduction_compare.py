@@ -277,6 +277,13 @@ def footer():
             "* The stiffness variant settles and shears with the soft grains (a bed in",
             "  equilibrium with its own stiffness); the DEM-step variant shears the baseline's",
             "  settled bed. Both keep the fluid step at 1e-4 s (40 and 50 DEM steps per fluid step).",
+            "* The footprint, depth and stiffness variants settle a bed of their own (other grains",
+            "  placed at random), so their differences include the spread between two beds, which",
+            "  the error bars (over time within one run) do not hold; the DEM-step variant and the",
+            "  shear-time windows share one bed. A second seed of the baseline (`seeds: [1, 2]` in",
+            "  `baseline.yaml`) would measure that spread.",
+            "* |α| stays below 4e-4 in every run: nothing segregates within 1 s of shear (the",
+            "  paper's α grows over minutes), so α cannot judge a reduction here.",
             "* The cost model ([campaigns.md](campaigns.md), \"The cost model\") prices each run",
             "  from its grains, cells and steps, independent of the machine's load; the measured",
             "  times are this machine's under the load of the moment and vary by a factor ~2."]

@@ -4,7 +4,7 @@
     z_s lies 10 error bars away and whose phi(z) is 0.05 higher changes in exactly those (and
     the film), each by that difference; the
     saving is 1 - (the variant's estimated wall time) / (the baseline's); no baseline: exit 2;
-  * scripts/campaign_figures.py: a 1200 x 1000 picture becomes at most 900 wide with its aspect
+  * scripts/campaign_figures.py: a 1200 x 1000 picture becomes at most 640 wide with its aspect
     kept, under 200 kB, the same bytes twice; a missing image: exit 2 naming it.
 
     tests/workflow/test_reduction_scripts.py ROOT SCRATCH
@@ -102,7 +102,7 @@ shrink = ["/usr/bin/python3", f"{ROOT}/scripts/campaign_figures.py", src, dst]
 subprocess.run(shrink, check=True)
 first = open(dst, "rb").read()
 with Image.open(dst) as im:
-    check(im.size == (900, 750), f"scaled to 900 x 750 ({im.size})")
+    check(im.size == (640, 533), f"scaled to 640 x 533 ({im.size})")
 check(len(first) < 200_000, f"under 200 kB ({len(first)} bytes)")
 subprocess.run(shrink, check=True)
 check(open(dst, "rb").read() == first, "the same bytes twice")
