@@ -29,8 +29,8 @@ int rose_strip_height(int width, int picture_height, std::size_t count);
 std::vector<RoseCell> rose_cells(int width, int picture_height, std::size_t count);
 
 // The picture with the roses' strip on top (same width). A rose with no contacts is drawn as its
-// empty circle with "no contacts" in its upper half. Throws InputError for a rose whose bins and frequencies differ in
-// number or are not equally spaced over 360 deg.
+// empty circle with "no contacts" in its upper half. Throws InputError for a rose whose bins and
+// frequencies differ in number or are not equally spaced over 360 deg.
 Image with_roses(const Image& picture, const std::vector<Rose>& roses, const RenderOptions& o);
 
 }  // namespace bedshear::render

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The tiny campaign end to end with Snakemake's local executor (docs/campaigns.md): 2 lid speeds
 x 2 seeds of tests/workflow/tiny_*.toml. Checks, against the runs' own files read here:
-  * every run, analysis, image and figure exists;
+  * every run, analysis, image and figure exists (the paper's Figs. 7 and 8 per run too);
   * the aggregate's mean of every scalar is the mean of the values in the runs' scalars.csv, its
     spread their sample standard deviation; the spread is > 0 over two seeds (two beds) for the
     bed's surface z_s, and 0 for a group whose two runs are the same run;
@@ -82,7 +82,7 @@ with open(f"{SCRATCH}/campaign.yaml", "w") as f:
                "settle": f"{ROOT}/tests/workflow/tiny_settle.toml",
                "scene": f"{ROOT}/tests/workflow/tiny_shear.toml",
                "lid_speeds": LIDS, "seeds": SEEDS,
-               "analyze": ["--from", "0.02", "--no-plots"]}, f)  # JSON is YAML
+               "analyze": ["--from", "0.02", "--no-plots"], "figures": True}, f)  # JSON is YAML
 
 log = snakemake()
 out = f"{SCRATCH}/tiny"
@@ -93,6 +93,8 @@ check(len(runs) == 4 and len({r["group"] for r in runs}) == 2,
 for r in runs:
     check(os.path.isfile(f"{r['folder']}/finished"), f"{r['id']} finished")
     check(os.path.getsize(f"{r['folder']}/images/last.png") > 0, f"{r['id']} image")
+    for fig in ("fig7_tracked_start", "fig7_tracked_end", "fig8_network_roses"):
+        check(os.path.getsize(f"{r['folder']}/images/{fig}.png") > 0, f"{r['id']} {fig}")
 for name in ("scalars.png", "profile_phi.png", "profile_vx.png", "profile_coordination.png",
              "profile_concentration.png"):
     check(os.path.getsize(f"{out}/aggregate/{name}") > 0, f"figure {name}")
@@ -167,6 +169,20 @@ with open(f"{SCRATCH}/good.toml") as f:
 check([g["seed"] for g in good["grains"]] == [3000, 3001] and
       good["grains"][1]["diameter"] == 0.0021 and good["run"]["dt"] == 5e-7 and
       good["output"]["folder"] == "x", "seed, indexed and dotted keys set")
+
+# settle_set: the settle stage's scene takes the keys (what the dry run prices is that scene).
+with open(f"{SCRATCH}/settle_set.yaml", "w") as f:
+    json.dump({"bedshear": BEDSHEAR, "out": "tiny_set", "render": False,
+               "settle": f"{ROOT}/tests/workflow/tiny_settle.toml",
+               "scene": f"{ROOT}/tests/workflow/tiny_shear.toml", "lid_speeds": [0.05],
+               "settle_set": {"run.end_time": 0.0123, "grains.0.seed": 77}}, f)
+subprocess.run(["snakemake", "-s", f"{ROOT}/workflow/Snakefile", "--configfile",
+                "settle_set.yaml", "--directory", SCRATCH, "--cores", "1", "-n"],
+               cwd=SCRATCH, capture_output=True, check=True)
+with open(f"{SCRATCH}/tiny_set/estimates/settle.toml") as f:
+    settle = toml.load(f)
+check(settle["run"]["end_time"] == 0.0123 and settle["grains"][0]["seed"] == 77,
+      "settle_set: the settle scene has the keys set")
 
 print(f"{len(failures)} failures")
 sys.exit(1 if failures else 0)
