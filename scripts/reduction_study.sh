@@ -2,7 +2,7 @@
 # The reduction study (docs/reduction.md): the reduced bed at 106 mm/s, its baseline and one
 # campaign per reduction (workflow/campaigns/reduction/), run one after the other, the shear-time
 # windows of the reduced campaign's 106 mm/s run (3 s of shear), then the page.
-#   scripts/reduction_study.sh            (from anywhere; about 45 min on one core here)
+#   scripts/reduction_study.sh            (from anywhere; about 50 min on one core here)
 # BEDSHEAR: the executable (default build/app/bedshear). REDUCED_RUN: the 3 s run whose analysis
 # windows give the shear-time row (default out/campaigns/reduced/u106, made by the reduced
 # campaign if missing). CORES: snakemake's --cores (default 1).
@@ -16,8 +16,8 @@ for study in baseline stiffness dem_step depth footprint; do
     --configfile "workflow/campaigns/reduction/$study.yaml" --config bedshear="$bedshear"
 done
 if [ ! -f "$reduced/finished" ]; then
-  snakemake -s workflow/Snakefile --cores "$cores" --config bedshear="$bedshear" -- \
-    "$reduced/finished"
+  snakemake -s workflow/Snakefile --cores "$cores" --configfile workflow/campaigns/reduced.yaml \
+    --config bedshear="$bedshear" -- "$reduced/finished"
 fi
 # Shear time: the first 0.5, 1 and 2 s of shear against all 3 s (the lid starts at 0.2 s).
 for to in 0.7 1.2 2.2 3.2; do
