@@ -128,7 +128,8 @@ int verify(const VerifyArgs& args) {
   for (const auto& r : results) failed += r.passed() ? 0 : 1;
   const std::filesystem::path dir(args.report_dir);
   const auto path = dir / "report.md";
-  std::ofstream(path) << verify::report_markdown(results, titles, args.quick);
+  std::ofstream(path) << verify::report_markdown(results, titles, args.quick,
+                                                 std::filesystem::exists(dir / verify::kAtlasPage));
   std::ofstream(dir / "summary.md")
       << fmt::format("{} variant of {} cases: {} passed, {} failed.\n\n",
                      args.quick ? "Quick" : "Full", results.size(), results.size() - failed, failed)

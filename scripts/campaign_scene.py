@@ -10,7 +10,8 @@
              batch, a new bed per K
 --snapshot S every [[grains]] from_snapshot reads S (the settle stage's last snapshot)
 --set K=V    a dotted key (a number indexes an array of tables: grains.0.diameter) set to V,
-             a JSON value: run.end_time=0.5, effects.drag.law="gidaspow", fluid cells=[8,4,12]
+             a JSON value: run.end_time=0.5, effects.drag.law="gidaspow", fluid cells=[8,4,12];
+             null removes the key (effects.virtual_mass=null: the effect switched off)
 The key must exist in the base scene or its parent table must (a new key of a section);
 anything else is refused with exit status 2, naming the key.
 """
@@ -44,6 +45,12 @@ def set_key(scene, dotted, value):
     last = parts[-1]
     if not isinstance(node, dict):
         fail(f"--set {dotted}: '{'.'.join(parts[:-1])}' is not a table")
+    if value is None:  # null removes the key: an effect switched off
+        if last not in node:
+            fail(f"--set {dotted}=null: the base scene has no '{dotted}' to remove; "
+                 "remedy: fix the key")
+        del node[last]
+        return
     node[last] = value
 
 

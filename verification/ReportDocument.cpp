@@ -81,7 +81,7 @@ std::string summary_table(const std::vector<CaseResult>& results,
 }
 
 std::string report_markdown(const std::vector<CaseResult>& results,
-                            const std::vector<std::string>& titles, bool quick) {
+                            const std::vector<std::string>& titles, bool quick, bool with_atlas) {
   int failed = 0;
   double wall = 0;
   for (const auto& r : results) {
@@ -100,6 +100,11 @@ std::string report_markdown(const std::vector<CaseResult>& results,
       "*Accuracy and cost of every case: worst error / tolerance against wall time; the "
       "stability cases are marked apart.*\n",
       kOverviewPlot);
+  if (with_atlas)
+    md += fmt::format(
+        "\nWhat the numerical settings and the coupling effects cost and change in a sheared bed: "
+        "[the accuracy-cost atlas of the bed]({}) (`scripts/atlas.sh`).\n",
+        kAtlasPage);
 
   std::string hard;
   for (std::size_t k = 0; k < results.size(); ++k)

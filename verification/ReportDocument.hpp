@@ -26,7 +26,13 @@ double worst_error_ratio(const CaseResult& c);
 std::string summary_table(const std::vector<CaseResult>& results,
                           const std::vector<std::string>& titles);
 
+// The accuracy-cost atlas of the bed (scripts/atlas.sh), relative to the report's folder: the
+// report links it when the atlas has been run into that folder.
+inline const char* kAtlasPage = "atlas/atlas.md";
+
+// `with_atlas`: the report's folder holds kAtlasPage, which the report then points at.
 std::string report_markdown(const std::vector<CaseResult>& results,
-                            const std::vector<std::string>& titles, bool quick);
+                            const std::vector<std::string>& titles, bool quick,
+                            bool with_atlas = false);
 
 }  // namespace bedshear::verify

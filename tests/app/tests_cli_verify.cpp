@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <regex>
 
 #include "tests/app/Cli.hpp"
@@ -85,4 +86,18 @@ TEST(VerifyReport, WorstErrorRatioIsTheLargestOverTheChecks) {
   c.checks.push_back({"c", NAN, 0.0, 1.0, false, "x"});  // a run that did not finish
   EXPECT_TRUE(std::isnan(worst_error_ratio(c)));
   EXPECT_TRUE(std::isnan(worst_error_ratio(CaseResult{})));
+}
+
+TEST(VerifyReport, LinksTheAtlasPageWhenTheReportFolderHoldsIt) {
+  const fs::path dir = scratch("bedshear_verify_report_atlas");
+  fs::remove_all(dir);
+  const std::string cmd = "verify --quick --case gci_celik --report " + dir.string();
+  ASSERT_EQ(run(cmd).status, 0);
+  EXPECT_EQ(text_of(dir / "report.md").find(kAtlasPage), std::string::npos);
+  fs::create_directories((dir / kAtlasPage).parent_path());
+  { std::ofstream(dir / kAtlasPage) << "# atlas\n"; }
+  ASSERT_EQ(run(cmd).status, 0);
+  const std::string md = text_of(dir / "report.md");
+  EXPECT_NE(md.find(fmt::format("]({})", kAtlasPage)), std::string::npos);
+  EXPECT_LT(md.find(kAtlasPage), md.find("\n## gci_celik"));  // before the cases
 }

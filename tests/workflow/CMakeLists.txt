@@ -16,3 +16,11 @@ add_test(NAME workflow.tiny_campaign_slurm
 # Both use two cores: one at a time.
 set_tests_properties(workflow.tiny_campaign workflow.tiny_campaign_slurm PROPERTIES
   TIMEOUT 900 RESOURCE_LOCK two_cores SKIP_RETURN_CODE 77)
+# The accuracy-cost atlas's quick variant through scripts/atlas.sh (docs/atlas.md), and the
+# atlas page's GCI on Celik's worked example.
+add_test(NAME workflow.atlas_quick
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_atlas.py ${PROJECT_SOURCE_DIR}
+          $<TARGET_FILE:bedshear> ${CMAKE_CURRENT_BINARY_DIR}/atlas_quick)
+set_tests_properties(workflow.atlas_quick PROPERTIES TIMEOUT 900 RESOURCE_LOCK two_cores)
+add_test(NAME workflow.atlas_gci
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_gci.py ${PROJECT_SOURCE_DIR})
