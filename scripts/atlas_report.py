@@ -74,8 +74,10 @@ def first_stages(out):
 
 def outcome(r):
     s = r["status"]
-    if s.get("exit_status") is None:
+    if not s:
         return "not run"
+    if s.get("exit_status") is None:
+        return "cut short, to be resumed"
     if s["exit_status"] != 0:
         return f"stopped: {s.get('message', '')}"
     if r["data"] is None:
@@ -101,7 +103,12 @@ def axis_rows(runs, axis):
     if len(refs) != 1:
         fail(f"axis '{axis}' needs exactly one variant with it in 'reference', has {len(refs)}; "
              "remedy: mark the finest setting of the axis")
-    return rows, refs[0]
+    # A study cut short: without the finest setting's analysis, the axis's first analysed row
+    # stands in, and the page says so.
+    if refs[0]["data"] is None:
+        stand_in = next((r for r in rows if r["data"] is not None), refs[0])
+        return rows, stand_in, refs[0]
+    return rows, refs[0], refs[0]
 
 
 def cells_size(scene):
@@ -184,9 +191,12 @@ def main():
               + " of wall time) before them. The analyses add a few seconds per run.", ""]
     entries = []
     for axis in axes:
-        rows, ref = axis_rows(runs, axis)
+        rows, ref, finest = axis_rows(runs, axis)
+        note = "" if ref is finest else (
+            f" The finest setting, {finest['variant']['axes'][axis]} (`{finest['id']}`), has "
+            f"no analysis ({outcome(finest)}): the changes are against this row instead.")
         lines += [f"## {TITLES[axis]}", "",
-                  f"Reference: {ref['variant']['axes'][axis]} (`{ref['id']}`).", "",
+                  f"Reference: {ref['variant']['axes'][axis]} (`{ref['id']}`).{note}", "",
                   "| setting | run | wall (s) | CPU (s) | Δφ (%) | ΔV_x (%) | Δz_s (%) | Δz_c (%) "
                   "| Δ⟨Z⟩ (%) | Δα | max liquid speed in the bed (mm/s) | ⟨F_c⟩/(m g) in the bed "
                   "| result |", "|" + "---|" * 13]
