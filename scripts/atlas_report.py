@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """The accuracy-cost atlas page (docs/atlas.md): one table per axis, a log-log plot per quantity
-of the change against the wall time, the GCI of the mesh axis and the cheapest settings.
+of the change against the cost (CPU time), the GCI of the mesh axis and the cheapest settings.
 
     scripts/atlas_report.py MANIFEST PAGE
 
@@ -129,7 +129,8 @@ def figure_profiles(rows, axis, folder):
     ax[0].set_xlabel("φ")
     ax[0].set_ylabel("z / d")
     ax[1].set_xlabel("V_x (m/s)")
-    ax[1].legend(fontsize=7)
+    if ax[1].get_lines():
+        ax[1].legend(fontsize=7)
     fig.suptitle(TITLES[axis])
     fig.tight_layout()
     name = f"profiles_{axis}.png"
@@ -142,12 +143,12 @@ def figure_cost(entries, quantity, folder):
     fig, ax = plt.subplots(figsize=(6, 4.2))
     shown = 0
     for axis in TITLES:
-        pts = [(e["wall"], e["diff"][quantity][0]) for e in entries
-               if e["axis"] == axis and e["diff"] and e["diff"][quantity][0] > 0 and e["wall"] > 0]
+        pts = [(e["cpu"], e["diff"][quantity][0]) for e in entries
+               if e["axis"] == axis and e["diff"] and e["diff"][quantity][0] > 0 and e["cpu"] > 0]
         if pts:
             ax.loglog(*zip(*pts), "o", label=TITLES[axis].split(" (")[0])
             shown += len(pts)
-    ax.set_xlabel("wall time of the run (s)")
+    ax.set_xlabel("CPU time of the run (s): its wall time on a core of its own")
     ax.set_ylabel(f"change of {am.LABELS[quantity]}" + (" (α)" if quantity == "alpha" else
                                                          " (fraction)"))
     ax.set_title(f"{am.LABELS[quantity]}: change against the axis's reference vs cost")
@@ -186,9 +187,10 @@ def main():
     stages = first_stages(os.path.dirname(os.path.abspath(manifest)))
     lines += [f"Runs: {len(runs)}, {sum(outcome(r) == 'ok' for r in runs)} analysed; their wall "
               f"time {total_wall / 60:.1f} min, CPU time {total_cpu / 60:.1f} min. The shared "
-              "start (" + ", ".join(f"`{k}` {v.get('wall_seconds', 0) / 60:.1f} min"
+              "start (" + ", ".join(f"`{k}` {v.get('wall_seconds', 0) / 60:.1f} min of wall time, "
+                                    f"{v.get('cpu_seconds', 0) / 60:.1f} min of CPU"
                                     for k, v in stages.items())
-              + " of wall time) before them. The analyses add a few seconds per run.", ""]
+              + ") before them. The analyses add a few seconds per run.", ""]
     entries = []
     for axis in axes:
         rows, ref, finest = axis_rows(runs, axis)
@@ -204,7 +206,8 @@ def main():
             diff = am.differences(r["data"], ref["data"]) if r["data"] and ref["data"] else None
             s = r["status"]
             wall, cpu = s.get("wall_seconds", 0), s.get("cpu_seconds", 0)
-            entries.append({"axis": axis, "row": r, "diff": diff, "wall": wall, "ref": ref})
+            entries.append({"axis": axis, "row": r, "diff": diff, "wall": wall, "cpu": cpu,
+                            "ref": ref})
             d = r["data"] or {}
             res = outcome(r) + "".join(f"; {w}" for w in s.get("warnings", []))
             lines.append(
@@ -217,9 +220,11 @@ def main():
         lines += ["", f"![profiles]({'atlas_figures/' + figure_profiles(rows, axis, figures)})", ""]
         if axis == "mesh":
             lines += mesh_gci(rows)
-    lines += ["## Change against wall time", "",
+    lines += ["## Change against cost", "",
               "One point per run and quantity (log–log; the references, whose change is 0, and "
-              "runs without an analysis are not drawn).", ""]
+              "runs without an analysis are not drawn). The cost is the run's CPU time, which is "
+              "its wall time when it has a core of its own; on a shared machine the wall time "
+              "also measures the other work (both are in the tables).", ""]
     for q in am.QUANTITIES:
         lines.append(f"![{q}](atlas_figures/{figure_cost(entries, q, figures)})")
     lines += ["", cheapest_table(entries), ""]
@@ -259,7 +264,7 @@ def mesh_gci(rows):
 
 def cheapest_table(entries):
     lines = ["## Cheapest settings within X %", "",
-             "Per numerical axis, the run of least wall time whose every change (φ, V_x, z_s, z_c, "
+             "Per numerical axis, the run of least CPU time whose every change (φ, V_x, z_s, z_c, "
              "⟨Z⟩; α in its own units, X/100) is within X % of the axis's reference; ✗: none "
              "cheaper than the reference.", "", "| axis | " +
              " | ".join(f"within {100 * x:g} %" for x in THRESHOLDS) + " |",
@@ -271,9 +276,9 @@ def cheapest_table(entries):
         cells = []
         for x in THRESHOLDS:
             fits = [e for e in rows if am.within(e["diff"], x)]
-            best = min(fits, key=lambda e: e["wall"]) if fits else None
+            best = min(fits, key=lambda e: e["cpu"]) if fits else None
             cells.append("✗" if best is None else
-                         f"{best['row']['variant']['axes'][axis]} ({best['wall']:.0f} s)")
+                         f"{best['row']['variant']['axes'][axis]} ({best['cpu']:.0f} s CPU)")
         lines.append(f"| {TITLES[axis]} | " + " | ".join(cells) + " |")
     return "\n".join(lines)
 
