@@ -80,6 +80,8 @@ def outcome(r):
         return "cut short, to be resumed"
     if s["exit_status"] != 0:
         return f"stopped: {s.get('message', '')}"
+    if not r["analysis_status"]:
+        return "ran, not analysed yet"
     if r["data"] is None:
         return f"no analysis: {r['analysis_status'].get('message', '')}"
     return "ok"
