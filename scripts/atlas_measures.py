@@ -107,5 +107,6 @@ def differences(run, ref):
 
 
 def within(diff, fraction):
-    """Every change at most fraction (alpha: fraction in its own units); NaN is not within."""
-    return all(diff[q][0] <= fraction for q in QUANTITIES)
+    """Every change at most fraction (alpha: fraction in its own units) or within its error bar
+    (not told apart from the runs' noise); NaN is not within."""
+    return all(diff[q][0] <= max(fraction, diff[q][1]) for q in QUANTITIES)

@@ -267,8 +267,9 @@ def mesh_gci(rows):
 def cheapest_table(entries):
     lines = ["## Cheapest settings within X %", "",
              "Per numerical axis, the run of least CPU time whose every change (φ, V_x, z_s, z_c, "
-             "⟨Z⟩; α in its own units, X/100) is within X % of the axis's reference; ✗: none "
-             "cheaper than the reference.", "", "| axis | " +
+             "⟨Z⟩; α in its own units, X/100) is within X % of the axis's reference or within "
+             "its error bar (not told apart from the runs' noise); ✗: no analysed run.", "",
+             "| axis | " +
              " | ".join(f"within {100 * x:g} %" for x in THRESHOLDS) + " |",
              "|---|" + "---|" * len(THRESHOLDS)]
     for axis in NUMERICAL:
