@@ -1,4 +1,4 @@
-# The atlas's quick variant (docs/atlas.md), for CI: the tiny bed of tests/workflow/ (about 90
+# The atlas's quick variant (docs/atlas.md), for CI: the tiny bed of tests/workflow/ (170
 # grains), settled, pre-sheared 0.02 s at 0.1 m/s, then a few variants sheared 0.02 s and
 # analysed over 0.005-0.02 s. It proves the machinery, not the bed: a reference row, a variant
 # run twice ("paper" and "paper-copy": same scene, so every change must be exactly 0), a DEM step
