@@ -107,7 +107,9 @@ double departure_height(const ZBins& bins, const std::vector<double>& f, double 
     const double d1 = std::abs(f[k] - ref);
     const double d0 = std::isfinite(f[k - 1]) ? std::abs(f[k - 1] - ref) : 0.0;
     const double z1 = bins.centre(static_cast<int>(k));
-    return d1 > d0 ? z1 - bins.width * (d1 - limit) / (d1 - d0) : z1;
+    // Between the two bin centres where the departure crosses the limit; when the creep
+    // range's own top bin already departs by the limit, at that bin (never below it).
+    return z1 - bins.width * (d0 < limit ? (d1 - limit) / (d1 - d0) : 1.0);
   }
   return kNaN;
 }

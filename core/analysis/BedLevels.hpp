@@ -12,7 +12,8 @@
 //        two fits). For V_x = exp of a broken line, z_c is the break to round-off.
 //   z_f, where <F_fp> leaves its creep-layer value: F_ref is the mean of <|F_fp|> over the bins
 //        with centres in [z_lo, z_hi] (the creep layer); scanning up from z_hi, z_f is where
-//        |F - F_ref| first reaches `threshold` F_ref, interpolated linearly.
+//        |F - F_ref| first reaches `threshold` F_ref, interpolated linearly (at the top bin of
+//        the creep range when that bin itself departs by the threshold: z_f >= that bin).
 #include <vector>
 
 #include "analysis/ZBins.hpp"

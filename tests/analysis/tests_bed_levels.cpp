@@ -63,3 +63,21 @@ TEST(BedLevels, ForceDepartureIsWhereTheThresholdIsCrossed) {
   // The reference is the creep layer's mean; a threshold never met gives NaN.
   EXPECT_TRUE(std::isnan(departure_height(kBins, f, 2e-3, 10e-3, 100.0)));
 }
+
+TEST(BedLevels, ForceDepartureStaysAboveTheCreepRange) {
+  // The creep range's top bin (9.75 mm) already 30 % off its mean and the next one 30.1 % off:
+  // the departure is at that top bin, not extrapolated below it (a division by 0.1 % once gave
+  // z_f tens of grain diameters below the floor).
+  const double f0 = 1.0;
+  auto f = sample([&](double z) { return z < 9.5e-3 ? f0 : f0 * 1.6; });
+  const double zc_top = kBins.centre(19);  // the last centre inside [2, 10] mm
+  ASSERT_NEAR(zc_top, 9.75e-3, 1e-15);
+  double sum = 0;
+  int n = 0;
+  for (int k = 4; k <= 19; ++k) sum += f[static_cast<std::size_t>(k)], ++n;
+  const double ref = sum / n;
+  f[20] = ref + 1.001 * std::abs(f[19] - ref);
+  const double z = departure_height(kBins, f, 2e-3, 10e-3, 0.2);
+  EXPECT_GE(z, zc_top);
+  EXPECT_NEAR(z, zc_top, 1e-15);
+}
