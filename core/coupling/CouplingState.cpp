@@ -38,6 +38,7 @@ const GrainWeights& grain_weights(System& sys) {
   if (s.bound && s.alpha_min > 0)
     s.bound_report = bound_void_fraction(grid, sys.grains, cell_volumes(sys), s.alpha_min,
                                          s.weights, s.bound_scratch);
+  s.weights.set_cell_volumes(cell_volumes(sys));
   s.weights_step = sys.clock.step;
   s.weights_ids = sys.grains.id;
   return s.weights;

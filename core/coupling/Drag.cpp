@@ -63,7 +63,6 @@ void Drag::add_exchange(System& sys) {
   resize(g.size());
   if (g.empty()) return;
   const GrainWeights& w = grain_weights(sys);
-  const std::vector<double>& vol = cell_volumes(sys);
   const double dt_next = sys.clock.fluid_dt();
   CouplingState& cs = coupling_state(sys);
   cs.return_flow_k.assign(implicit_return_ ? g.size() : 0, 0.0);
@@ -103,9 +102,9 @@ void Drag::add_exchange(System& sys) {
       cs.return_flow_vref[i] = vseen_[i];
     }
     if (two_way_) {
-      w.spread(i, k_[i], vol, f.beta);
-      w.spread(i, k_[i] * (v + us_[i]), vol, f.beta_up);
-      w.spread(i, (-1.0 / dt_next) * pending_[i], vol, f.explicit_force);
+      w.spread(i, k_[i], f.beta);
+      w.spread(i, k_[i] * (v + us_[i]), f.beta_up);
+      w.spread(i, (-1.0 / dt_next) * pending_[i], f.explicit_force);
     }
   }
   promised_dt_ = 0;

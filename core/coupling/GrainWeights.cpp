@@ -36,4 +36,10 @@ void GrainWeights::append(const std::vector<std::size_t>& cells, const std::vect
   start.push_back(cell.size());
 }
 
+void GrainWeights::set_cell_volumes(const std::vector<double>& cell_volume) {
+  weight_over_volume.resize(weight.size());
+  for (std::size_t e = 0; e < weight.size(); ++e)
+    weight_over_volume[e] = weight[e] / cell_volume[cell[e]];
+}
+
 }  // namespace bedshear

@@ -14,12 +14,14 @@ struct GrainWeights {
   std::vector<std::size_t> start{0};  // size grains + 1
   std::vector<std::size_t> cell;
   std::vector<double> weight;
+  std::vector<double> weight_over_volume;  // weight[e] / volume of cell[e], see set_cell_volumes
 
   std::size_t grains() const { return start.size() - 1; }
   void clear() {
     start.assign(1, 0);
     cell.clear();
     weight.clear();
+    weight_over_volume.clear();
   }
   // Appends one grain's entries (cells may repeat; they are merged).
   void append(const std::vector<std::size_t>& cells, const std::vector<double>& weights);
@@ -31,12 +33,13 @@ struct GrainWeights {
     for (std::size_t e = start[i]; e < start[i + 1]; ++e) s += weight[e] * f[cell[e]];
     return s;
   }
-  // Adds q * w_ic / volume_c to cell c of `f` for every entry of grain i.
+  // Divides once per fluid step what every spread of the step would divide again.
+  void set_cell_volumes(const std::vector<double>& cell_volume);
+  // Adds q * w_ic / volume_c to cell c of `f` for every entry of grain i (after
+  // set_cell_volumes with the weights as they are now).
   template <class T>
-  void spread(std::size_t i, const T& q, const std::vector<double>& cell_volume,
-              std::vector<T>& f) const {
-    for (std::size_t e = start[i]; e < start[i + 1]; ++e)
-      f[cell[e]] += (weight[e] / cell_volume[cell[e]]) * q;
+  void spread(std::size_t i, const T& q, std::vector<T>& f) const {
+    for (std::size_t e = start[i]; e < start[i + 1]; ++e) f[cell[e]] += weight_over_volume[e] * q;
   }
 };
 

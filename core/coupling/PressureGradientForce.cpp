@@ -51,18 +51,25 @@ void PressureGradientForce::cells_to_grains(System& sys) {
 void PressureGradientForce::add_grain_forces(System& sys) {
   GrainSet& g = sys.grains;
   if (grad_p_.size() != g.size()) return;
-  for (std::size_t i = 0; i < g.size(); ++i) g.force[i] -= g.volume(i) * grad_p_[i];
-  if (kr_.size() == g.size()) {
-    const double h = eval_weight_ * sys.clock.dt;
-    for (std::size_t i = 0; i < g.size(); ++i) {
-      const Vec3 v = g.motion_velocity(i);
-      vsum_[i] += v;
-      const Vec3 F = kr_[i] * ((1.0 / static_cast<double>(vcount_ + 1)) * vsum_[i] - vref_[i]);
-      g.force[i] -= F;
-      impulse_ -= h * F;
-    }
-    ++vcount_;
+  if (kr_.size() != g.size()) {
+    for (std::size_t i = 0; i < g.size(); ++i) g.force[i] -= g.volume(i) * grad_p_[i];
+    eval_weight_ = 1.0;
+    return;
   }
+  // One pass: each grain's force takes the same two terms in the same order as two passes would.
+  const double h = eval_weight_ * sys.clock.dt;
+  const double mean = 1.0 / static_cast<double>(vcount_ + 1);
+  Vec3 impulse = impulse_;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    g.force[i] -= g.volume(i) * grad_p_[i];
+    const Vec3 v = g.motion_velocity(i);
+    vsum_[i] += v;
+    const Vec3 F = kr_[i] * (mean * vsum_[i] - vref_[i]);
+    g.force[i] -= F;
+    impulse -= h * F;
+  }
+  impulse_ = impulse;
+  ++vcount_;
   eval_weight_ = 1.0;
 }
 

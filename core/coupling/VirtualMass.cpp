@@ -46,7 +46,6 @@ void VirtualMass::add_exchange(System& sys) {
   }
   if (g.empty()) return;
   const GrainWeights& w = grain_weights(sys);
-  const std::vector<double>& vol = cell_volumes(sys);
   const double dt_next = sys.clock.fluid_dt();
   for (std::size_t i = 0; i < n; ++i) {
     if (g.fixed[i]) continue;
@@ -54,7 +53,7 @@ void VirtualMass::add_exchange(System& sys) {
     pending_[i] += g.added_mass[i] * (ledger_[i] - (g.velocity[i] - vref_[i]));
     ledger_[i] = {};
     vref_[i] = g.velocity[i];
-    if (two_way_) w.spread(i, (-1.0 / dt_next) * pending_[i], vol, sys.fluid->explicit_force);
+    if (two_way_) w.spread(i, (-1.0 / dt_next) * pending_[i], sys.fluid->explicit_force);
   }
 }
 

@@ -16,14 +16,16 @@ int cell_of(const std::vector<double>& faces, double t) {
 }
 
 // Adds the integral of the Gaussian centred at xc, cut to [xc - cut, xc + cut] and to the domain,
-// over each cell.
+// over each cell; widens [kmin, kmax] to the cells it touched.
 void add_image(const std::vector<double>& faces, double xc, double s, double cut,
-               std::vector<double>& acc) {
+               std::vector<double>& acc, int& kmin, int& kmax) {
   const double lo = std::max(faces.front(), xc - cut);
   const double hi = std::min(faces.back(), xc + cut);
   if (hi <= lo) return;
   const double q = 1.0 / (std::numbers::sqrt2 * s);
   const int k0 = cell_of(faces, lo), k1 = cell_of(faces, hi);
+  kmin = std::min(kmin, k0);
+  kmax = std::max(kmax, k1);
   // A cell's lower end is the upper end of the one before (the same argument, so the same bits):
   // one erf per face.
   double below = std::erf((std::max(lo, faces[k0]) - xc) * q);
@@ -47,33 +49,46 @@ std::vector<double> uniform_faces(double lo, double hi, int n) {
 void VoidFractionKernelGaussian::weights_1d(const std::vector<double>& faces, bool periodic,
                                             double x0, double s, double cut,
                                             std::vector<int>& cells, std::vector<double>& w) {
+  std::vector<double> acc(faces.size() - 1, 0.0);
+  weights_1d(faces, periodic, x0, s, cut, acc, cells, w);
+}
+
+// `acc` is zero on entry and on return: only the cells the images touch are summed and reset,
+// which adds the same nonzero terms in the same order as a sum over every cell.
+void VoidFractionKernelGaussian::weights_1d(const std::vector<double>& faces, bool periodic,
+                                            double x0, double s, double cut,
+                                            std::vector<double>& acc, std::vector<int>& cells,
+                                            std::vector<double>& w) {
   const int n = static_cast<int>(faces.size()) - 1;
-  std::vector<double> acc(static_cast<std::size_t>(n), 0.0);
   const double lo = faces.front(), hi = faces.back(), L = hi - lo;
+  int kmin = n, kmax = -1;
   if (periodic) {
     const long long m0 = static_cast<long long>(std::floor((lo - x0 - cut) / L));
     const long long m1 = static_cast<long long>(std::ceil((hi - x0 + cut) / L));
     for (long long m = m0; m <= m1; ++m)
-      add_image(faces, x0 + static_cast<double>(m) * L, s, cut, acc);
+      add_image(faces, x0 + static_cast<double>(m) * L, s, cut, acc, kmin, kmax);
   } else {
-    add_image(faces, x0, s, cut, acc);
-    add_image(faces, 2 * lo - x0, s, cut, acc);  // mirror in the wall at lo
-    add_image(faces, 2 * hi - x0, s, cut, acc);  // and at hi
+    add_image(faces, x0, s, cut, acc, kmin, kmax);
+    add_image(faces, 2 * lo - x0, s, cut, acc, kmin, kmax);  // mirror in the wall at lo
+    add_image(faces, 2 * hi - x0, s, cut, acc, kmin, kmax);  // and at hi
   }
   double total = 0;
-  for (double a : acc) total += a;
+  for (int k = kmin; k <= kmax; ++k) total += acc[k];
   cells.clear();
   w.clear();
   if (!(total > 0)) {  // only for a grain far outside the box: keep it in the nearest cell
+    for (int k = kmin; k <= kmax; ++k) acc[k] = 0;
     cells.push_back(cell_of(faces, x0));
     w.push_back(1.0);
     return;
   }
-  for (int k = 0; k < n; ++k)
+  for (int k = kmin; k <= kmax; ++k) {
     if (acc[k] > 0) {
       cells.push_back(k);
       w.push_back(acc[k] / total);
     }
+    acc[k] = 0;
+  }
 }
 
 void VoidFractionKernelGaussian::weights(const Grid& grid, const GrainSet& g,
@@ -83,15 +98,16 @@ void VoidFractionKernelGaussian::weights(const Grid& grid, const GrainSet& g,
   out.clear();
   std::vector<int> cx, cy, cz;
   std::vector<double> wx, wy, wz;
+  std::vector<double> ax(fx.size() - 1, 0.0), ay(fy.size() - 1, 0.0), az(grid.zf.size() - 1, 0.0);
   std::vector<std::size_t> cells;
   std::vector<double> w;
   for (std::size_t i = 0; i < g.size(); ++i) {
     const double s = width_ * 2 * g.radius[i];
     const double cut = cutoff_ * s;
     const Vec3& p = g.position[i];
-    weights_1d(fx, grid.periodic_x, p.x, s, cut, cx, wx);
-    weights_1d(fy, grid.periodic_y, p.y, s, cut, cy, wy);
-    weights_1d(grid.zf, false, p.z, s, cut, cz, wz);
+    weights_1d(fx, grid.periodic_x, p.x, s, cut, ax, cx, wx);
+    weights_1d(fy, grid.periodic_y, p.y, s, cut, ay, cy, wy);
+    weights_1d(grid.zf, false, p.z, s, cut, az, cz, wz);
     cells.clear();
     w.clear();
     for (std::size_t c = 0; c < cz.size(); ++c)

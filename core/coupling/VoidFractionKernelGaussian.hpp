@@ -26,6 +26,10 @@ class VoidFractionKernelGaussian final : public VoidFractionKernel {
   // with weights summing to 1.
   static void weights_1d(const std::vector<double>& faces, bool periodic, double x0, double s,
                          double cut, std::vector<int>& cells, std::vector<double>& w);
+  // The same with a scratch `acc` of one entry per cell, all zero (and left so).
+  static void weights_1d(const std::vector<double>& faces, bool periodic, double x0, double s,
+                         double cut, std::vector<double>& acc, std::vector<int>& cells,
+                         std::vector<double>& w);
 
  private:
   double width_;

@@ -70,6 +70,7 @@ class Arkode final : public TimeIntegrator {
     check(ARKStepGetCurrentButcherTables(mem_, &bi, &be), "ARKStepGetCurrentButcherTables");
     c_.assign(bi->c, bi->c + bi->stages);
     b_.assign(bi->b, bi->b + bi->stages);
+    stage_scratch_.assign(c_.size(), 0.0);
     for (int i = 0; i < bi->stages; ++i) a_.emplace_back(bi->A[i], bi->A[i] + bi->stages);
     stiffly_accurate_ = true;
     for (int i = 0; i < bi->stages; ++i)
@@ -142,7 +143,7 @@ class Arkode final : public TimeIntegrator {
   Response response(double lambda) const override {
     // Each step solves (I + z A) Y = y 1 + h c (A lower triangular: forward substitution).
     Response r{0, 0};
-    std::vector<double> Y(c_.size());
+    std::vector<double>& Y = stage_scratch_;  // called once per face: no allocation
     for (double h : steps_) {
       const double z = lambda * h;
       double bY = 0;
@@ -258,8 +259,9 @@ class Arkode final : public TimeIntegrator {
   EulerTables euler_;
   std::vector<double> c_, b_;           // implicit nodes and weights
   std::vector<std::vector<double>> a_;  // implicit stage matrix
-  std::vector<double> steps_;           // accepted steps of the last advance
-  std::vector<bool> seen_;              // stages of the current attempt
+  mutable std::vector<double> stage_scratch_;
+  std::vector<double> steps_;  // accepted steps of the last advance
+  std::vector<bool> seen_;     // stages of the current attempt
   bool stiffly_accurate_ = false;
   bool deduce_ = false;  // ARKODE's default
   N_Vector yn_ = nullptr, stage_sum_ = nullptr, mean_ = nullptr;

@@ -1,6 +1,6 @@
 # Volume-averaged Navier-Stokes on a staggered grid; SUNDIALS appears only in the adapter
 # (ArkodeIntegrator.cpp and its vector operations, SundialsEigenOps.cpp).
-add_library(bedshear_fluid MacLayout.cpp PeriodicXSolver.cpp MacOperators.cpp Projection.cpp
+add_library(bedshear_fluid MacLayout.cpp PeriodicXSolver.cpp MacOperators.cpp PoissonOperator.cpp Projection.cpp
             Convection.cpp ViscousStencil.cpp ArkodeIntegrator.cpp SundialsEigenOps.cpp
             VansSolver.cpp SolverFailure.cpp
             FluidEffect.cpp)

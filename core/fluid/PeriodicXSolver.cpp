@@ -46,16 +46,34 @@ void PeriodicXSolver::factor(const SpMat& M, int nx, std::size_t lines, double p
     wave_[col] = nx / 2;
   }
 
-  fac_.clear();
+  // The modes' operators share the pattern of K2 (diagonal entries only change), and so do the
+  // operators of the next call on the same grid: the symbolic analysis (ordering, elimination
+  // tree) is kept, which gives the same factors as a fresh one.
+  K2.makeCompressed();
+  std::vector<Eigen::Index> outer(K2.outerIndexPtr(), K2.outerIndexPtr() + L + 1);
+  std::vector<Eigen::Index> inner(K2.innerIndexPtr(), K2.innerIndexPtr() + K2.nonZeros());
+  const auto modes = static_cast<std::size_t>(nx / 2 + 1);
+  const bool reuse = fac_.size() == modes && outer == pattern_outer_ && inner == pattern_inner_;
+  if (!reuse) {
+    fac_.clear();
+    pattern_outer_ = std::move(outer);
+    pattern_inner_ = std::move(inner);
+  }
   for (int m = 0; m <= nx / 2; ++m) {
     SpMat A = K2;
     const double mu = 2 - 2 * std::cos(2 * pi * m / nx);
     for (Eigen::Index q = 0; q < L; ++q) A.coeffRef(q, q) += mu * ax[q];
     if (m == 0 && pin > 0) A.coeffRef(0, 0) += pin;
-    auto f = std::make_unique<Eigen::SimplicialLDLT<SpMat>>(A);
-    if (f->info() != Eigen::Success)
+    if (!reuse) {
+      fac_.push_back(std::make_unique<Eigen::SimplicialLDLT<SpMat>>());
+      fac_.back()->analyzePattern(A);
+    }
+    auto& f = *fac_[static_cast<std::size_t>(m)];
+    f.factorize(A);
+    if (f.info() != Eigen::Success) {
+      fac_.clear();
       throw NumericalError("fluid: factorisation of a periodic-x mode operator failed");
-    fac_.push_back(std::move(f));
+    }
   }
 }
 

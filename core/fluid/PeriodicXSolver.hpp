@@ -31,6 +31,7 @@ class PeriodicXSolver {
   Eigen::MatrixXd Q_;
   std::vector<int> wave_;  // wavenumber of each column of Q_
   std::vector<std::unique_ptr<Eigen::SimplicialLDLT<SpMat>>> fac_;
+  std::vector<Eigen::Index> pattern_outer_, pattern_inner_;  // of the analysed K2
   mutable Eigen::MatrixXd hat_;
 };
 

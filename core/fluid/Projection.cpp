@@ -35,19 +35,6 @@ class ModePreconditioner {
   const PeriodicXSolver* solver = nullptr;
 };
 
-SpMat poisson(const MacOperators& ops, const Eigen::VectorXd& coef, double pin) {
-  const Eigen::VectorXd w = coef.cwiseQuotient(ops.volume);
-  SpMat S = ops.D * w.asDiagonal() * SpMat(ops.D.transpose());
-  if (pin > 0) {
-    std::vector<Eigen::Triplet<double>> t;
-    PeriodicXSolver::add_pin(t, ops.lay.n[0], pin);
-    SpMat P(S.rows(), S.cols());
-    P.setFromTriplets(t.begin(), t.end());
-    S += P;
-  }
-  return S;
-}
-
 }  // namespace
 
 void Projection::set_coefficients(const Eigen::VectorXd& coef) {
@@ -64,11 +51,11 @@ void Projection::set_coefficients(const Eigen::VectorXd& coef) {
   uniform_ = (mean - coef).cwiseAbs().maxCoeff() <= 1e-14 * coef.cwiseAbs().maxCoeff();
   if (coef_mean_.size() != mean.size() || coef_mean_ != mean) {
     coef_mean_ = mean;
-    SpMat Sm = poisson(ops_, mean, 0);
+    const SpMat& Sm = mean_operator_.assemble(mean);
     pin_ = Sm.coeff(0, 0);
     pre_.factor(Sm, nx, ops_.lay.cells() / nx, pin_);  // the solver adds the pin itself
   }
-  if (!uniform_) S_ = poisson(ops_, coef, pin_);
+  if (!uniform_) full_operator_.assemble(coef, pin_);
 }
 
 int Projection::solve(Eigen::VectorXd r, Eigen::VectorXd& phi, double& incompatibility) {
@@ -84,7 +71,7 @@ int Projection::solve(Eigen::VectorXd r, Eigen::VectorXd& phi, double& incompati
   cg.preconditioner().solver = &pre_;
   cg.setTolerance(tolerance);
   cg.setMaxIterations(2000);
-  cg.compute(S_);
+  cg.compute(full_operator_.matrix());
   phi = cg.solve(r);
   if (cg.info() != Eigen::Success)
     throw NumericalError("fluid: pressure projection did not converge (CG error " +

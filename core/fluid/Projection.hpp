@@ -8,12 +8,14 @@
 // Uniform coefficients along x: the periodic-x direct solver is exact. Otherwise: conjugate
 // gradients (Eigen) preconditioned by that solver built on the x-averaged coefficients.
 #include "fluid/MacOperators.hpp"
+#include "fluid/PoissonOperator.hpp"
 
 namespace bedshear {
 
 class Projection {
  public:
-  explicit Projection(const MacOperators& ops) : ops_(ops) {}
+  explicit Projection(const MacOperators& ops)
+      : ops_(ops), full_operator_(ops, true), mean_operator_(ops, false) {}
   // Face coefficient alpha_f c (velocity-sized). Refactors only when it changes.
   void set_coefficients(const Eigen::VectorXd& coef);
   // Solves D diag(coef) G phi = r (r cell-sized and made compatible: its volume-weighted mean
@@ -25,7 +27,8 @@ class Projection {
   const MacOperators& ops_;
   Eigen::VectorXd coef_, coef_mean_;
   bool uniform_ = false;
-  SpMat S_;  // with the pin
+  PoissonOperator full_operator_;  // with the pin
+  PoissonOperator mean_operator_;  // of the x-averaged coefficients, without
   PeriodicXSolver pre_;
   double pin_ = 0;
 };

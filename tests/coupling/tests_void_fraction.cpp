@@ -183,5 +183,53 @@ TEST(VoidFractionKernelGaussian, MirrorsAtAWall) {
   EXPECT_NEAR(w[0], (own + image) / (direct_total + image_total), 1e-14);
 }
 
+// The 1-D weights sum and reset only the cells the images touch (speed work): they must have the
+// bits of the plain sum over every cell, at walls, across periodic sides and far outside.
+TEST(VoidFractionKernelGaussian, TouchedCellsGiveThePlainSumsBits) {
+  std::vector<double> faces(43);
+  for (int k = 0; k <= 42; ++k) faces[k] = 0.09 * k / 42;
+  auto plain = [&](bool periodic, double x0, double s, double cut, std::vector<int>& cells,
+                   std::vector<double>& w) {
+    const int n = 42;
+    const double L = faces.back() - faces.front(), q = 1.0 / (std::numbers::sqrt2 * s);
+    std::vector<double> acc(n, 0.0), centres;
+    if (periodic)
+      for (long long m = static_cast<long long>(std::floor((faces.front() - x0 - cut) / L));
+           m <= static_cast<long long>(std::ceil((faces.back() - x0 + cut) / L)); ++m)
+        centres.push_back(x0 + static_cast<double>(m) * L);
+    else
+      centres = {x0, 2 * faces.front() - x0, 2 * faces.back() - x0};
+    for (double xc : centres) {
+      const double lo = std::max(faces.front(), xc - cut), hi = std::min(faces.back(), xc + cut);
+      for (int k = 0; k < n && hi > lo; ++k) {
+        const double a = std::max(lo, faces[k]), b = std::min(hi, faces[k + 1]);
+        if (b > a) acc[k] += 0.5 * (std::erf((b - xc) * q) - std::erf((a - xc) * q));
+      }
+    }
+    double total = 0;
+    for (double v : acc) total += v;
+    cells.clear();
+    w.clear();
+    for (int k = 0; k < n; ++k)
+      if (acc[k] > 0) {
+        cells.push_back(k);
+        w.push_back(acc[k] / total);
+      }
+  };
+  std::vector<double> acc(42, 0.0);
+  for (const bool periodic : {true, false})
+    for (const double x0 : {0.0, 0.0004, 0.0137, 0.045, 0.0893, 0.09, 0.0911})
+      for (const double s : {0.001, 0.0015, 0.03}) {
+        std::vector<int> c1, c2;
+        std::vector<double> w1, w2;
+        VoidFractionKernelGaussian::weights_1d(faces, periodic, x0, s, 3 * s, acc, c1, w1);
+        plain(periodic, x0, s, 3 * s, c2, w2);
+        ASSERT_EQ(c1, c2) << periodic << " " << x0 << " " << s;
+        for (std::size_t e = 0; e < w1.size(); ++e)
+          ASSERT_EQ(w1[e], w2[e]) << periodic << " " << x0 << " " << s << " entry " << e;
+        for (double a : acc) ASSERT_EQ(a, 0.0);
+      }
+}
+
 }  // namespace
 }  // namespace bedshear

@@ -3,6 +3,7 @@
 
 #include "fluid/MacOperators.hpp"
 #include "fluid/PeriodicXSolver.hpp"
+#include "fluid/PoissonOperator.hpp"
 #include "fluid/Projection.hpp"
 #include "fluid/ViscousStencil.hpp"
 
@@ -79,7 +80,6 @@ TEST(FluidOperators, ProjectionSatisfiesVariableAlphaContinuity) {
   EXPECT_LT(res.cwiseAbs().maxCoeff(), 1e-9);  // against a divergence of O(100) 1/s before
   EXPECT_LT(std::abs(incompat * s), 1e-12);    // returned in the units of the scaled rhs
 }
-
 }  // namespace
 }  // namespace bedshear
 
@@ -107,6 +107,48 @@ TEST(FluidOperators, ViscousStencilEqualsTheSparseProduct) {
     const Eigen::VectorXd ref = scaled * v;
     EXPECT_LT((out - ref).cwiseAbs().maxCoeff(), 1e-14 * ref.cwiseAbs().maxCoeff())
         << c.nx << "x" << c.ny << "x" << c.nz;
+  }
+}
+
+// The in-place assembly is speed work: it must give the sparse product's bits, pin included.
+TEST(FluidOperators, PoissonAssemblyHasTheBitsOfTheSparseProduct) {
+  for (const bool py : {false, true}) {
+    const MacOperators ops(paper_grid(7, 4, 6, 3.0, py));
+    PoissonOperator full(ops, true), plain(ops, false);
+    for (int round = 0; round < 3; ++round) {
+      const Eigen::VectorXd coef =
+          (Eigen::VectorXd::Random(static_cast<Eigen::Index>(ops.lay.size)).array() + 1.5).matrix();
+      const double pin = 0.7 + round;
+      for (const auto& [op, p] : {std::pair{&full, pin}, std::pair{&plain, 0.0}}) {
+        const SpMat& S = op->assemble(coef, p);
+        const SpMat R = PoissonOperator::reference(ops, coef, p);
+        ASSERT_EQ(S.nonZeros(), R.nonZeros());
+        for (Eigen::Index j = 0; j < R.outerSize(); ++j)
+          for (SpMat::InnerIterator it(R, j); it; ++it)
+            ASSERT_EQ(S.coeff(it.row(), it.col()), it.value())
+                << "py " << py << " entry " << it.row() << "," << it.col();
+      }
+    }
+  }
+}
+
+// A solver refactored in place (the symbolic analysis kept) solves with a fresh one's bits.
+TEST(FluidOperators, PeriodicXSolverRefactorsWithAFreshSolversBits) {
+  const MacOperators ops(paper_grid(7, 5, 6, 2.0));
+  const Eigen::Index n = ops.length(1);
+  const SpMat K = ops.K.block(ops.begin(1), ops.begin(1), n, n);
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -1, 2).array().sin();
+  PeriodicXSolver kept;
+  for (const double g : {0.3, 1.7, 0.05}) {
+    SpMat M = g * K;
+    M += SpMat(ops.volume.segment(ops.begin(1), n).asDiagonal());
+    kept.factor(M, 7, ops.lay.lines(1), g);
+    PeriodicXSolver fresh;
+    fresh.factor(M, 7, ops.lay.lines(1), g);
+    Eigen::VectorXd x(n), y(n);
+    kept.solve(b.data(), x.data());
+    fresh.solve(b.data(), y.data());
+    for (Eigen::Index i = 0; i < n; ++i) ASSERT_EQ(x[i], y[i]) << "g " << g << " entry " << i;
   }
 }
 
