@@ -102,9 +102,8 @@ void Drag::add_exchange(System& sys) {
       cs.return_flow_vref[i] = vseen_[i];
     }
     if (two_way_) {
-      w.spread(i, k_[i], f.beta);
-      w.spread(i, k_[i] * (v + us_[i]), f.beta_up);
-      w.spread(i, (-1.0 / dt_next) * pending_[i], f.explicit_force);
+      w.spread(i, k_[i], f.beta, k_[i] * (v + us_[i]), f.beta_up, (-1.0 / dt_next) * pending_[i],
+               f.explicit_force);
     }
   }
   promised_dt_ = 0;

@@ -41,6 +41,17 @@ struct GrainWeights {
   void spread(std::size_t i, const T& q, std::vector<T>& f) const {
     for (std::size_t e = start[i]; e < start[i + 1]; ++e) f[cell[e]] += weight_over_volume[e] * q;
   }
+  // Three spreads of grain i in one pass: each field takes the same additions in the same order.
+  template <class A, class B, class C>
+  void spread(std::size_t i, const A& qa, std::vector<A>& fa, const B& qb, std::vector<B>& fb,
+              const C& qc, std::vector<C>& fc) const {
+    for (std::size_t e = start[i]; e < start[i + 1]; ++e) {
+      const double w = weight_over_volume[e];
+      fa[cell[e]] += w * qa;
+      fb[cell[e]] += w * qb;
+      fc[cell[e]] += w * qc;
+    }
+  }
 };
 
 }  // namespace bedshear

@@ -99,8 +99,6 @@ void VoidFractionKernelGaussian::weights(const Grid& grid, const GrainSet& g,
   std::vector<int> cx, cy, cz;
   std::vector<double> wx, wy, wz;
   std::vector<double> ax(fx.size() - 1, 0.0), ay(fy.size() - 1, 0.0), az(grid.zf.size() - 1, 0.0);
-  std::vector<std::size_t> cells;
-  std::vector<double> w;
   for (std::size_t i = 0; i < g.size(); ++i) {
     const double s = width_ * 2 * g.radius[i];
     const double cut = cutoff_ * s;
@@ -108,15 +106,17 @@ void VoidFractionKernelGaussian::weights(const Grid& grid, const GrainSet& g,
     weights_1d(fx, grid.periodic_x, p.x, s, cut, ax, cx, wx);
     weights_1d(fy, grid.periodic_y, p.y, s, cut, ay, cy, wy);
     weights_1d(grid.zf, false, p.z, s, cut, az, cz, wz);
-    cells.clear();
-    w.clear();
+    // Each 1-D list is increasing, so the tensor product lists each cell once in increasing
+    // order: appended as GrainWeights::append would, without its copy and check.
     for (std::size_t c = 0; c < cz.size(); ++c)
       for (std::size_t b = 0; b < cy.size(); ++b)
         for (std::size_t a = 0; a < cx.size(); ++a) {
-          cells.push_back(grid.index(cx[a], cy[b], cz[c]));
-          w.push_back(wx[a] * wy[b] * wz[c]);
+          const double wc = wx[a] * wy[b] * wz[c];
+          if (wc == 0.0) continue;
+          out.cell.push_back(grid.index(cx[a], cy[b], cz[c]));
+          out.weight.push_back(wc);
         }
-    out.append(cells, w);
+    out.start.push_back(out.cell.size());
   }
 }
 

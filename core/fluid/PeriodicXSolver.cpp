@@ -82,7 +82,15 @@ void PeriodicXSolver::solve(const double* b, double* x) const {
   Eigen::Map<const Eigen::MatrixXd> B(b, nx_, L);
   Eigen::Map<Eigen::MatrixXd> X(x, nx_, L);
   hat_.noalias() = B.transpose() * Q_;  // lines x modes: each mode a contiguous column
-  for (int m = 0; m < nx_; ++m) hat_.col(m) = fac_[wave_[m]]->solve(hat_.col(m));
+  // The cosine and sine columns of a wavenumber are adjacent and share a factor: solved as one
+  // two-column block (column by column inside, so the same bits as two solves).
+  for (int m = 0; m < nx_;) {
+    int k = 1;
+    while (m + k < nx_ && wave_[m + k] == wave_[m]) ++k;
+    auto block = hat_.middleCols(m, k);
+    block = fac_[wave_[m]]->solve(block);
+    m += k;
+  }
   X.noalias() = Q_ * hat_.transpose();
 }
 
