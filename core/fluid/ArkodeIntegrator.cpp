@@ -70,7 +70,6 @@ class Arkode final : public TimeIntegrator {
     check(ARKStepGetCurrentButcherTables(mem_, &bi, &be), "ARKStepGetCurrentButcherTables");
     c_.assign(bi->c, bi->c + bi->stages);
     b_.assign(bi->b, bi->b + bi->stages);
-    stage_scratch_.assign(c_.size(), 0.0);
     for (int i = 0; i < bi->stages; ++i) a_.emplace_back(bi->A[i], bi->A[i] + bi->stages);
     stiffly_accurate_ = true;
     for (int i = 0; i < bi->stages; ++i)
@@ -141,22 +140,33 @@ class Arkode final : public TimeIntegrator {
   const IntegratorStats& stats() const override { return stats_; }
   const std::vector<Node>& quadrature() const override { return nodes_; }
   Response response(double lambda) const override {
-    // Each step solves (I + z A) Y = y 1 + h c (A lower triangular: forward substitution).
     Response r{0, 0};
-    std::vector<double>& Y = stage_scratch_;  // called once per face: no allocation
-    for (double h : steps_) {
-      const double z = lambda * h;
-      double bY = 0;
-      for (std::size_t i = 0; i < c_.size(); ++i) {
-        double rhs = r.end + h * c_[i];
-        for (std::size_t j = 0; j < i; ++j) rhs -= z * a_[i][j] * Y[j];
-        Y[i] = rhs / (1 + z * a_[i][i]);
-        bY += b_[i] * Y[i];
-      }
-      r.mean += (h / dt_) * bY;
-      r.end += h * (1 - lambda * bY);
-    }
+    responses(&lambda, 1, &r.end, &r.mean);
     return r;
+  }
+  void responses(const double* lambda, std::size_t n, double* end, double* mean) const override {
+    // Each step solves (I + z A) Y = y 1 + h c (A lower triangular: forward substitution), for
+    // every rate in turn within a stage so that the loops run over contiguous rates.
+    const std::size_t s = c_.size();
+    std::fill(end, end + n, 0.0);
+    std::fill(mean, mean + n, 0.0);
+    stage_scratch_.resize(s * n);
+    double* Y = stage_scratch_.data();
+    for (double h : steps_) {
+      for (std::size_t i = 0; i < s; ++i)
+        for (std::size_t f = 0; f < n; ++f) {
+          const double z = lambda[f] * h;
+          double rhs = end[f] + h * c_[i];
+          for (std::size_t j = 0; j < i; ++j) rhs -= z * a_[i][j] * Y[j * n + f];
+          Y[i * n + f] = rhs / (1 + z * a_[i][i]);
+        }
+      for (std::size_t f = 0; f < n; ++f) {
+        double bY = 0;
+        for (std::size_t i = 0; i < s; ++i) bY += b_[i] * Y[i * n + f];
+        mean[f] += (h / dt_) * bY;
+        end[f] += h * (1 - lambda[f] * bY);
+      }
+    }
   }
   double last_step() const override { return h0_; }
   void set_initial_step(double h) override { h0_ = h; }

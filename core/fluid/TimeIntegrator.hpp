@@ -70,6 +70,8 @@ class TimeIntegrator {
     double end, mean;
   };
   virtual Response response(double lambda) const = 0;
+  // The same for n rates at once (each entry with the bits of response(lambda[f])).
+  virtual void responses(const double* lambda, std::size_t n, double* end, double* mean) const = 0;
   virtual const IntegratorStats& stats() const = 0;
   // Last internal step (adaptive mode): the first trial step of the next advance.
   virtual double last_step() const = 0;

@@ -107,14 +107,13 @@ void VansSolver::advance(double t, double dt, const FluidField* ex) {
   // the integrator's own leaves part of each correction to the next step, and in a dense bed
   // that lag feeds the grains' pressure force back with a gain above one (docs/fluid.md).
   const double s = dt / props_.density;
+  const Eigen::VectorXd rate = (drag_.array() > 0).select(drag_, 0.0);
   Eigen::VectorXd w(u_.size());
   mean_share_.resize(u_.size());
-  const TimeIntegrator::Response clear = integrator_->response(0);
-  for (Eigen::Index f = 0; f < u_.size(); ++f) {
-    const TimeIntegrator::Response r = drag_[f] > 0 ? integrator_->response(drag_[f]) : clear;
-    w[f] = r.end / dt;
-    mean_share_[f] = r.mean / r.end;
-  }
+  integrator_->responses(rate.data(), static_cast<std::size_t>(rate.size()), w.data(),
+                         mean_share_.data());
+  mean_share_.array() /= w.array();  // mean / end
+  w /= dt;
   projection_.set_coefficients(alpha_f_.cwiseProduct(w));
   const Eigen::VectorXd rhs =
       (ops_.D * alpha_f_.cwiseProduct(u_) + ops_.cell_volume.cwiseProduct(dalpha_dt_)) / s;

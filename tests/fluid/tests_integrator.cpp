@@ -89,6 +89,15 @@ void check_response(Method m, bool adaptive, double fixed_step) {
   EXPECT_NEAR(clear.end, dt, 1e-16);
   const double h = fixed_step > 0 ? fixed_step : dt;
   EXPECT_NEAR(clear.mean, m == Method::euler ? (dt + h) / 2 : dt / 2, 1e-16);
+  // The batch over many rates (the projection's faces) gives each rate's bits.
+  const std::vector<double> rates{0, Linear::lam[1], 1e-3, 37.5, 1e4, 2.5e6};
+  std::vector<double> end(rates.size()), avg(rates.size());
+  integ->responses(rates.data(), rates.size(), end.data(), avg.data());
+  for (std::size_t f = 0; f < rates.size(); ++f) {
+    const TimeIntegrator::Response one = integ->response(rates[f]);
+    EXPECT_EQ(end[f], one.end) << rates[f];
+    EXPECT_EQ(avg[f], one.mean) << rates[f];
+  }
 }
 
 TEST(FluidIntegrator, ResponseIsWhatTheIntegratorDidToAConstantForce) {
