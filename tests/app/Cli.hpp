@@ -11,6 +11,8 @@
 #include <sstream>
 #include <string>
 
+#include "tests/Scratch.hpp"
+
 namespace bedshear::test {
 
 namespace fs = std::filesystem;
@@ -27,7 +29,7 @@ inline std::string text_of(const fs::path& p) {
 
 // Scratch paths of this test process: ctest runs the tests of this file in parallel.
 inline fs::path scratch(const std::string& name) {
-  return fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
+  return scratch_path(name);
 }
 
 struct Result {

@@ -17,6 +17,7 @@
 #include "scene/Fingerprint.hpp"
 #include "scene/SceneReader.hpp"
 #include "tests/Messages.hpp"
+#include "tests/Scratch.hpp"
 #include "tests/TwoGrains.hpp"
 
 using namespace bedshear;
@@ -26,7 +27,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path scratch(const std::string& name) {
-  return fs::temp_directory_path() / ("bedshear_damaged_" + std::to_string(::getpid())) / name;
+  return test::scratch_path("bedshear_damaged") / name;
 }
 
 // A complete run's folder, written once for all tests of this file.
