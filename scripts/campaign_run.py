@@ -4,14 +4,17 @@
     scripts/campaign_run.py [--record-failures] BEDSHEAR SCENE FOLDER
     scripts/campaign_run.py --analyze BEDSHEAR FOLDER [ANALYZE_ARGS...]
 
-The first form runs scripts/run_or_resume.sh (a run cut short continues from its checkpoint) and
-writes FOLDER/run_status.json: the exit status, the wall and CPU seconds (summed over the
+The first form runs scripts/run_or_resume.sh (a run cut short continues from its checkpoint; one
+that already ended with the same scene file is left untouched) and writes FOLDER/run_status.json
+and FOLDER/run_log.txt (the output of every piece of the run, appended: the workflow's own job log
+holds only the last one): the exit status, the wall and CPU seconds (summed over the
 attempts, so a resumed run counts every piece), and the run's error message when it stopped. With
 --record-failures a run bedshear refuses or that stops is a result, not a failed job: the exit
 status is 0 and the status file says what happened (the accuracy-cost atlas, docs/atlas.md).
 The second form runs `bedshear analyze FOLDER ARGS --out FOLDER/analysis` unless the run left no
 snapshots, and writes FOLDER/analysis_status.json.
 """
+import hashlib
 import json
 import os
 import resource
@@ -23,12 +26,15 @@ import time
 SCRIPTS = os.path.dirname(os.path.abspath(__file__))
 
 
-def run_logged(cmd, on_stop=None):
-    """Runs cmd with its output passed through; returns its status, its last error line and its
-    warnings.
+def run_logged(cmd, on_stop=None, keep=None):
+    """Runs cmd with its output passed through (and appended to the file `keep`); returns its
+    status, its last error line and its warnings.
     A SIGTERM or SIGINT (snakemake stopping) ends cmd and calls on_stop() before exiting."""
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                             errors="replace")
+    kept = open(keep, "a") if keep else None
+    if kept:
+        kept.write(f"== {time.strftime('%Y-%m-%d %H:%M:%S')}: {' '.join(cmd)}\n")
 
     def stop(signum, _frame):
         proc.terminate()
@@ -42,13 +48,19 @@ def run_logged(cmd, on_stop=None):
     last, error, warnings = "", "", []
     for line in proc.stdout:
         sys.stdout.write(line)
+        if kept:
+            kept.write(line)
+            kept.flush()
         if line.strip():
             last = line.strip()
         if "error" in line.lower():
             error = line.strip()
         if "warning:" in line and line.strip() not in warnings:
             warnings.append(line.strip())
-    return proc.wait(), error or last, warnings
+    status = proc.wait()
+    if kept:
+        kept.close()
+    return status, error or last, warnings
 
 
 def read_json(path, default):
@@ -71,10 +83,22 @@ def cpu_of_children():
     return r.ru_utime + r.ru_stime
 
 
+def sha256_of(path):
+    with open(path, "rb") as f:
+        return hashlib.sha256(f.read()).hexdigest()
+
+
 def run(record, bedshear, scene, folder):
     os.makedirs(folder, exist_ok=True)
     status_file = f"{folder}/run_status.json"
     before = read_json(status_file, {})
+    scene_hash = sha256_of(scene)
+    # A job rerun for a run that already ended with this very scene (e.g. after --forcerun of a
+    # later rule) leaves it as it is: resuming it for no step would rewrite its files and status.
+    if before.get("exit_status") == 0 and before.get("scene_sha256") == scene_hash:
+        print(f"campaign_run: {folder} already ran this scene to its end "
+              f"({status_file}); nothing redone")
+        return 0
     # A run continued from its checkpoint adds the pieces before; one that starts over does not.
     resumes = os.path.exists(f"{folder}/checkpoint.h5") and "exit_status" in before \
         and before["exit_status"] is None
@@ -83,7 +107,7 @@ def run(record, bedshear, scene, folder):
     def record_status(status, message, warnings=()):
         data = {"exit_status": status, "message": message, "warnings": list(warnings),
                 "wall_seconds": time.monotonic() - start, "cpu_seconds": cpu_of_children(),
-                "attempts": 1}
+                "attempts": 1, "scene_sha256": scene_hash}
         if resumes:
             for key in ("wall_seconds", "cpu_seconds", "attempts"):
                 data[key] += before.get(key, 0)
@@ -91,7 +115,7 @@ def run(record, bedshear, scene, folder):
 
     status, message, warnings = run_logged(
         [f"{SCRIPTS}/run_or_resume.sh", bedshear, scene, folder],
-        on_stop=lambda: record_status(None, "stopped, to be resumed"))
+        on_stop=lambda: record_status(None, "stopped, to be resumed"), keep=f"{folder}/run_log.txt")
     record_status(status, message if status else "", warnings)
     return 0 if record else status
 

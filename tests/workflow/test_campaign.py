@@ -152,6 +152,23 @@ check(all(np.array_equal(before[k], after[k]) for k in before),
       "continued run ends with the grains of the uninterrupted one, bit for bit")
 changed = [p for p, t in others.items() if os.stat(p).st_mtime_ns != t]
 check(not changed, f"no file of a finished run rewritten ({len(changed)} were)")
+# A run job redone for a run that already ended (what --forcerun of a later rule can cause)
+# leaves the run's files, status and log as they are.
+done = runs[1]
+files = {p: os.stat(p).st_mtime_ns for p in glob.glob(f"{done['folder']}/**", recursive=True)
+         if os.path.isfile(p)}
+redo = subprocess.run(["/usr/bin/python3", f"{ROOT}/scripts/campaign_run.py", BEDSHEAR,
+                       f"{out}/scenes/{done['id']}.toml", done["folder"]],
+                      capture_output=True, text=True)
+changed = [p for p, t in files.items() if os.stat(p).st_mtime_ns != t]
+check(redo.returncode == 0 and "nothing redone" in redo.stdout and not changed,
+      f"a finished run's job redone rewrites nothing ({len(changed)} files changed: {redo.stdout})")
+with open(f"{cut['folder']}/run_log.txt") as f:
+    pieces = f.read().split("\n== ")
+check(len(pieces) == 1 and "from t = 0.03 s" in pieces[0],
+      "the run's own log holds its resumed piece (the first piece ran outside the workflow)")
+with open(f"{done['folder']}/run_log.txt") as f:
+    check(f.read().count("bedshear: cost:") == 1, "a finished run's own log: its one piece")
 
 # The scene writer: a key the base has not is refused naming it (exit 2); others are set.
 bad = subprocess.run(["/usr/bin/python3", f"{ROOT}/scripts/campaign_scene.py",
