@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "common/Error.hpp"
@@ -168,6 +169,36 @@ StepLimit Drag::step_limit(const System& sys) const {
       "(viscosity {:g} Pa s); the explicit step is unstable above 2 m/K",
       2e3 * g.radius[s], relax, sys.fluid->viscosity);
   return lim;
+}
+
+namespace {
+// Above this solid fraction (layers of the box two grain diameters high) the grains are a bed
+// or a suspension, not isolated: there balachandar2019 removes far more than a grain's own
+// disturbance (docs/coupling.md, "The grain's own disturbance").
+constexpr double kDiluteSolidFraction = 0.1;
+}  // namespace
+
+std::vector<std::string> Drag::advice(const System& sys) const {
+  const GrainSet& g = sys.grains;
+  if (!self_ || g.empty()) return {};
+  double d = 0;
+  for (double r : g.radius) d = std::max(d, 2 * r);
+  const Domain& dom = sys.domain;
+  const double layer = 2 * d, area = (dom.hi.x - dom.lo.x) * (dom.hi.y - dom.lo.y);
+  const auto layers = static_cast<std::size_t>(std::ceil((dom.hi.z - dom.lo.z) / layer));
+  std::vector<double> solid(std::max<std::size_t>(layers, 1), 0.0);
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    const double z = std::clamp(g.position[i].z - dom.lo.z, 0.0, dom.hi.z - dom.lo.z);
+    solid[std::min(solid.size() - 1, static_cast<std::size_t>(z / layer))] += g.volume(i);
+  }
+  const double phi = *std::max_element(solid.begin(), solid.end()) / (layer * area);
+  if (phi <= kDiluteSolidFraction) return {};
+  return {fmt::format(
+      "self_induced = \"{}\" is for isolated or dilute grains, but the grains fill up to "
+      "phi = {:.2f} of a layer {:.3g} mm high (above {:g}): in a suspension the correction "
+      "slows settling about 4x, and in a packed bed it can push grains through a wall; use "
+      "self_induced = \"none\" for beds",
+      "balachandar2019", phi, 1e3 * layer, kDiluteSolidFraction)};
 }
 
 Vec3 Drag::pending_impulse(const System& sys) const {

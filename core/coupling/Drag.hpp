@@ -52,6 +52,7 @@ class Drag final : public Effect {
   void cells_to_grains(System& sys) override;
   void add_grain_forces(System& sys) override;
   StepLimit step_limit(const System& sys) const override;
+  std::vector<std::string> advice(const System& sys) const override;
   void probe(const System& sys, std::map<std::string, double>& out) const override;
   void reorder(System& sys, const Permutation& p) override;  // the per-grain arrays follow
   GrainForce grain_force() const override {

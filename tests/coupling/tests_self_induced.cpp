@@ -4,10 +4,15 @@
 // f sqrt(2/pi) / (6 pi mu alpha s0), and the width of a grain's weights.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <numbers>
 
 #include "coupling/SelfInducedBalachandar2019.hpp"
+#include "effects/Registry.hpp"
+#include "scene/Build.hpp"
+#include "scene/SceneReader.hpp"
 #include "tests/Messages.hpp"
 
 namespace bedshear {
@@ -74,6 +79,57 @@ TEST(SelfInducedBalachandar2019, UnknownNameNamesTheKey) {
   const std::string msg = test::message_of([] { (void)make_self_induced("balachandar"); });
   EXPECT_TRUE(test::has(msg, "drag.self_induced")) << msg;
   EXPECT_TRUE(test::has(msg, "balachandar2019")) << msg;
+}
+
+// The correction is for isolated or dilute grains: a scene that asks for it in a bed is warned,
+// naming the key and the remedy; a lone grain is not.
+TEST(SelfInducedBalachandar2019, BuildingItIntoABedWarns) {
+  auto warnings_for = [](const std::string& positions) {
+    const std::string text = R"(
+[domain]
+size = [0.009, 0.009, 0.02]
+periodic_x = true
+periodic_y = true
+[[materials]]
+name = "glass"
+[[grains]]
+species = "s"
+material = "glass"
+positions = )" + positions + R"(
+diameters = [3e-3]
+[effects.gravity]
+[effects.contacts]
+[effects.walls]
+[effects.fluid]
+cells = [3, 3, 6]
+[effects.void_fraction]
+kernel = "gaussian"
+[effects.drag]
+self_induced = "balachandar2019"
+[run]
+dt = 1e-6
+coupling_interval = 10
+end_time = 1e-5
+)";
+    const auto reg = builtin_effects();
+    std::vector<std::string> warnings;
+    build_simulation(parse_scene(text, "scene.toml", reg), reg, warnings);
+    std::string all;
+    for (const auto& w : warnings) all += w + "\n";
+    return all;
+  };
+  std::string layer = "[";
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      layer += fmt::format("{}[{}, {}, 0.0016]", layer.size() > 1 ? ", " : "", 0.0015 + 0.003 * i,
+                           0.0015 + 0.003 * j);
+  layer += "]";
+  // 9 grains of 3 mm in the lowest 6 mm of a 9 x 9 mm box: phi = 9 (4/3) pi 1.5^3 / 486 = 0.26.
+  const std::string bed = warnings_for(layer);
+  EXPECT_NE(bed.find("[effects.drag]"), std::string::npos) << bed;
+  EXPECT_NE(bed.find("phi = 0.26"), std::string::npos) << bed;
+  EXPECT_NE(bed.find("self_induced = \"none\""), std::string::npos) << bed;
+  EXPECT_EQ(warnings_for("[[0.0045, 0.0045, 0.01]]").find("self_induced"), std::string::npos);
 }
 
 }  // namespace
