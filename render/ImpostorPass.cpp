@@ -54,8 +54,10 @@ void instanced_layout(GLuint vao, GLuint vbo, std::initializer_list<int> sizes) 
   std::size_t offset = 0;
   for (int s : sizes) {
     glEnableVertexAttribArray(loc);
+    // OpenGL takes the offset into the bound buffer as a pointer.
     glVertexAttribPointer(loc, s, GL_FLOAT, GL_FALSE, stride * static_cast<GLsizei>(sizeof(float)),
-                          reinterpret_cast<const void*>(offset * sizeof(float)));
+                          reinterpret_cast<const void*>(  // NOLINT(performance-no-int-to-ptr)
+                              offset * sizeof(float)));
     glVertexAttribDivisor(loc, 1);
     offset += static_cast<std::size_t>(s);
     ++loc;

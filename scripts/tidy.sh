@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# clang-tidy (.clang-tidy) over core/ and app/ with the build's compile database; fails on any
+# clang-tidy (.clang-tidy) over core/, render/ and app/ with the build's compile database; fails on any
 # finding. Configures BUILD_DIR (default build) with the database if it has none.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -9,8 +9,8 @@ build=${BUILD_DIR:-build}
     ${CMAKE_ARGS:-} >/dev/null
 # The compile flags name GCC-only warnings, unknown to clang. clang-tidy counts the warnings of
 # system headers it hides ("N warnings generated."): those lines are left out.
-files=$(ls core/*/*.cpp app/*.cpp)
+files=$(ls core/*/*.cpp render/*.cpp app/*.cpp)
 echo "$files" |
   xargs -P"$(nproc)" -n1 clang-tidy -p "$build" --quiet \
     --extra-arg=-Wno-unknown-warning-option 2>&1 | { grep -v "warnings\? generated\.$" || true; }
-echo "clang-tidy: $(echo "$files" | wc -l) files of core/ and app/, no findings"
+echo "clang-tidy: $(echo "$files" | wc -l) files of core/, render/ and app/, no findings"
