@@ -52,7 +52,7 @@ void PeriodicXSolver::factor(const SpMat& M, int nx, std::size_t lines, double p
   K2.makeCompressed();
   std::vector<Eigen::Index> outer(K2.outerIndexPtr(), K2.outerIndexPtr() + L + 1);
   std::vector<Eigen::Index> inner(K2.innerIndexPtr(), K2.innerIndexPtr() + K2.nonZeros());
-  const auto modes = static_cast<std::size_t>(nx / 2 + 1);
+  const std::size_t modes = static_cast<std::size_t>(nx) / 2 + 1;
   const bool reuse = fac_.size() == modes && outer == pattern_outer_ && inner == pattern_inner_;
   if (!reuse) {
     fac_.clear();
