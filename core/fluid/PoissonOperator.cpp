@@ -25,7 +25,6 @@ PoissonOperator::PoissonOperator(const MacOperators& ops, bool with_pin) : ops_(
   const SpMat& D = ops.D;
   const SpMat Dt = D.transpose();  // column j: the faces of cell j, increasing
   const auto slots = static_cast<std::size_t>(S_.nonZeros());
-  std::vector<std::vector<Term>> per_slot(slots);
   auto slot_of = [&](Eigen::Index i, Eigen::Index j) {
     const int* first = S_.innerIndexPtr() + S_.outerIndexPtr()[j];
     const int* last = S_.innerIndexPtr() + S_.outerIndexPtr()[j + 1];
@@ -33,15 +32,23 @@ PoissonOperator::PoissonOperator(const MacOperators& ops, bool with_pin) : ops_(
     if (it == last || *it != i) throw Error("fluid: the Poisson pattern misses an entry");
     return static_cast<std::size_t>(it - S_.innerIndexPtr());
   };
-  for (Eigen::Index j = 0; j < Dt.outerSize(); ++j)
-    for (SpMat::InnerIterator kt(Dt, j); kt; ++kt)
-      for (SpMat::InnerIterator it(D, kt.row()); it; ++it)
-        per_slot[slot_of(it.row(), j)].push_back({kt.row(), it.value(), kt.value()});
-  slot_end_.reserve(slots);
-  for (const auto& s : per_slot) {
-    terms_.insert(terms_.end(), s.begin(), s.end());
-    slot_end_.push_back(terms_.size());
-  }
+  // Two passes (count, then fill in order) rather than a list per slot: the grid's slots are
+  // many and small. Within a slot the terms come in increasing face order, as in the product.
+  auto each_term = [&](auto&& use) {
+    for (Eigen::Index j = 0; j < Dt.outerSize(); ++j)
+      for (SpMat::InnerIterator kt(Dt, j); kt; ++kt)
+        for (SpMat::InnerIterator it(D, kt.row()); it; ++it)
+          use(slot_of(it.row(), j), Term{kt.row(), it.value(), kt.value()});
+  };
+  std::vector<std::size_t> count(slots, 0);
+  each_term([&](std::size_t s, const Term&) { ++count[s]; });
+  slot_end_.resize(slots);
+  std::size_t total = 0;
+  for (std::size_t s = 0; s < slots; ++s) slot_end_[s] = total += count[s];
+  terms_.resize(total);
+  std::vector<std::size_t> next(slots);
+  for (std::size_t s = 0; s < slots; ++s) next[s] = slot_end_[s] - count[s];
+  each_term([&](std::size_t s, const Term& t) { terms_[next[s]++] = t; });
   pinned_.assign(slots, 0);
   if (with_pin) {
     const int nx = ops.lay.n[0];
