@@ -35,6 +35,9 @@ struct CouplingState {
   // Written in add_exchange, read in cells_to_grains of the same fluid step; empty when lagged.
   std::vector<double> return_flow_k;
   std::vector<Vec3> return_flow_vref;
+  // The return flow's drag on the grain, K (1 - alpha)/alpha, N s/m: along z the liquid is
+  // given it back (PressureGradientForce), so the walls hold all of that answer.
+  std::vector<double> return_flow_liquid_k;
 };
 
 // The coupling state of `sys`, created on first use.

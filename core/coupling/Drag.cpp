@@ -67,6 +67,7 @@ void Drag::add_exchange(System& sys) {
   CouplingState& cs = coupling_state(sys);
   cs.return_flow_k.assign(implicit_return_ ? g.size() : 0, 0.0);
   cs.return_flow_vref.assign(implicit_return_ ? g.size() : 0, Vec3{});
+  cs.return_flow_liquid_k.assign(implicit_return_ ? g.size() : 0, 0.0);
   for (std::size_t i = 0; i < g.size(); ++i) {
     // What the grain got during the last interval minus what the liquid gave for it.
     if (!g.fixed[i]) pending_[i] += ledger_[i] - (promised_dt_ * k_[i]) * (uf_[i] - vref_[i]);
@@ -100,6 +101,7 @@ void Drag::add_exchange(System& sys) {
     if (implicit_return_) {
       cs.return_flow_k[i] = kr_[i] / ab;
       cs.return_flow_vref[i] = vseen_[i];
+      cs.return_flow_liquid_k[i] = kr_[i];
     }
     if (two_way_) {
       w.spread(i, k_[i], f.beta);

@@ -30,14 +30,17 @@ class PressureGradientForce final : public Effect {
   }
 
  private:
-  std::vector<Vec3> grad_p_;  // at each grain, Pa/m
-  std::vector<double> kr_;    // the return flow's pressure answer, N s/m (empty: lagged)
-  std::vector<Vec3> vref_;    // the velocity it answers from, m/s
-  std::vector<Vec3> vsum_;    // sum of the grains' velocities over this interval, m/s
-  long long vcount_ = 0;      // evaluations in vsum_
-  Vec3 impulse_;              // of that answer since the last fluid step, N s
-  double eval_weight_ = 0.5;  // the first force evaluation of a run is half-applied by Verlet
-  double given_z_ = 0;        // z impulse of that answer over the finished fluid steps, N s
+  std::vector<Vec3> grad_p_;      // at each grain, Pa/m
+  std::vector<double> kr_;        // the return flow's pressure answer, N s/m (empty: lagged)
+  std::vector<Vec3> vref_;        // the velocity it answers from, m/s
+  std::vector<Vec3> vsum_;        // sum of the grains' velocities over this interval, m/s
+  std::vector<double> kl_;        // the return flow's drag coefficient, N s/m (empty: lagged)
+  std::vector<double> liquid_z_;  // that drag's z impulse owed to the liquid, N s
+  long long vcount_ = 0;          // evaluations in vsum_
+  Vec3 impulse_;                  // of that answer since the last fluid step, N s
+  double eval_weight_ = 0.5;      // the first force evaluation of a run is half-applied by Verlet
+  double given_z_ = 0;            // z impulse of that answer over the finished fluid steps, N s
+  double given_liquid_z_ = 0;     // liquid_z_ over the finished fluid steps, N s
 };
 
 }  // namespace bedshear

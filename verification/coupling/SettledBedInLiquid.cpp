@@ -9,10 +9,8 @@
 // the bound on alpha keeps each grain's weights to a bounded number of cells, and with the
 // Gaussian kernel the liquid is no faster than the lid that drives it (the divided kernel's jets
 // are its own, docs/coupling.md). One more run shows the cause: with the drag's return_flow =
-// "lagged" the same bed blows up within a few ms. Backward Euler with the Gaussian kernel
-// completes but its liquid outruns the lid (a vertical rattling mode of the bed that grows and
-// then decays): shown, and kept out of the speed check only (open). Reported: linear iterations
-// per step, the liquid's largest speed, the bound's sweeps, and the cost per simulated second.
+// "lagged" the same bed blows up within a few ms. Reported: linear iterations per step, the
+// liquid's largest speed, the bound's sweeps, and the cost per simulated second.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -98,8 +96,7 @@ struct Config {
   int refine;          // 1: the paper's cell size, 2: half of it
   int interval = 100;  // DEM steps per fluid step
   std::string return_flow = "implicit";
-  bool blows_up = false;    // expected to stop with a numerical error (the lagged coupling)
-  bool speed_open = false;  // a known open failure of the speed bound: shown, not checked
+  bool blows_up = false;  // expected to stop with a numerical error (the lagged coupling)
   int coupling() const { return interval; }
 };
 
@@ -201,14 +198,13 @@ CaseResult settled_bed_in_liquid(const Options& opt) {
   const std::vector<Config> configs = {
       {"ark324 fixed", "ark324", "fixed", "gaussian", 1},
       {"ark324 adaptive", "ark324", "adaptive", "gaussian", 1},
-      // Open: backward Euler's liquid outruns the lid on this bed (docs/coupling.md).
-      {"euler (speed open)", "euler", "fixed", "gaussian", 1, 100, "implicit", false, true},
+      {"euler", "euler", "fixed", "gaussian", 1},
       {"ark324 fixed", "ark324", "fixed", "divided", 1},
       {"ark324 adaptive", "ark324", "adaptive", "divided", 1},
       {"euler", "euler", "fixed", "divided", 1},
       {"ark324 fixed", "ark324", "fixed", "gaussian", 2},
       {"ark324 adaptive", "ark324", "adaptive", "gaussian", 2},
-      {"euler (speed open)", "euler", "fixed", "gaussian", 2, 100, "implicit", false, true},
+      {"euler", "euler", "fixed", "gaussian", 2},
       {"ark324 fixed", "ark324", "fixed", "divided", 2},
       {"ark324 adaptive", "ark324", "adaptive", "divided", 2},
       {"euler", "euler", "fixed", "divided", 2},
@@ -256,8 +252,7 @@ CaseResult settled_bed_in_liquid(const Options& opt) {
     worst_mass =
         std::max(worst_mass, p["fluid/max_mass_residual"] / (p["fluid/max_velocity"] / h_min));
     worst_weights = std::max(worst_weights, p["void_fraction/bound_growth"]);
-    if (c.kernel == "gaussian" && !c.speed_open)
-      worst_speed = std::max(worst_speed, p["fluid/max_velocity"] / kLid);
+    if (c.kernel == "gaussian") worst_speed = std::max(worst_speed, p["fluid/max_velocity"] / kLid);
     t.add_row({c.label, c.kernel, cells, fluid_dt, done, p["void_fraction/solid_volume_error"],
                p["fluid/max_mass_residual"], p["fluid/sundials_linear_iterations"] / steps,
                p["fluid/max_velocity"], static_cast<long long>(p["void_fraction/bound_sweeps"]),
@@ -280,9 +275,7 @@ CaseResult settled_bed_in_liquid(const Options& opt) {
   // A viscous flow driven by a wall is no faster than the wall (maximum principle); grains
   // settling or sheared in it add speeds of mm/s.
   r.checks.push_back({"largest liquid speed over the lid's, Gaussian kernel", worst_speed, 0, 1,
-                      false,
-                      "bounded speeds: the lid drives the liquid (euler: shown, open, "
-                      "docs/coupling.md)"});
+                      false, "bounded speeds: the lid drives the liquid"});
   r.wall_seconds = timer.seconds();
   return r;
 }
