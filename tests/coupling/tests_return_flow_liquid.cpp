@@ -26,8 +26,9 @@ struct Impulses {
   double share_lo = std::numeric_limits<double>::infinity(), share_hi = 0;
 };
 
-// Grains released from rest under gravity in a liquid at rest: every grain drifts downwards over
-// each interval, so every grain's return-flow impulse has the same sign.
+// Grains released from rest in a liquid at rest under its hydrostatic pressure, with no gravity
+// on the grains: buoyancy alone lifts them, faster in each interval, so every grain drifts
+// upwards and every grain's return-flow impulse has the same sign.
 Impulses released_grains(const std::string& return_flow) {
   const Grid grid = Grid::box({0, 0, 0}, {0.012, 0.009, 0.015}, 6, 5, 7, 1.5, true);
   System sys;
@@ -71,10 +72,10 @@ Impulses released_grains(const std::string& return_flow) {
 
 TEST(ReturnFlowLiquid, TheLiquidGetsTheReturnFlowsDragBackAlongZ) {
   const Impulses r = released_grains("implicit");
-  // The grains drifted down, so the answer pushed them up; the liquid is pushed the same way
+  // The grains drifted up, so the answer pushed them down; the liquid is pushed the same way
   // (the opposite of the reaction the ledger gave it).
-  ASSERT_GT(r.grains, 0);
-  ASSERT_GT(r.liquid, 0);
+  ASSERT_LT(r.grains, 0);
+  ASSERT_LT(r.liquid, 0);
   // Per grain K (1 - alpha)/alpha over K (1 - alpha)/alpha^2: a mean of each grain's alpha with
   // weights of one sign, between the smallest and the largest.
   const double ratio = r.liquid / r.grains;
