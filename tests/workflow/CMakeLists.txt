@@ -5,6 +5,10 @@
 add_test(NAME workflow.reduction_scripts
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_reduction_scripts.py
           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/reduction_scripts)
+# The column model of the settled bed's rattling mode (docs/coupling.md), against the methods'
+# stability functions and the damped oscillator (seconds).
+add_test(NAME workflow.settled_bed_mode
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_settled_bed_mode.py ${PROJECT_SOURCE_DIR})
 find_program(BEDSHEAR_SNAKEMAKE snakemake)
 if(NOT BEDSHEAR_SNAKEMAKE)
   message(STATUS "snakemake not found: the campaign tests are not registered")
