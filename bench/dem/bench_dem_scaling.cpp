@@ -7,6 +7,7 @@
 // usage: bench_dem_scaling [GRAIN_STEPS [ROUNDS [k ...]]]
 //   GRAIN_STEPS: work per run (default 3e7: 300 steps of 100 000 grains, 200 at least),
 //   ROUNDS (default 1), k: tiles per side (default 1 2 4 6 8 10: 1 000 to 100 000 grains)
+// env: BEDSHEAR_BENCH_ORDERS = generated | spatial: that order alone (default both)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -57,6 +58,18 @@ int main(int argc, char** argv) {
   std::vector<int> ks;
   for (int a = 3; a < argc; ++a) ks.push_back(std::atoi(argv[a]));
   if (ks.empty()) ks = {1, 2, 4, 6, 8, 10};
+  std::vector<bool> orders = {false, true};  // spatial order off, on
+  if (const char* o = std::getenv("BEDSHEAR_BENCH_ORDERS")) {
+    const std::string only = o;
+    if (only != "generated" && only != "spatial") {
+      std::fprintf(stderr,
+                   "bench_dem_scaling: BEDSHEAR_BENCH_ORDERS is '%s': set it to "
+                   "'generated' or 'spatial', or unset it for both\n",
+                   o);
+      return 2;
+    }
+    orders = {only == "spatial"};
+  }
   try {
     constexpr double z_c = 0.007;  // m: the drag acts on the top layers of the 10 mm bed
     std::map<std::string, System> tiles;
@@ -69,7 +82,7 @@ int main(int argc, char** argv) {
     for (int r = 0; r < rounds; ++r)
       for (int k : ks)
         for (const auto& [state, tile] : tiles)
-          for (const bool spatial : {false, true}) {
+          for (const bool spatial : orders) {
             bench::PeerRun run;
             run.shear = state == "sheared";
             run.z_c = z_c;

@@ -156,32 +156,43 @@ void Contacts::add_grain_forces(System& sys) {
   const double dt = first ? 0.0 : sys.clock.dt;
   const double h = sys.clock.dt;
 
-  if (!list_) {
-    list_ = std::make_unique<NeighbourList>(skin_);
-    rebuild(sys);
-  } else if (list_->needs_rebuild(g, sys.domain)) {
-    rebuild(sys);
+  // How far each grain's damping window reaches, h/2 |v*|, and the list's rebuild test
+  // (NeighbourList::needs_rebuild) in one pass over the grains: docs/dem.md, "Cost per
+  // grain-step".
+  const PeriodicImage image(sys.domain);
+  reach_.resize(n);
+  const Vec3* ve = ve_;
+  const Vec3* x = g.position.data();
+  bool due = !list_ || list_->built_positions().size() != n;
+  if (!due) {
+    const Vec3* then = list_->built_positions().data();
+    const double half = 0.5 * list_->skin(), lim = half * half;
+    std::size_t far = 0;  // counted without an early exit, as moved_more_than()
+    for (std::size_t i = 0; i < n; ++i) {
+      reach_[i] = 0.5 * h * std::sqrt(norm2(ve[i]));
+      far += norm2(image(x[i], then[i])) > lim;
+    }
+    due = far > 0;
+  } else {
+    for (std::size_t i = 0; i < n; ++i) reach_[i] = 0.5 * h * std::sqrt(norm2(ve[i]));
   }
+  if (!list_) list_ = std::make_unique<NeighbourList>(skin_);
+  if (due) rebuild(sys);
   if (!batch_) batch_ = std::make_unique<ContactBatch>();
 
   // Three passes over batches of pairs: pick the pairs that touch, or whose damping window may
   // (closer than h/2 |v*_i - v*_j|, bounded by the grains' speeds), without a branch; collect
   // their geometry and velocities; evaluate the law over the batch and add the forces in pair
   // order.
-  const PeriodicImage image(sys.domain);
   const std::int32_t* nb = list_->nbr().data();
-  const Vec3* x = g.position.data();
   const double* rad = g.radius.data();
-  reach_.resize(n);
-  const Vec3* ve = ve_;
-  for (std::size_t i = 0; i < n; ++i) reach_[i] = 0.5 * h * std::sqrt(norm2(ve[i]));
   const double* reach = reach_.data();
   ContactBatch& b = *batch_;
   b.clear();
   b.set_law(n_materials_ == 1 ? &laws_.coefficients(0) : nullptr);
   // One flat loop over the pairs (the row of each from row_of_), without data-dependent
   // branches (docs/dem.md, "Performance").
-  if (row_of_.size() != list_->pairs()) describe_pairs(g);
+  if (row_of_.size() != list_->pairs()) describe_rows();
   const std::int32_t* row = row_of_.data();
   const std::size_t pairs = list_->pairs();
   // The inner loop offers no more pairs than the batch has room for, so that it has no call. A
@@ -209,20 +220,11 @@ void Contacts::add_grain_forces(System& sys) {
   evaluate_batch(sys, dt, h);
 }
 
-void Contacts::describe_pairs(const GrainSet& g) {
+void Contacts::describe_rows() {
   const std::int32_t* rs = list_->row_start().data();
-  const std::int32_t* nb = list_->nbr().data();
-  const std::size_t pairs = list_->pairs();
-  row_of_.resize(pairs);
-  pair_r_eff_.resize(pairs);
-  pair_m_eff_.resize(pairs);
+  row_of_.resize(list_->pairs());
   for (std::size_t i = 0; i + 1 < list_->row_start().size(); ++i)
-    for (int k = rs[i]; k < rs[i + 1]; ++k) {
-      const std::int32_t j = nb[k];
-      row_of_[k] = static_cast<std::int32_t>(i);
-      pair_r_eff_[k] = g.radius[i] * g.radius[j] / (g.radius[i] + g.radius[j]);
-      pair_m_eff_[k] = g.mass[i] * g.mass[j] / (g.mass[i] + g.mass[j]);
-    }
+    for (int k = rs[i]; k < rs[i + 1]; ++k) row_of_[k] = static_cast<std::int32_t>(i);
 }
 
 void Contacts::evaluate_batch(System& sys, double dt, double h) {
@@ -232,14 +234,18 @@ void Contacts::evaluate_batch(System& sys, double dt, double h) {
   const Vec3* ve = ve_;
   const Vec3* we = we_;
   const double* rad = g.radius.data();
+  const double* mass = g.mass.data();
   const int* mat = material_.data();
   ContactBatch& b = *batch_;
   for (int m = 0; m < b.size(); ++m) {
     const std::int32_t i = b.i(m), j = b.j(m), k = b.slot(m);
-    b.set_pair(m, {.ri = rad[i],
-                   .rj = rad[j],
-                   .r_eff = pair_r_eff_[k],
-                   .m_eff = pair_m_eff_[k],
+    // R* and m* from the grains, whose data the pair reads anyway, rather than stored per pair
+    // (16 bytes a pair streamed from memory on a large bed: docs/dem.md, "Cost per grain-step").
+    const double ri = rad[i], rj = rad[j], mi = mass[i], mj = mass[j];
+    b.set_pair(m, {.ri = ri,
+                   .rj = rj,
+                   .r_eff = ri * rj / (ri + rj),
+                   .m_eff = mi * mj / (mi + mj),
                    .dv = v[i] - v[j],
                    .dv_est = ve[i] - ve[j],
                    .wi = w[i],

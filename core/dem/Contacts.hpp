@@ -51,8 +51,8 @@ class Contacts final : public Effect {
  private:
   void rebuild(const System& sys);
   void evaluate_batch(System& sys, double dt, double h);  // and adds its forces
-  // Fills row_of_, pair_r_eff_ and pair_m_eff_ for the list as it is (after a build or a load).
-  void describe_pairs(const GrainSet& g);
+  // Fills row_of_ for the list as it is (after a build, a reorder or a load).
+  void describe_rows();
 
   bool clip_;
   double skin_;
@@ -67,11 +67,9 @@ class Contacts final : public Effect {
   ContactSlots slots_;  // per neighbour-list slot
   std::vector<std::int64_t> ids_at_build_;
   std::unique_ptr<ContactBatch> batch_;
-  // Per list slot: its row (grain i), and the pair's R* and m* (see describe_pairs()).
-  std::vector<std::int32_t> row_of_;
-  std::vector<double> pair_r_eff_, pair_m_eff_;
-  std::vector<double> reach_;  // per grain: h/2 |v*|, how far its damping window reaches
-  bool started_ = false;       // see save_contact_history()
+  std::vector<std::int32_t> row_of_;  // per list slot: its row (grain i)
+  std::vector<double> reach_;         // per grain: h/2 |v*|, how far its damping window reaches
+  bool started_ = false;              // see save_contact_history()
   const Vec3 *ve_ = nullptr, *we_ = nullptr;  // velocities of this evaluation's damping
   bool loaded_ = false;
   bool order_due_ = false;  // the list was rebuilt: the grains may be put in spatial order

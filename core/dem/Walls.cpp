@@ -55,8 +55,10 @@ Walls::Walls(const Params& p, System& sys)
 
 void Walls::setup(System& sys) {
   planes_.clear();
+  axes_.clear();
   for (int a = 0; a < 3; ++a) {
     if (sys.domain.periodic[a]) continue;
+    axes_.push_back(a);
     planes_.push_back({a, false, false});
     planes_.push_back({a, true, a == 2 && sys.domain.lid});
   }
@@ -95,13 +97,29 @@ void Walls::add_grain_forces(System& sys) {
   b.clear();
   b.set_law(laws_.size() == 1 ? &laws_.coefficients(0) : nullptr);
   // How far the damping window of a contact of a grain reaches: h/2 (|v*| + |v_wall|), bounded
-  // here over all grains, and computed below for each grain offered.
+  // here over all grains, and computed below for each grain offered. The same pass tests the
+  // lists: a plane's gaps change only along its axis, so only those coordinates are compared
+  // with the listing's (one pass, 56 bytes a grain: docs/dem.md, "Cost per grain-step").
   double speed2_max = 0;
-  for (std::size_t i = 0; i < n; ++i) speed2_max = std::max(speed2_max, norm2(ve[i]));
+  std::size_t far = 0;
+  const bool lists_made = near_.size() == nw && at_listing_.size() == n * axes_.size();
+  if (lists_made) {
+    const double half = 0.5 * skin_;
+    const Vec3* x = g.position.data();
+    const double* then = at_listing_.data();
+    const std::size_t na = axes_.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      speed2_max = std::max(speed2_max, norm2(ve[i]));
+      // Counted without an early exit, as NeighbourList's test.
+      for (std::size_t a = 0; a < na; ++a)
+        far += std::fabs((&x[i].x)[axes_[a]] - then[i * na + a]) > half;
+    }
+  } else {
+    for (std::size_t i = 0; i < n; ++i) speed2_max = std::max(speed2_max, norm2(ve[i]));
+  }
   const double reach_max = 0.5 * h * (std::sqrt(speed2_max) + std::fabs(u_lid));
   u_lid_ = u_lid;
-  if (near_.size() != nw || moved_more_than(g.position, x_built_, sys.domain, 0.5 * skin_))
-    list_near(sys);
+  if (!lists_made || far > 0) list_near(sys);
   // Plane by plane, every grain near it offered without a branch; only those that touch the
   // plane, or whose window may, are kept. A grain not listed is more than half the skin away,
   // so it cannot, unless a window is longer than that: then every grain is offered.
@@ -140,7 +158,10 @@ void Walls::list_near(const System& sys) {
       }
     }
   }
-  x_built_ = g.position;
+  const std::size_t na = axes_.size();
+  at_listing_.resize(g.size() * na);
+  for (std::size_t i = 0; i < g.size(); ++i)
+    for (std::size_t a = 0; a < na; ++a) at_listing_[i * na + a] = (&g.position[i].x)[axes_[a]];
 }
 
 void Walls::flush(System& sys, double dt, double h) {
@@ -245,7 +266,7 @@ void Walls::reorder(System& /*sys*/, const Permutation& p) {
   permute(slots_.ft, p, nw);
   permute(slots_.fn, p, nw);
   permute(slots_.touch, p, nw);
-  permute(x_built_, p);
+  permute(at_listing_, p, axes_.size());
   // Listed grains in increasing row order, as list_near() gives them.
   for (auto& near : near_) {
     rename_rows(near, p);

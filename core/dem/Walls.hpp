@@ -67,9 +67,11 @@ class Walls final : public Effect {
   std::string wall_material_;
   double max_impact_speed_;
   double skin_;
-  // Per plane, the grains within the skin of it when listed; positions then.
+  // Per plane, the grains within the skin of it when listed; then, per grain, its coordinates
+  // along the planes' axes (the listing holds until one has changed by half the skin).
   std::vector<std::vector<std::int32_t>> near_;
-  std::vector<Vec3> x_built_;
+  std::vector<double> at_listing_;  // grain i, axis a: i * axes_.size() + a
+  std::vector<int> axes_;           // the axes with planes, in order
   std::vector<WallPlane> planes_;
   ContactLawTable laws_;       // per grain material
   std::vector<int> material_;  // per grain
