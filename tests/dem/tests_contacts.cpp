@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <map>
 #include <numbers>
+#include <random>
 
 #include "dem/Contacts.hpp"
 #include "dem/DemSimulation.hpp"
@@ -157,6 +158,67 @@ TEST(Contacts, PairSlidingAcrossThePeriodicBoundaryFeelsNoBoundary) {
   }
   EXPECT_GT(norm(a.omega[0]), 1.0);   // the tangential spring did work
   EXPECT_LT(a.position[1].x, 0.005);  // grain 1 did wrap
+}
+
+TEST(Contacts, ForcesAreHertzMindlinOfEachListedPairFromTheGrains) {
+  // A lattice of grains of scattered sizes and densities, slightly overlapping, moving and
+  // spinning at random. The first evaluation (spring step 0, v* = v) equals hertz_mindlin() of
+  // each listed pair, R* and m* from the two grains, summed in list order, bit for bit.
+  System s = single_material_system(glass(0.3), open_box(), 1e-6);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  auto vec = [&](double a) { return Vec3{a * u(rng), a * u(rng), a * u(rng)}; };
+  long long id = 0;
+  for (int a = 0; a < 5; ++a)
+    for (int b = 0; b < 5; ++b)
+      for (int c = 0; c < 4; ++c) {
+        const Vec3 x{0.004 + 1.99e-3 * a, 0.005 + 1.99e-3 * b, 0.005 + 1.99e-3 * c};
+        s.grains.add(id++, x, 2e-3 * (1 + 0.02 * u(rng)), 2500 * (1 + 0.2 * u(rng)), 0, vec(0.05),
+                     vec(10));
+      }
+  DemOptions o;
+  o.walls = false;
+  Simulation sim = make_dem_simulation(std::move(s), o);
+  sim.set_grain_order(false);
+  sim.initialise();
+  const GrainSet& g = sim.system().grains;
+  const auto* contacts = dynamic_cast<const Contacts*>(sim.find("contacts"));
+  const NeighbourList& list = *contacts->neighbour_list();
+  const LawCoefficients law = coefficients(contacts->law(0, 0));
+  const double h = sim.system().clock.dt;
+  const PeriodicImage image(sim.system().domain);
+  std::vector<Vec3> force(g.size()), torque(g.size());
+  int touching = 0;
+  for (std::size_t i = 0; i < g.size(); ++i)
+    for (int k = list.row_start()[i]; k < list.row_start()[i + 1]; ++k) {
+      const auto j = static_cast<std::size_t>(list.nbr()[k]);
+      const double ri = g.radius[i], rj = g.radius[j];
+      const double r_eff = ri * rj / (ri + rj),
+                   m_eff = g.mass[i] * g.mass[j] / (g.mass[i] + g.mass[j]);
+      const Vec3 sep = image(g.position[i], g.position[j]);
+      const double dist = std::sqrt(norm2(sep));
+      const double far = ri + rj + (0.5 * h * norm(g.velocity[i]) + 0.5 * h * norm(g.velocity[j]));
+      if (norm2(sep) >= far * far) continue;  // not even the damping window reaches
+      const Vec3 n = (1.0 / dist) * sep;
+      const double d = ri + rj - dist, li = ri - 0.5 * d, lj = rj - 0.5 * d;
+      const Vec3 dv = g.velocity[i] - g.velocity[j];
+      const Vec3 v = contact_velocity(dv, {}, g.omega[i], g.omega[j], li, lj, n);
+      ContactForce f{window_damping(law, d, dot(v, n), r_eff, m_eff, h), {}};
+      if (d > 0) {
+        Vec3 xi{};
+        f = hertz_mindlin(law, d, n, r_eff, m_eff, v, v, 0.0, h, xi);
+        ++touching;
+      }
+      force[i] += f.fn * n + f.ft;
+      force[j] -= f.fn * n + f.ft;
+      torque[i] += -(li * cross(n, f.ft));
+      torque[j] += -(lj * cross(n, f.ft));
+    }
+  EXPECT_GT(touching, 50);
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    ASSERT_EQ(g.force[i], force[i]) << i;
+    ASSERT_EQ(g.torque[i], torque[i]) << i;
+  }
 }
 
 using test::MemoryState;
