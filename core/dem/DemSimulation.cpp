@@ -25,6 +25,7 @@ Simulation make_dem_simulation(System sys, const DemOptions& opt) {
   put(walls, "tensile", opt.tensile);
   put(walls, "convention", opt.wall_convention);
   put(walls, "max_impact_speed", opt.max_impact_speed);
+  put(walls, "skin", opt.wall_skin);
   if (opt.gravity) effects.push_back(make_effect<Gravity>(sys, gravity));
   effects.push_back(make_effect<Contacts>(sys, contacts));
   if (opt.walls) effects.push_back(make_effect<Walls>(sys, walls));

@@ -19,6 +19,7 @@ struct DemOptions {
   std::optional<std::string> wall_convention;  // walls.convention
   std::optional<Vec3> g;                       // gravity.g
   std::optional<double> skin;                  // contacts.skin
+  std::optional<double> wall_skin;             // walls.skin
   std::optional<double> max_impact_speed;      // contacts and walls.max_impact_speed
 };
 

@@ -136,6 +136,28 @@ TEST(Contacts, HistoryIsCarriedAcrossRebuildsBitForBit) {
   }
 }
 
+TEST(Walls, NearListsChangeNoBit) {
+  // Grains falling on the floor and sliding along it, the walls listing the grains within 0.2 mm
+  // of a plane (listed again as they fall, whenever a coordinate along a wall's axis has changed
+  // by half of it) or within 5 cm (every grain, listed once): the same bits. So the lists may be
+  // tested along the walls' axes alone.
+  auto run = [](double wall_skin) {
+    DemOptions o;
+    o.gravity = true;
+    o.wall_skin = wall_skin;
+    Simulation sim = make_dem_simulation(falling_bed(), o);
+    for (int k = 0; k < 20000; ++k) sim.step();
+    EXPECT_GT(dynamic_cast<const Walls*>(sim.find("walls"))->contact_count(), 10u);
+    return sim.system().grains;
+  };
+  const GrainSet a = run(2e-4), b = run(0.05);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a.position[i], b.position[i]) << i;
+    ASSERT_EQ(a.velocity[i], b.velocity[i]) << i;
+    ASSERT_EQ(a.omega[i], b.omega[i]) << i;
+  }
+}
+
 TEST(Contacts, PairSlidingAcrossThePeriodicBoundaryFeelsNoBoundary) {
   // Two grains pressed together and sheared, once straddling x = 0 and once in the middle.
   auto run = [](double x0) {
