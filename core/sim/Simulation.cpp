@@ -146,7 +146,10 @@ void Simulation::step() {
   if (sys_.fluid) fluid_step(true);
   for (int s = 0; s < c.coupling_interval; ++s) {
     if (!sys_.grains.empty()) {
-      timed(cost_.integrator, [&] { verlet_first_half(sys_); });  // also clears the forces
+      timed(cost_.integrator, [&] {
+        verlet_first_half(sys_);
+        sys_.grains.clear_forces();
+      });
       compute_grain_forces(record_next_ && s + 1 == c.coupling_interval);
       timed(cost_.integrator, [&] { verlet_second_half(sys_); });
       timed(cost_.reorder, [&] { keep_grain_order(); });

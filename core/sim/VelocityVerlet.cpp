@@ -13,7 +13,7 @@ void verlet_first_half(System& sys) {
   // Raw pointers and a local box: see docs/dem.md, "Performance".
   Vec3 *x = g.position.data(), *v = g.velocity.data(), *w = g.omega.data();
   Vec3 *ve = g.velocity_estimate.data(), *we = g.omega_estimate.data();
-  Vec3 *force = g.force.data(), *torque = g.torque.data();
+  const Vec3 *force = g.force.data(), *torque = g.torque.data();
   const double *mass = g.mass.data(), *added = g.added_mass.data(), *inertia = g.inertia.data();
   const std::uint8_t* fixed = g.fixed.data();
   Domain box;  // the box alone, without the lid schedule
@@ -22,9 +22,6 @@ void verlet_first_half(System& sys) {
   for (int a = 0; a < 3; ++a) box.periodic[a] = sys.domain.periodic[a];
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 f = force[i], t = torque[i];
-    // Cleared here, where they are read anyway, rather than in a pass of their own.
-    force[i] = {};
-    torque[i] = {};
     if (fixed[i]) {  // held or prescribed: v and omega stay; a prescribed grain drifts
       ve[i] = v[i];
       we[i] = w[i];

@@ -13,8 +13,8 @@
 namespace bedshear {
 
 // v += F/m dt/2; x += v dt; omega += T/I dt/2; wrap periodic axes; v* = v + F/m dt/2 (same for
-// omega). Fixed grains do not move (v* = v). F and T are read and then cleared, ready for the
-// new step's forces (in the same pass: one pass fewer over every grain, docs/dem.md).
+// omega). Fixed grains do not move (v* = v). F and T are read, not changed: the caller clears
+// them before the new step's forces are added.
 void verlet_first_half(System& sys);
 // v += F/m dt/2; omega += T/I dt/2.
 void verlet_second_half(System& sys);

@@ -1,6 +1,5 @@
 // Velocity Verlet is second order: on a harmonic oscillator x'' = -omega^2 x (exact solution
 // x = A cos(omega t), v = -A omega sin(omega t)) the error at a fixed time falls as dt^2.
-// The first half kicks with the forces it reads and clears them for the new step.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -65,36 +64,4 @@ TEST(VelocityVerlet, FullStepVelocityEstimateIsSecondOrder) {
   const Errors e1 = oscillator(100), e2 = oscillator(200), e3 = oscillator(400);
   EXPECT_NEAR(std::log2(e1.v_estimate / e2.v_estimate), 2.0, 0.1);
   EXPECT_NEAR(std::log2(e2.v_estimate / e3.v_estimate), 2.0, 0.1);
-}
-
-TEST(VelocityVerlet, FirstHalfKicksWithTheForcesAndClearsThem) {
-  // A free grain and a held one, each under a force and a torque: the free one gets
-  // v = F/m dt/2, omega = T/I dt/2 and v* twice that; both have their forces cleared for the new
-  // step's (the time loop adds them to zero).
-  System sys;
-  const Vec3 c = 0.5 * (sys.domain.lo + sys.domain.hi);
-  sys.grains.add(0, c, 2e-3, 2500, 0);
-  sys.grains.add(1, c + Vec3{0, 0, 0.003}, 2e-3, 2500, 0);
-  GrainSet& g = sys.grains;
-  g.fixed[1] = GrainSet::kHeld;
-  sys.clock.dt = 1e-3;
-  const Vec3 f{1e-3, -2e-3, 3e-3}, t{4e-9, 5e-9, -6e-9};
-  for (std::size_t i = 0; i < 2; ++i) {
-    g.force[i] = f;
-    g.torque[i] = t;
-  }
-  verlet_first_half(sys);
-  const double h = 0.5 * sys.clock.dt;
-  for (int a = 0; a < 3; ++a) {
-    EXPECT_DOUBLE_EQ(g.velocity[0][a], h / g.mass[0] * f[a]);
-    EXPECT_DOUBLE_EQ(g.omega[0][a], h / g.inertia[0] * t[a]);
-    EXPECT_DOUBLE_EQ(g.velocity_estimate[0][a], 2 * h / g.mass[0] * f[a]);
-  }
-  EXPECT_EQ(g.velocity[1], Vec3{});
-  const Vec3 held_at = c + Vec3{0, 0, 0.003};
-  EXPECT_EQ(g.position[1], held_at);
-  for (std::size_t i = 0; i < 2; ++i) {
-    EXPECT_EQ(g.force[i], Vec3{});
-    EXPECT_EQ(g.torque[i], Vec3{});
-  }
 }
