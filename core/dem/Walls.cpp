@@ -9,7 +9,6 @@
 #include "common/Error.hpp"
 #include "dem/ContactEnergy.hpp"
 #include "dem/ContactRecords.hpp"
-#include "dem/NeighbourList.hpp"
 #include "dem/RayleighTime.hpp"
 
 namespace bedshear {
