@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "common/Error.hpp"
 #include "common/Vec3.hpp"
 
 namespace bedshear {
@@ -35,16 +36,22 @@ struct GrainWeights {
   }
   // Divides once per fluid step what every spread of the step would divide again.
   void set_cell_volumes(const std::vector<double>& cell_volume);
+  void check_volumes() const {
+    if (weight_over_volume.size() != weight.size())
+      throw Error("coupling: weights spread before set_cell_volumes");
+  }
   // Adds q * w_ic / volume_c to cell c of `f` for every entry of grain i (after
   // set_cell_volumes with the weights as they are now).
   template <class T>
   void spread(std::size_t i, const T& q, std::vector<T>& f) const {
+    check_volumes();
     for (std::size_t e = start[i]; e < start[i + 1]; ++e) f[cell[e]] += weight_over_volume[e] * q;
   }
   // Three spreads of grain i in one pass: each field takes the same additions in the same order.
   template <class A, class B, class C>
   void spread(std::size_t i, const A& qa, std::vector<A>& fa, const B& qb, std::vector<B>& fb,
               const C& qc, std::vector<C>& fc) const {
+    check_volumes();
     for (std::size_t e = start[i]; e < start[i + 1]; ++e) {
       const double w = weight_over_volume[e];
       fa[cell[e]] += w * qa;
