@@ -201,5 +201,19 @@ with open(f"{SCRATCH}/tiny_set/estimates/settle.toml") as f:
 check(settle["run"]["end_time"] == 0.0123 and settle["grains"][0]["seed"] == 77,
       "settle_set: the settle scene has the keys set")
 
+# Numbers written as YAML 1.2 writes them (2e-6, which YAML 1.1 reads as text) are numbers.
+with open(f"{SCRATCH}/yaml12.yaml", "w") as f:
+    f.write(f"bedshear: {BEDSHEAR}\nout: tiny_yaml12\nrender: false\n"
+            f"settle: {ROOT}/tests/workflow/tiny_settle.toml\n"
+            f"scene: {ROOT}/tests/workflow/tiny_shear.toml\nlid_speeds: [5e-2]\n"
+            "settle_set: {run.end_time: 1.5e-2, run.dt: 2e-6}\n")
+subprocess.run(["snakemake", "-s", f"{ROOT}/workflow/Snakefile", "--configfile",
+                "yaml12.yaml", "--directory", SCRATCH, "--cores", "1", "-n"],
+               cwd=SCRATCH, capture_output=True, check=True)
+with open(f"{SCRATCH}/tiny_yaml12/estimates/settle.toml") as f:
+    settle = toml.load(f)
+check(settle["run"]["dt"] == 2e-6 and settle["run"]["end_time"] == 0.015,
+      "YAML 1.2 numbers (2e-6) are numbers, not text")
+
 print(f"{len(failures)} failures")
 sys.exit(1 if failures else 0)
