@@ -17,6 +17,8 @@ cases/paper/settle.toml):
                                                                         error on cells finer
                                                                         than a grain
   big      the paper's 10 238 generated grains, dry, 1 ms               b_grain, b_base
+  wet      the same under the liquid, with cells of the paper's size    b_coupled_grain (wet
+  wet_half the same with half the grains                                against wet_half), b_cell
 Each run's split (bedshear run's cost lines, wall time by phase) is scaled to the process's CPU
 time, so that a loaded machine does not inflate the constants: they are for a core of one's own.
 """
@@ -35,8 +37,16 @@ ROOT = os.path.dirname(os.path.dirname(HERE))
 LIQUID = ("fluid", "void_fraction", "drag", "pressure_gradient", "viscous_force", "virtual_mass")
 
 
-def scene(base, folder, end, snapshot=None, cells=None, interval=None, dry=False):
+def scene(base, folder, end, snapshot=None, cells=None, interval=None, dry=False, liquid=None,
+          grains=1.0):
     s = toml.load(os.path.join(ROOT, base))
+    if liquid:  # the liquid's effects of the scene `liquid`
+        wet = toml.load(os.path.join(ROOT, liquid))
+        for e in LIQUID:
+            s["effects"][e] = wet["effects"][e]
+    for g in s["grains"]:
+        if "solid_volume" in g:
+            g["solid_volume"] *= grains
     s["output"] = {"folder": folder, "snapshot_interval": 10.0}
     s["run"]["end_time"] = end
     for g in s["grains"]:
@@ -96,6 +106,12 @@ def main():
         "fine": scene(shear, f"{tmp}/fine", end, snapshot, cells=[26, 12, 30]),
         "often": scene(shear, f"{tmp}/often", end, snapshot, interval=25),
         "big": scene("cases/paper/settle.toml", f"{tmp}/big", 0.001),
+        # The settle's box is 0.1 m high: 50 cells along z give the paper's 2 mm cells (its
+        # 42 x 16 x 15 over 0.03 m), so each grain covers as many cells as in the paper's runs.
+        "wet": scene("cases/paper/settle.toml", f"{tmp}/wet", 0.001, cells=[42, 16, 50],
+                     liquid="cases/paper/shear_106.toml"),
+        "wet_half": scene("cases/paper/settle.toml", f"{tmp}/wet_half", 0.001, cells=[42, 16, 50],
+                          liquid="cases/paper/shear_106.toml", grains=0.5),
     }
     r = {}
     for name, path in runs.items():
@@ -126,9 +142,15 @@ def main():
     fine = r["fine"]
     model = fine["fluid_steps"] * (fine["M"] * c_cell + fine["N"] * c_cg)
     print(f"fine cells (26 x 12 x 30): liquid {fine['liquid']:.2f} s, model {model:.2f} s")
-    b_cell = (r["fine"]["peak"] - r["coupled"]["peak"]) / (r["fine"]["M"] - r["coupled"]["M"])
     b_grain = (r["big"]["peak"] - g["peak"]) / (r["big"]["N"] - g["N"])
     b_base = g["peak"] - g["N"] * b_grain
+    # Memory with the liquid: per grain from two runs that differ in grains alone, then per cell.
+    w, h = r["wet"], r["wet_half"]
+    b_cg = (w["peak"] - h["peak"]) / (w["N"] - h["N"]) - b_grain
+    b_cell = (w["peak"] - b_base - w["N"] * (b_grain + b_cg)) / w["M"]
+    for k, x in r.items():
+        model = b_base + x["N"] * b_grain + (x["M"] * b_cell + x["N"] * b_cg if x["M"] else 0)
+        print(f"peak memory {k:8}: {x['peak'] / 1e6:6.1f} MB, model {model / 1e6:6.1f} MB")
     print()
     print("grain side per grain-step (grains, coupled, fine, often): "
           + ", ".join(f"{x:.3g}" for x in per) + " s")
@@ -138,6 +160,7 @@ def main():
     print(f"base_bytes          = {b_base:.3g}")
     print(f"grain_bytes         = {b_grain:.3g}")
     print(f"cell_bytes          = {b_cell:.3g}")
+    print(f"coupled_grain_bytes = {b_cg:.3g}")
     print(f"scratch: {tmp}")
 
 

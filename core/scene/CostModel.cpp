@@ -40,6 +40,7 @@ CostEstimate estimate_cost(const RunSize& size, const CostConstants& c) {
   e.grain_seconds = size.dem_steps * n * c.grain_step;
   e.liquid_seconds = size.fluid_steps * (m * c.cell_step + n * c.coupled_grain_step);
   e.peak_bytes = c.base_bytes + n * c.grain_bytes + m * c.cell_bytes;
+  if (size.cells > 0) e.peak_bytes += n * c.coupled_grain_bytes;
   return e;
 }
 

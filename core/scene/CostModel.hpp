@@ -3,7 +3,7 @@
 // `bedshear estimate` gives a workflow to ask a cluster for (docs/campaigns.md, "The cost model").
 //
 //   wall = n_dem N c_grain + n_fluid (M c_cell + N c_coupled_grain)
-//   peak memory = b_base + N b_grain + M b_cell
+//   peak memory = b_base + N b_grain + M b_cell + N b_coupled_grain (the last with a liquid)
 //
 // N grains, M fluid cells (0 without [effects.fluid]), n_dem DEM steps, n_fluid = n_dem /
 // coupling_interval fluid steps (0 without liquid). c_grain is the grain side (integrator,
@@ -24,9 +24,12 @@ struct CostConstants {
   double grain_step = 1.01e-7;          // c_grain, s per grain and DEM step
   double cell_step = 2.33e-6;           // c_cell, s per cell and fluid step
   double coupled_grain_step = 2.15e-6;  // c_coupled_grain, s per grain and fluid step
-  double base_bytes = 6.96e7;           // b_base: the executable, libraries, HDF5 buffers
-  double grain_bytes = 2.05e3;          // b_grain: grain arrays, contact list and histories
-  double cell_bytes = 6.79e3;           // b_cell: fields, solver vectors and factorisations
+  double base_bytes = 6.94e7;           // b_base: the executable, libraries, HDF5 buffers
+  double grain_bytes = 2.11e3;          // b_grain: grain arrays, contact list and histories
+  double cell_bytes = 5.23e3;           // b_cell: fields, solver vectors and factorisations
+  // b_coupled_grain: a grain's share of the coupling (its kernel weights over the cells it
+  // covers, its samples and ledgers), at cells of the paper's size
+  double coupled_grain_bytes = 5.51e3;
 };
 
 // What a run of a scene has to do from `from_time` to its end_time.

@@ -30,6 +30,7 @@ CostConstants round_constants() {
   c.base_bytes = 3e7;
   c.grain_bytes = 1e3;
   c.cell_bytes = 4e3;
+  c.coupled_grain_bytes = 5e3;
   return c;
 }
 
@@ -65,8 +66,8 @@ TEST(CostModel, WallTimeAndMemoryFollowTheFormula) {
   // n_fluid (M c_cell + N c_coupled_grain) = 200 * (120 * 1e-6 + 1000 * 2e-6)
   EXPECT_NEAR(e.liquid_seconds, 0.424, 1e-12);
   EXPECT_NEAR(e.wall_seconds(), 1.424, 1e-12);
-  // b_base + N b_grain + M b_cell = 3e7 + 1e6 + 4.8e5
-  EXPECT_DOUBLE_EQ(e.peak_bytes, 3.148e7);
+  // b_base + N b_grain + M b_cell + N b_coupled_grain = 3e7 + 1e6 + 4.8e5 + 5e6
+  EXPECT_DOUBLE_EQ(e.peak_bytes, 3.648e7);
 }
 
 TEST(CostModel, GrainsAloneHaveNoLiquidTerm) {
