@@ -76,6 +76,14 @@ struct ImportArgs {
 };
 int import_dumps(const ImportArgs& args);
 
+struct GciArgs {
+  std::vector<double> h;    // representative cell sizes, fine to coarse
+  std::vector<double> phi;  // the quantity on each mesh, in the same order
+  double safety_factor = 1.25;
+  bool json = false;
+};
+int gci(const GciArgs& args);
+
 struct ExportArgs {
   std::string scene;  // a DEM-only scene
   std::string out;    // folder of the deck

@@ -135,6 +135,18 @@ int main(int argc, char** argv) {
   export_lig->add_option("scene", xa.scene, "scene file (TOML) without liquid")->required();
   export_lig->add_option("--out", xa.out, "folder of the deck")->required();
 
+  app::GciArgs ga;
+  auto* gci = cli.add_subcommand(
+      "gci", "the Grid Convergence Index of a quantity on three meshes (Celik et al. 2008)");
+  gci->add_option("--h", ga.h, "representative cell sizes (V/N)^(1/dim), fine to coarse")
+      ->expected(3)
+      ->required();
+  gci->add_option("--phi", ga.phi, "the quantity on the three meshes, fine to coarse")
+      ->expected(3)
+      ->required();
+  gci->add_option("--safety-factor", ga.safety_factor, "Fs of the GCI")->capture_default_str();
+  gci->add_flag("--json", ga.json, "one JSON object (for scripts)");
+
   app::InfoArgs ia;
   auto* info =
       cli.add_subcommand("info", "list every effect and scene key with unit, default, bounds");
@@ -176,6 +188,7 @@ int main(int argc, char** argv) {
     if (*export_lig) return app::export_liggghts(xa);
     if (*verify) return app::verify(va);
     if (*info) return app::info(ia);
+    if (*gci) return app::gci(ga);
   } catch (const InputError& e) {
     std::cerr << "bedshear: error: " << e.what() << "\n";
     return 2;

@@ -31,4 +31,5 @@ add_test(NAME workflow.atlas_quick
           $<TARGET_FILE:bedshear> ${CMAKE_CURRENT_BINARY_DIR}/atlas_quick)
 set_tests_properties(workflow.atlas_quick PROPERTIES TIMEOUT 900 RESOURCE_LOCK two_cores)
 add_test(NAME workflow.atlas_gci
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_gci.py ${PROJECT_SOURCE_DIR})
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_gci.py ${PROJECT_SOURCE_DIR}
+          $<TARGET_FILE:bedshear>)
