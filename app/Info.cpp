@@ -33,11 +33,11 @@ void print_section(const SectionSchema& s, const std::string& format, const std:
     std::cout << "| key | type | unit | default | bounds | description |\n"
                  "|---|---|---|---|---|---|\n";
     for (const auto& p : s.params)
-      std::cout << fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", p.key, kind_name(p.kind),
-                               p.unit.empty() ? "1" : p.unit,
-                               p.default_value ? "`" + format_value(*p.default_value) + "`"
-                                               : "required",
-                               cell(format_bounds(p)), cell(p.doc));
+      std::cout << fmt::format(
+          "| `{}` | {} | {} | {} | {} | {} |\n", p.key, kind_name(p.kind),
+          p.unit.empty() ? "1" : p.unit,
+          p.default_value ? "`" + format_value(*p.default_value) + "`" : "required",
+          cell(format_bounds(p)), cell(p.doc));
     std::cout << "\n";
     return;
   }
