@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs what bedshear needs on Debian 12, only what is missing. Needs root (or sudo).
 set -euo pipefail
-pkgs=(cmake g++ make pkg-config clang-tidy
+pkgs=(cmake g++ make pkg-config clang-tidy clang-format
       libeigen3-dev libsundials-dev libgsl-dev libhdf5-dev libosmesa6-dev libgtest-dev
       libbenchmark-dev libtoml11-dev libcli11-dev libfmt-dev libpng-dev
       libfreetype-dev libfontconfig-dev fonts-dejavu-core

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# clang-tidy (.clang-tidy) over core/, render/ and app/ with the build's compile database; fails on any
-# finding. Configures BUILD_DIR (default build) with the database if it has none.
+# clang-tidy (.clang-tidy) over core/, render/ and app/ with the build's compile database, and
+# clang-format (.clang-format) over every C++ file; fails on any finding. Configures BUILD_DIR
+# (default build) with the database if it has none.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${BUILD_DIR:-build}
@@ -14,3 +15,7 @@ echo "$files" |
   xargs -P"$(nproc)" -n1 clang-tidy -p "$build" --quiet \
     --extra-arg=-Wno-unknown-warning-option 2>&1 | { grep -v "warnings\? generated\.$" || true; }
 echo "clang-tidy: $(echo "$files" | wc -l) files of core/, render/ and app/, no findings"
+# And the committed .clang-format over every C++ file of the project.
+sources=$(git ls-files '*.cpp' '*.hpp')
+echo "$sources" | xargs clang-format --dry-run -Werror
+echo "clang-format: $(echo "$sources" | wc -l) files as .clang-format writes them"

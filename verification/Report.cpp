@@ -27,7 +27,8 @@ std::string Table::text() const {
     s += "\n";
   };
   line([&](std::size_t c) { return columns_[c]; });
-  for (const auto& r : rows_) line([&](std::size_t c) { return c < r.size() ? cell_text(r[c]) : ""; });
+  for (const auto& r : rows_)
+    line([&](std::size_t c) { return c < r.size() ? cell_text(r[c]) : ""; });
   return s;
 }
 
@@ -50,11 +51,13 @@ double Check::error() const {
   return relative ? d / std::abs(reference) : d;
 }
 
-bool Check::passed() const { return std::isfinite(value) && error() <= tolerance; }
+bool Check::passed() const {
+  return std::isfinite(value) && error() <= tolerance;
+}
 
 bool CaseResult::passed() const {
-  return !checks.empty() && std::all_of(checks.begin(), checks.end(),
-                                        [](const Check& c) { return c.passed(); });
+  return !checks.empty() &&
+         std::all_of(checks.begin(), checks.end(), [](const Check& c) { return c.passed(); });
 }
 
 std::string CaseResult::text() const {

@@ -11,10 +11,14 @@ double representative_size(double measure, double cells, int dim) {
 
 std::string to_string(GciStatus s) {
   switch (s) {
-    case GciStatus::Monotone: return "monotone";
-    case GciStatus::Oscillatory: return "oscillatory";
-    case GciStatus::Divergent: return "not converging";
-    case GciStatus::Exact: return "exact";
+    case GciStatus::Monotone:
+      return "monotone";
+    case GciStatus::Oscillatory:
+      return "oscillatory";
+    case GciStatus::Divergent:
+      return "not converging";
+    case GciStatus::Exact:
+      return "exact";
   }
   return "?";
 }

@@ -20,15 +20,15 @@ enum class GciStatus {
 
 struct GciResult {
   GciStatus status = GciStatus::Divergent;
-  double p = 0;            // apparent order
-  double phi_ext = 0;      // Richardson-extrapolated value
-  double e_a21 = 0;        // relative difference of the two finest solutions
-  double e_ext21 = 0;      // relative error of phi1 against phi_ext
-  double gci_fine = 0;     // GCI of the finest mesh (fraction, not percent)
-  double gci_coarse = 0;   // GCI of the middle mesh against the coarsest
-  double asymptotic = 0;   // GCI32 / (r21^p GCI21): near 1 inside the asymptotic range
+  double p = 0;           // apparent order
+  double phi_ext = 0;     // Richardson-extrapolated value
+  double e_a21 = 0;       // relative difference of the two finest solutions
+  double e_ext21 = 0;     // relative error of phi1 against phi_ext
+  double gci_fine = 0;    // GCI of the finest mesh (fraction, not percent)
+  double gci_coarse = 0;  // GCI of the middle mesh against the coarsest
+  double asymptotic = 0;  // GCI32 / (r21^p GCI21): near 1 inside the asymptotic range
   int iterations = 0;
-  std::string message;     // why there is no GCI, for Divergent
+  std::string message;  // why there is no GCI, for Divergent
 };
 
 struct GciOptions {

@@ -19,14 +19,24 @@ double Params::real(const std::string& key) const {
     if (const long long* i = std::get_if<long long>(&it->second)) return static_cast<double>(*i);
   return get<double>(key);
 }
-long long Params::integer(const std::string& key) const { return get<long long>(key); }
-bool Params::boolean(const std::string& key) const { return get<bool>(key); }
-const std::string& Params::text(const std::string& key) const { return get<std::string>(key); }
-Vec3 Params::vector3(const std::string& key) const { return get<Vec3>(key); }
+long long Params::integer(const std::string& key) const {
+  return get<long long>(key);
+}
+bool Params::boolean(const std::string& key) const {
+  return get<bool>(key);
+}
+const std::string& Params::text(const std::string& key) const {
+  return get<std::string>(key);
+}
+Vec3 Params::vector3(const std::string& key) const {
+  return get<Vec3>(key);
+}
 const std::vector<double>& Params::real_list(const std::string& key) const {
   return get<std::vector<double>>(key);
 }
-const Table& Params::table(const std::string& key) const { return get<Table>(key); }
+const Table& Params::table(const std::string& key) const {
+  return get<Table>(key);
+}
 const Value& Params::value(const std::string& key) const {
   auto it = values_.find(key);
   if (it == values_.end()) throw Error("parameter '" + section_ + "." + key + "' was not set");

@@ -38,7 +38,6 @@ struct GrainBatch {
   std::uint8_t motion = GrainSet::kFree;
 };
 
-
 // Appends the batch's grains to `grains` (ids continue from the largest present). Generated
 // grains do not overlap each other nor any grain already present (periodic images included when
 // `periodic` says so). Throws InputError naming `where` when the region cannot hold them.

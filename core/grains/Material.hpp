@@ -7,8 +7,8 @@ namespace bedshear {
 
 struct Material {
   std::string name;
-  double density = 2500;          // kg/m^3
-  double youngs_modulus = 0.46e9; // Pa
+  double density = 2500;           // kg/m^3
+  double youngs_modulus = 0.46e9;  // Pa
   double poisson_ratio = 0.245;
   double restitution = 0.051;     // normal coefficient of restitution
   double friction = 0.6;          // Coulomb sliding friction

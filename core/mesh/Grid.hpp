@@ -23,7 +23,8 @@ struct Grid {
 
   std::size_t cells() const { return static_cast<std::size_t>(nx) * ny * nz; }
   std::size_t index(int i, int j, int k) const {
-    return static_cast<std::size_t>(i) + static_cast<std::size_t>(nx) * (j + static_cast<std::size_t>(ny) * k);
+    return static_cast<std::size_t>(i) +
+           static_cast<std::size_t>(nx) * (j + static_cast<std::size_t>(ny) * k);
   }
   double dx() const { return (hi.x - lo.x) / nx; }
   double dy() const { return (hi.y - lo.y) / ny; }

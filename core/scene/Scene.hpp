@@ -19,16 +19,15 @@ struct EffectConfig {
 };
 
 struct RunConfig {
-  double dt = 1e-6;            // DEM step, s
-  int coupling_interval = 1;   // DEM steps per fluid step
-  double end_time = 0;         // s
-  long long max_steps = 0;     // fluid steps; 0: no limit
+  double dt = 1e-6;           // DEM step, s
+  int coupling_interval = 1;  // DEM steps per fluid step
+  double end_time = 0;        // s
+  long long max_steps = 0;    // fluid steps; 0: no limit
 };
 
-
 struct Scene {
-  std::string file;     // where it came from, for messages
-  std::string text;     // the file's text, stored with the output
+  std::string file;  // where it came from, for messages
+  std::string text;  // the file's text, stored with the output
   Domain domain;
   std::vector<Material> materials;
   std::vector<Species> species;

@@ -44,54 +44,54 @@ SectionSchema material_schema() {
 }
 
 SectionSchema grains_schema() {
-  return {"grains",
-          "A batch of grains of one species ([[grains]], one table each): explicit positions, or "
-          "generated with truncated Gaussian diameters at random non-overlapping places in a "
-          "region. Set count or solid_volume for generated grains.",
-          {
-              text("species", "species name (grains of one species share colour and analysis)"),
-              text("material", "name of a [[materials]] entry"),
-              text("from_snapshot",
-                   "snapshot file of an earlier run: its grains of this species (e.g. a bed "
-                   "settled in a taller box); grains above the box are left out")
-                  .def(std::string("")),
-              table("positions", "m", "explicit centres, rows [x, y, z]").def(Table{}),
-              real_list("diameters", "m", "diameters of the explicit grains (one, or one per row)")
-                  .def(std::vector<double>{})
-                  .above(0),
-              table("velocities", "m/s", "velocities of the explicit grains (rows [vx, vy, vz])")
-                  .def(Table{}),
-              table("omegas", "rad/s",
-                    "angular velocities of the explicit grains (rows [wx, wy, wz])")
-                  .def(Table{}),
-              boolean("fixed",
-                      "every grain of the batch is held in place (frozen beds, roughness layers); "
-                      "its velocity is zero and forces do not move it")
-                  .def(false),
-              real_list("fixed_each", "",
-                        "per explicit grain, 1: held in place, 0: free (instead of fixed)")
-                  .def(std::vector<double>{})
-                  .range(0, 1),
-              boolean("prescribed",
-                      "every grain of the batch moves at its given velocity and angular velocity, "
-                      "held constant whatever the forces (drag checks in a moving liquid)")
-                  .def(false),
-              integer("count", "number of generated grains").def(0LL).at_least(0),
-              real("solid_volume", "m^3", "generated grains until their volume sums to this")
-                  .def(0.0)
-                  .at_least(0),
-              real("diameter", "m", "mean diameter of generated grains").def(0.0).at_least(0),
-              real("diameter_std", "m", "standard deviation of the diameter").def(0.0).at_least(0),
-              real("diameter_cut", "m", "diameters truncated to mean +- this").def(0.0).at_least(0),
-              vector3("region_lo", "m", "lower corner of the generation region").def(Vec3{}),
-              vector3("region_hi", "m", "upper corner of the generation region").def(Vec3{}),
-              integer("seed",
-                      "random seed of this batch (diameters and places; GSL's Mersenne twister "
-                      "takes 32 bits)")
-                  .def(1LL)
-                  .range(0, 4294967295.0),
-          },
-          {}};
+  return {
+      "grains",
+      "A batch of grains of one species ([[grains]], one table each): explicit positions, or "
+      "generated with truncated Gaussian diameters at random non-overlapping places in a "
+      "region. Set count or solid_volume for generated grains.",
+      {
+          text("species", "species name (grains of one species share colour and analysis)"),
+          text("material", "name of a [[materials]] entry"),
+          text("from_snapshot",
+               "snapshot file of an earlier run: its grains of this species (e.g. a bed "
+               "settled in a taller box); grains above the box are left out")
+              .def(std::string("")),
+          table("positions", "m", "explicit centres, rows [x, y, z]").def(Table{}),
+          real_list("diameters", "m", "diameters of the explicit grains (one, or one per row)")
+              .def(std::vector<double>{})
+              .above(0),
+          table("velocities", "m/s", "velocities of the explicit grains (rows [vx, vy, vz])")
+              .def(Table{}),
+          table("omegas", "rad/s", "angular velocities of the explicit grains (rows [wx, wy, wz])")
+              .def(Table{}),
+          boolean("fixed",
+                  "every grain of the batch is held in place (frozen beds, roughness layers); "
+                  "its velocity is zero and forces do not move it")
+              .def(false),
+          real_list("fixed_each", "",
+                    "per explicit grain, 1: held in place, 0: free (instead of fixed)")
+              .def(std::vector<double>{})
+              .range(0, 1),
+          boolean("prescribed",
+                  "every grain of the batch moves at its given velocity and angular velocity, "
+                  "held constant whatever the forces (drag checks in a moving liquid)")
+              .def(false),
+          integer("count", "number of generated grains").def(0LL).at_least(0),
+          real("solid_volume", "m^3", "generated grains until their volume sums to this")
+              .def(0.0)
+              .at_least(0),
+          real("diameter", "m", "mean diameter of generated grains").def(0.0).at_least(0),
+          real("diameter_std", "m", "standard deviation of the diameter").def(0.0).at_least(0),
+          real("diameter_cut", "m", "diameters truncated to mean +- this").def(0.0).at_least(0),
+          vector3("region_lo", "m", "lower corner of the generation region").def(Vec3{}),
+          vector3("region_hi", "m", "upper corner of the generation region").def(Vec3{}),
+          integer("seed",
+                  "random seed of this batch (diameters and places; GSL's Mersenne twister "
+                  "takes 32 bits)")
+              .def(1LL)
+              .range(0, 4294967295.0),
+      },
+      {}};
 }
 
 SectionSchema run_schema() {

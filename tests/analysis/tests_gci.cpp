@@ -12,7 +12,7 @@ TEST(Gci, CelikWorkedExample) {
   const double phi[3] = {6.063, 5.972, 5.863};
   const GciResult g = gci(h, phi);
   EXPECT_EQ(g.status, GciStatus::Monotone);
-  EXPECT_NEAR(g.p, 1.53, 0.005);           // Celik et al. 2008, Table 1
+  EXPECT_NEAR(g.p, 1.53, 0.005);  // Celik et al. 2008, Table 1
   EXPECT_NEAR(g.phi_ext, 6.1685, 0.00005);
   EXPECT_NEAR(100 * g.gci_fine, 2.2, 0.05);
 }

@@ -275,4 +275,3 @@ TEST(Energy, AGrainSlidingIntoRollingDissipatesASeventhOfMV0Squared) {
   EXPECT_NEAR(sim->system().grains.velocity[0].x, 5.0 / 7.0 * v0, 1e-3 * v0);
   EXPECT_NEAR(p.at("energy/dissipated_friction"), expected, 1e-3 * expected);
 }
-

@@ -21,7 +21,8 @@ name = "glass"
 [[grains]]
 species = "s"
 material = "glass"
-)" + grains + "\n" + effects +
+)" + grains +
+         "\n" + effects +
          R"(
 [run]
 dt = 1e-6
@@ -38,9 +39,10 @@ std::unique_ptr<Simulation> build(const std::string& text) {
 }  // namespace
 
 TEST(OnlyNamedEffects, SceneWithoutFluidAllocatesNoGrid) {
-  auto sim = build(scene_with("positions = [[0.01, 0.01, 0.005], [0.01, 0.01, 0.0081]]\n"
-                              "diameters = [3e-3]",
-                              "[effects.gravity]\n[effects.contacts]\n[effects.walls]"));
+  auto sim =
+      build(scene_with("positions = [[0.01, 0.01, 0.005], [0.01, 0.01, 0.0081]]\n"
+                       "diameters = [3e-3]",
+                       "[effects.gravity]\n[effects.contacts]\n[effects.walls]"));
   for (int i = 0; i < 10; ++i) sim->step();
   EXPECT_EQ(sim->system().fluid, nullptr);
   EXPECT_EQ(sim->effects().size(), 3u);
@@ -56,9 +58,10 @@ TEST(OnlyNamedEffects, SingleGrainBuildsNoNeighbourSearch) {
 }
 
 TEST(OnlyNamedEffects, TwoGrainsDoBuildTheNeighbourSearch) {
-  auto sim = build(scene_with("positions = [[0.01, 0.01, 0.005], [0.01, 0.01, 0.012]]\n"
-                              "diameters = [3e-3]",
-                              "[effects.contacts]"));
+  auto sim =
+      build(scene_with("positions = [[0.01, 0.01, 0.005], [0.01, 0.01, 0.012]]\n"
+                       "diameters = [3e-3]",
+                       "[effects.contacts]"));
   sim->step();
   const auto* contacts = dynamic_cast<const Contacts*>(sim->find("contacts"));
   ASSERT_NE(contacts, nullptr);
@@ -66,8 +69,8 @@ TEST(OnlyNamedEffects, TwoGrainsDoBuildTheNeighbourSearch) {
 }
 
 TEST(OnlyNamedEffects, EffectsNotNamedAreNotBuilt) {
-  auto sim = build(scene_with("positions = [[0.01, 0.01, 0.005]]\ndiameters = [3e-3]",
-                              "[effects.gravity]"));
+  auto sim = build(
+      scene_with("positions = [[0.01, 0.01, 0.005]]\ndiameters = [3e-3]", "[effects.gravity]"));
   EXPECT_EQ(sim->find("contacts"), nullptr);
   EXPECT_EQ(sim->find("walls"), nullptr);
   EXPECT_NE(sim->find("gravity"), nullptr);

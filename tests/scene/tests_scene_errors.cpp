@@ -127,8 +127,8 @@ TEST(SceneErrors, SceneWithoutEffectsIsRefused) {
 }
 
 TEST(SceneErrors, NegativeViscosityIsOutOfBounds) {
-  const std::string m = error_of(replaced(kGood, "[effects.gravity]",
-                                          "[effects.gravity]\n[effects.fluid]\nviscosity = -0.651"));
+  const std::string m = error_of(replaced(
+      kGood, "[effects.gravity]", "[effects.gravity]\n[effects.fluid]\nviscosity = -0.651"));
   EXPECT_NE(m.find("[effects.fluid] key 'viscosity'"), std::string::npos) << m;
   EXPECT_NE(m.find("out of bounds > 0"), std::string::npos) << m;
 }

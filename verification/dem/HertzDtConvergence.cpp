@@ -28,10 +28,11 @@ struct Study {
 };
 
 Study contact_time_study(const std::vector<double>& dts) {
-  Study s{Table("Elastic impact (sphere-wall, e = 1, 0.1 m/s): contact time against Hertz theory",
-                {"dt [s]", "steps in contact", "t_c [s]", "|error t_c| / t_c", "order", "wall [s]"}),
-          dts,
-          {}};
+  Study s{
+      Table("Elastic impact (sphere-wall, e = 1, 0.1 m/s): contact time against Hertz theory",
+            {"dt [s]", "steps in contact", "t_c [s]", "|error t_c| / t_c", "order", "wall [s]"}),
+      dts,
+      {}};
   for (double dt : dts) {
     ImpactSetup in;
     in.wall = true;
@@ -96,7 +97,8 @@ CaseResult hertz_dt_convergence(const Options& opt) {
   r.summary =
       "Velocity Verlet with the full-step velocity estimate on Hertz impacts: error against dt "
       "with the observed order and the wall time of each run. Elastic impact: contact time vs "
-      "Hertz theory, second order asserted (2 +- 0.2). Damped impact: the sqrt(delta) damping is not differentiable "
+      "Hertz theory, second order asserted (2 +- 0.2). Damped impact: the sqrt(delta) damping is "
+      "not differentiable "
       "at the start and end of contact, so its order is reported, not asserted; e_out at the "
       "paper's dt is asserted within 1 %.";
   std::vector<double> dts = {8e-6, 4e-6, 2e-6, 1e-6};
@@ -107,8 +109,8 @@ CaseResult hertz_dt_convergence(const Options& opt) {
   r.tables.push_back(damped.table);
   r.checks.push_back({"observed order of t_c, elastic impact (fit over the three finest steps)",
                       finest_slope(elastic), 2.0, 0.2, false, "velocity Verlet: second order"});
-  r.checks.push_back({"e_out error at dt = 1e-6 s, damped impact (relative)",
-                      damped.err[3] / 0.3, 0.0, 0.01, false, "requested e (1 %)"});
+  r.checks.push_back({"e_out error at dt = 1e-6 s, damped impact (relative)", damped.err[3] / 0.3,
+                      0.0, 0.01, false, "requested e (1 %)"});
   Table orders("Observed orders (fit over the three finest steps)", {"impact", "order"});
   orders.add_row({std::string("elastic, e = 1"), finest_slope(elastic)});
   orders.add_row({std::string("damped, e = 0.3"), finest_slope(damped)});
