@@ -4,7 +4,9 @@ Each quantity's change is one number with an error bar (docs/atlas.md, "How a ch
 measured"):
   profiles phi(z), V_x(z), <Z>(z): RMS over the bins below z_s,ref + 2 d of q - q_ref, over the
     reference's largest |q| there; error bar: the RMS of sqrt(e^2 + e_ref^2) of the same bins
-    (e the block-averaged error bars of `bedshear analyze`), over the same scale;
+    (e the block-averaged error bars of `bedshear analyze`), over the same scale; a bin with a
+    value or an error bar missing in either run (no grain there, or too few snapshots with one
+    to estimate an error) is left out;
   z_s, z_c: |z - z_ref| / z_ref (heights above the floor), error sqrt(e^2 + e_ref^2) / z_ref;
   alpha(t): RMS of alpha - alpha_ref on the reference's times (alpha is 0 to 1, so absolute),
     error sqrt(s^2 + s_ref^2), s the RMS scatter of each series about its least-squares line.
@@ -27,7 +29,8 @@ BED_MARGIN = 2.0  # grain diameters above the reference's z_s that the profiles'
 METHOD = ("How a change is measured: φ, V_x, ⟨Z⟩ — the RMS over the bins from the floor to "
           f"z_s,ref + {BED_MARGIN:g} d of the difference of the profiles, over the reference's "
           "largest value there (%), error bar the RMS of the two runs' combined block errors on "
-          "the same scale; z_s, z_c — |Δz| / z_ref (heights above the floor, %), error bar the "
+          "the same scale (bins without a value or an error bar in either run left out); z_s, "
+          "z_c — |Δz| / z_ref (heights above the floor, %), error bar the "
           "combined block errors; α(t) — the RMS difference on the reference's snapshot times (α "
           "in its own units, 0 to 1), error bar the two series' combined scatter about their "
           "least-squares lines. Max liquid speed in the bed: the largest cell-centre liquid speed "
@@ -90,7 +93,10 @@ def differences(run, ref):
     bed = ref["z"] < ref["z_s"] + BED_MARGIN * ref["d"]
     for q in PROFILES:
         n = min(len(run[q]), len(ref[q]))
-        mask = bed[:n] & np.isfinite(run[q][:n]) & np.isfinite(ref[q][:n])
+        # A bin above the bed that a grain visits in a snapshot or two has a value but no error
+        # bar: left out, as an empty bin is, rather than making the whole change unknown.
+        mask = (bed[:n] & np.isfinite(run[q][:n]) & np.isfinite(ref[q][:n]) &
+                np.isfinite(run[f"{q}_error"][:n]) & np.isfinite(ref[f"{q}_error"][:n]))
         scale = float(np.max(np.abs(ref[q][:n][mask]))) if mask.any() else math.nan
         diff = run[q][:n][mask] - ref[q][:n][mask]
         err = np.hypot(run[f"{q}_error"][:n][mask], ref[f"{q}_error"][:n][mask])

@@ -121,5 +121,30 @@ for key, value in (("effects.drag.lawz", "difelice"), ("effects.dragg.law", "dif
           f"{key}: exit 2 naming it (got {r.returncode}: {r.stderr.strip()[:160]})")
     check(not os.path.exists(f"{SCRATCH}/bad/settle"), f"{key}: nothing ran")
 
+# A bin above the bed with a value but no error bar (a grain there in a snapshot or two) is left
+# out of a profile's change, as an empty bin is, instead of making the change unknown.
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+import atlas_measures as am  # noqa: E402
+
+
+def synthetic(coordination, error):
+    z = np.array([0.001, 0.002, 0.003, 0.004])
+    prof = {q: np.array([0.6, 0.6, 0.5, np.nan]) for q in ("phi", "vx")}
+    d = {"z": z, "z_s": 0.003, "d": 0.001, "scalars": {"z_s": 0.003, "z_c": 0.002},
+         "errors": {"z_s": 1e-5, "z_c": 1e-4}, "alpha_t": np.array([0.0, 1.0, 2.0]),
+         "alpha": np.zeros(3), "coordination": np.array(coordination),
+         "coordination_error": np.array(error)}
+    for q, v in prof.items():
+        d[q], d[f"{q}_error"] = v, np.full(4, 0.01)
+    return d
+
+
+ref = synthetic([4.6, 4.4, 3.0, 1.0], [0.1, 0.1, 0.2, np.nan])
+run = synthetic([4.7, 4.4, 3.0, 1.0], [0.1, 0.1, 0.2, np.nan])
+change, bar = am.differences(run, ref)["coordination"]
+check(np.isfinite(change) and np.isfinite(bar) and
+      abs(change - np.sqrt(0.01 / 3) / 4.6) < 1e-12,
+      f"a bin without an error bar is left out of <Z>'s change ({change:.4g} +- {bar:.4g})")
+
 print(f"{len(failures)} failure(s)")
 sys.exit(1 if failures else 0)
