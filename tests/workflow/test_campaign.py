@@ -201,6 +201,29 @@ with open(f"{SCRATCH}/tiny_set/estimates/settle.toml") as f:
 check(settle["run"]["end_time"] == 0.0123 and settle["grains"][0]["seed"] == 77,
       "settle_set: the settle scene has the keys set")
 
+# A run stage is priced with its settle stage's grains, even when the base scene's own
+# from_snapshot names a bed that exists in the working folder (here one with more grains).
+decoy = f"{SCRATCH}/out/tiny_settle/snapshots/000002.h5"
+os.makedirs(os.path.dirname(decoy), exist_ok=True)
+shutil.copy(sorted(glob.glob(f"{out}/*/snapshots/*.h5"))[-1], decoy)
+with h5py.File(decoy) as f:
+    decoy_grains = len(f["grains/position"])
+with open(f"{SCRATCH}/decoy.yaml", "w") as f:
+    json.dump({"bedshear": BEDSHEAR, "out": "tiny_decoy", "render": False,
+               "settle": f"{ROOT}/tests/workflow/tiny_settle.toml",
+               "scene": f"{ROOT}/tests/workflow/tiny_shear.toml", "lid_speeds": [0.05],
+               "settle_set": {"grains.0.solid_volume": 2e-7}}, f)
+subprocess.run(["snakemake", "-s", f"{ROOT}/workflow/Snakefile", "--configfile",
+                "decoy.yaml", "--directory", SCRATCH, "--cores", "1", "-n"],
+               cwd=SCRATCH, capture_output=True, check=True)
+estimates = {os.path.basename(p)[:-5]: json.load(open(p))
+             for p in glob.glob(f"{SCRATCH}/tiny_decoy/estimates/*.json")}
+settle_grains = estimates.pop("settle")["grains"]
+check(len(estimates) == 1 and all(e["grains"] == settle_grains for e in estimates.values()) and
+      settle_grains != decoy_grains,
+      f"a run is priced with its settle's {settle_grains} grains, not the {decoy_grains} of "
+      f"the base scene's snapshot ({[e['grains'] for e in estimates.values()]})")
+
 # Numbers written as YAML 1.2 writes them (2e-6, which YAML 1.1 reads as text) are numbers.
 with open(f"{SCRATCH}/yaml12.yaml", "w") as f:
     f.write(f"bedshear: {BEDSHEAR}\nout: tiny_yaml12\nrender: false\n"
