@@ -59,11 +59,22 @@ def measure(path):
     return m
 
 
+def run_cpu(folder):
+    """CPU seconds of a run (its run_status.json, summed over its pieces), NaN without one."""
+    path = f"{folder}/run_status.json"
+    if not os.path.isfile(path):
+        return math.nan
+    with open(path) as fh:
+        return float(json.load(fh).get("cpu_seconds", math.nan))
+
+
 def run_cost(folder, stage, out):
-    """(measured s from the run's cost line, the cost model's estimate s)."""
-    measured = math.nan
+    """(measured s: the run's CPU time, else its cost line's time; the cost model's estimate s).
+    CPU time, since the study's runs share the machine with other work whose turns the wall
+    time (and the cost line, which is wall time by phase) would count."""
+    measured = run_cpu(folder)
     log = f"{out}/logs/run_{stage}.log"
-    if os.path.isfile(log):
+    if not math.isfinite(measured) and os.path.isfile(log):
         for line in open(log):
             hit = re.search(r"cost: grains ([\d.e+]+) s .*liquid and coupling ([\d.e+]+) s", line)
             if hit:
@@ -204,7 +215,7 @@ def main(out, reduced_run, page):
         c_ref, c_red = (other_cost, base_cost) if reduced_is_base else (base_cost, other_cost)
         est, mea = saving(c_ref, c_red)
         what = (f"Saves {100 * est:.0f} % of the run's time by the cost model"
-                + (f" ({100 * mea:.0f} % measured here)" if math.isfinite(mea) else "") + ".")
+                + (f" ({100 * mea:.0f} % of CPU time measured here)" if math.isfinite(mea) else "") + ".")
         lines, v = compare(title, what, ref, red, cost_text(c_ref), cost_text(c_red), designed)
         body += lines
         table.append((title.split(":")[0], v, est))
@@ -235,13 +246,31 @@ def main(out, reduced_run, page):
                  ("safe" if v[k][0] else f"**changes** ({v[k][1]:.2g})") for k in keys]
         conclusion.append(f"| {name} | {100 * est:.0f} % | " + " | ".join(cells) + " |")
     with open(page, "w") as fh:
-        fh.write("\n".join(header(base, reduced_run) + conclusion + [""] + body +
+        fh.write("\n".join(header(base, reduced_run, out) + conclusion + [""] + body +
                            footer()) + "\n")
     print(f"wrote {page}")
     return 0
 
 
-def header(base, reduced_run):
+def study_cpu(out):
+    """(CPU minutes, shear runs, settlings) over every stage folder of the study's campaigns."""
+    runs = settles = 0
+    total = 0.0
+    for status in sorted(glob.glob(f"{out}/*/*/run_status.json")):
+        cpu = run_cpu(os.path.dirname(status))
+        if math.isfinite(cpu):
+            total += cpu
+            if os.path.basename(os.path.dirname(status)).startswith("settle"):
+                settles += 1
+            else:
+                runs += 1
+    return total / 60, runs, settles
+
+
+def header(base, reduced_run, out):
+    minutes, runs, settles = study_cpu(out)
+    cost = (f"{minutes:.0f} core-minutes of CPU here for the {runs} shear runs and {settles}"
+            if runs else "")
     return ["<!-- Written by scripts/reduction_compare.py from the study's analyses: do not edit "
             "the tables; the text is in the script. -->",
             "# Which reductions are safe for which quantity", "",
@@ -252,8 +281,8 @@ def header(base, reduced_run):
             "(`bedshear analyze --from 0.2`), and says what each changes in φ(z), V_x(z), z_s, z_c,",
             "⟨Z⟩ and α(t), with the analyses' error bars (blocking standard errors), and what it",
             "saves in time.", "",
-            "Regenerate (one run at a time; 47 core-minutes here for the five shear runs and four",
-            "settlings, measured while other work shared the 2 cores):", "",
+            (f"Regenerate (one run at a time; {cost} settlings, measured while other work shared "
+             "the 2 cores):" if cost else "Regenerate (one run at a time):"), "",
             "```sh", "scripts/reduction_study.sh", "```", "",
             "It runs the campaigns `workflow/campaigns/reduction/*.yaml` (baseline, footprint,",
             "depth, stiffness, dem_step) with the campaign workflow ([campaigns.md](campaigns.md)),",
@@ -287,7 +316,8 @@ def footer():
             "  paper's α grows over minutes), so α cannot judge a reduction here.",
             "* The cost model ([campaigns.md](campaigns.md), \"The cost model\") prices each run",
             "  from its grains, cells and steps, independent of the machine's load; the measured",
-            "  times are this machine's under the load of the moment and vary by a factor ~2."]
+            "  times are the runs' CPU times (`run_status.json`), which the load of the moment",
+            "  moves far less than their wall times (on a shared machine, 1.2-1.6 times longer here)."]
 
 
 if __name__ == "__main__":
