@@ -1,6 +1,7 @@
 #pragma once
 // Grain sets for the coupling tests.
 #include <random>
+#include <vector>
 
 #include "grains/GrainSet.hpp"
 #include "mesh/Grid.hpp"
@@ -21,6 +22,14 @@ inline GrainSet random_grains(const Grid& grid, int n, double d, unsigned seed =
     g.add(i, x, d * (0.8 + 0.4 * u(rng)), density, 0);
   }
   return g;
+}
+
+// Fills `v` with vectors of components uniform in [-scale, scale] (each axis its own scale),
+// deterministic for a given seed: the grains' velocities or the liquid's of a test.
+inline void random_vectors(std::vector<Vec3>& v, const Vec3& scale, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (auto& x : v) x = {scale.x * u(rng), scale.y * u(rng), scale.z * u(rng)};
 }
 
 // A simple-cubic lattice of grains of diameter d at solid fraction phi filling z in [z0, z1]

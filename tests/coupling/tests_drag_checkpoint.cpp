@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 
 #include "coupling/Drag.hpp"
 #include "coupling/VoidFraction.hpp"
@@ -39,9 +38,7 @@ Simulation sheared_grains() {
   sys.domain.hi = grid.hi;
   sys.domain.periodic[0] = sys.domain.periodic[1] = true;
   sys.grains = test::random_grains(grid, 30, 0.002, 7);
-  std::mt19937_64 rng(3);
-  std::uniform_real_distribution<double> u(-1, 1);
-  for (auto& v : sys.grains.velocity) v = {0.05 * u(rng), 0.05 * u(rng), 0.05 * u(rng)};
+  test::random_vectors(sys.grains.velocity, {0.05, 0.05, 0.05}, 3);
   sys.clock.dt = 1e-5;
   sys.clock.coupling_interval = 10;
   std::vector<std::unique_ptr<Effect>> effects;

@@ -4,8 +4,6 @@
 // step, and virtual mass with its implicit added mass. Any subset of the coupling effects runs.
 #include <gtest/gtest.h>
 
-#include <random>
-
 #include "coupling/CouplingState.hpp"
 #include "coupling/Drag.hpp"
 #include "coupling/PressureGradientForce.hpp"
@@ -29,9 +27,7 @@ struct Box {
     sys.domain.hi = grid.hi;
     sys.domain.periodic[0] = sys.domain.periodic[1] = true;
     sys.grains = test::random_grains(grid, n_grains, 0.002, 3);
-    std::mt19937_64 rng(5);
-    std::uniform_real_distribution<double> u(-1, 1);
-    for (auto& v : sys.grains.velocity) v = {0.2 * u(rng), 0.2 * u(rng), 0.01 * u(rng)};
+    test::random_vectors(sys.grains.velocity, {0.2, 0.2, 0.01}, 5);
     sys.clock.dt = dt;
     sys.clock.coupling_interval = interval;
   }
@@ -55,9 +51,7 @@ void run_and_check_conservation(const std::string& kernel, bool virtual_mass,
   System& sys = box.sys;
   std::vector<std::unique_ptr<Effect>> effects;
   effects.push_back(std::make_unique<test::MockLiquid>(sys, box.grid, false));
-  std::mt19937_64 rng(9);
-  std::uniform_real_distribution<double> u(-1, 1);
-  for (auto& x : sys.fluid->u) x = {0.1 * u(rng), 0.1 * u(rng), 0.1 * u(rng)};
+  test::random_vectors(sys.fluid->u, {0.1, 0.1, 0.1}, 9);
   effects.push_back(make_effect<VoidFraction>(sys, {{"kernel", kernel}}));
   effects.push_back(make_effect<Drag>(sys, {{"self_induced", self_induced}}));
   if (virtual_mass) effects.push_back(make_effect<VirtualMass>(sys));

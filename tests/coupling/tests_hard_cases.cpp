@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 
 #include "coupling/CouplingState.hpp"
 #include "coupling/Drag.hpp"
@@ -108,9 +107,7 @@ void dense_bed(const std::string& kernel, double cell) {
   sys.domain.hi = grid.hi;
   sys.domain.periodic[1] = true;
   sys.grains = test::lattice_grains(grid, d, 0.64, 0, 0.008);
-  std::mt19937_64 rng(2);
-  std::uniform_real_distribution<double> u(-1, 1);
-  for (auto& v : sys.grains.velocity) v = {0.01 * u(rng), 0.01 * u(rng), 0.01 * u(rng)};
+  test::random_vectors(sys.grains.velocity, {0.01, 0.01, 0.01}, 2);
   sys.clock.dt = 1e-6;
   sys.clock.coupling_interval = 100;
   std::vector<std::unique_ptr<Effect>> effects;
