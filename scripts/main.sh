@@ -16,7 +16,8 @@ $bin verify --report out/verification "$@" || status=$?
 if [ $# -eq 0 ]; then
   /usr/bin/python3 scripts/readme_summary.py update out/verification README.md
 fi
-$bin run cases/dry_settle.toml --output out/dry_settle
+# The images' bed is this job's own: a second run of the job replaces the first one's.
+$bin run cases/dry_settle.toml --output out/dry_settle --overwrite
 for view in bed slab network; do
   $bin render out/dry_settle --view $view --out out/images/dry_settle_$view.png
 done
