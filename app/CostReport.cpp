@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <sys/resource.h>
 
+#include "app/JsonText.hpp"
 #include "common/MemoryBudget.hpp"
 
 namespace bedshear::app {
@@ -17,17 +18,12 @@ std::string cost_summary(const CostEstimate& e) {
 }
 
 std::string cost_json(const std::string& scene, const CostEstimate& e) {
-  std::string quoted;  // JSON string: the path's quotes and backslashes escaped
-  for (const char ch : scene) {
-    if (ch == '"' || ch == '\\') quoted += '\\';
-    quoted += ch;
-  }
   return fmt::format(
       "{{\"scene\": \"{}\", \"grains\": {}, \"cells\": {}, \"dem_steps\": {:.17g}, "
       "\"fluid_steps\": {:.17g}, \"grain_seconds\": {:.6g}, \"liquid_seconds\": {:.6g}, "
       "\"wall_seconds\": {:.6g}, \"peak_memory_bytes\": {:.6g}}}",
-      quoted, e.size.grains, e.size.cells, e.size.dem_steps, e.size.fluid_steps, e.grain_seconds,
-      e.liquid_seconds, e.wall_seconds(), e.peak_bytes);
+      json_escaped(scene), e.size.grains, e.size.cells, e.size.dem_steps, e.size.fluid_steps,
+      e.grain_seconds, e.liquid_seconds, e.wall_seconds(), e.peak_bytes);
 }
 
 double peak_resident_bytes() {

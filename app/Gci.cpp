@@ -7,22 +7,10 @@
 
 #include "analysis/Gci.hpp"
 #include "app/Commands.hpp"
+#include "app/JsonText.hpp"
 #include "common/Error.hpp"
 
 namespace bedshear::app {
-
-namespace {
-
-std::string json_text(const std::string& s) {
-  std::string out;
-  for (const char ch : s) {
-    if (ch == '"' || ch == '\\') out += '\\';
-    out += ch;
-  }
-  return out;
-}
-
-}  // namespace
 
 int gci(const GciArgs& args) {
   if (args.h.size() != 3 || args.phi.size() != 3)
@@ -52,7 +40,7 @@ int gci(const GciArgs& args) {
         "\"e_ext21\": {:.17g}, \"gci_fine\": {:.17g}, \"gci_coarse\": {:.17g}, "
         "\"asymptotic\": {:.17g}, \"message\": \"{}\"}}\n",
         to_string(r.status), r.p, r.phi_ext, r.e_a21, r.e_ext21, r.gci_fine, r.gci_coarse,
-        r.asymptotic, json_text(r.message));
+        r.asymptotic, json_escaped(r.message));
     return 0;
   }
   std::cout << fmt::format("status: {}\n", to_string(r.status));
