@@ -69,21 +69,24 @@ void PressureGradientForce::cells_to_grains(System& sys) {
   vcount_ = 0;
 }
 
+void PressureGradientForce::hold_grain_forces(System& sys) {
+  GrainSet& g = sys.grains;
+  if (grad_p_.size() != g.size()) return;
+  for (std::size_t i = 0; i < g.size(); ++i) g.held_force[i] -= g.volume(i) * grad_p_[i];
+}
+
 void PressureGradientForce::add_grain_forces(System& sys) {
   GrainSet& g = sys.grains;
   if (grad_p_.size() != g.size()) return;
   if (kr_.size() != g.size()) {
-    for (std::size_t i = 0; i < g.size(); ++i) g.force[i] -= g.volume(i) * grad_p_[i];
     eval_weight_ = 1.0;
     return;
   }
-  // One pass: each grain's force takes the same two terms in the same order as two passes would.
   const double h = eval_weight_ * sys.clock.dt;
   const double mean = 1.0 / static_cast<double>(vcount_ + 1);
   Vec3 impulse = impulse_;
   if (liquid_z_.size() != g.size()) liquid_z_.assign(g.size(), 0.0);
   for (std::size_t i = 0; i < g.size(); ++i) {
-    g.force[i] -= g.volume(i) * grad_p_[i];
     const Vec3 v = g.motion_velocity(i);
     vsum_[i] += v;
     const Vec3 drift = mean * vsum_[i] - vref_[i];

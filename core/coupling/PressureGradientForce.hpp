@@ -18,7 +18,8 @@ class PressureGradientForce final : public Effect {
   void add_exchange(System& sys) override;
   void fluid_advanced(System& sys, double dt) override;
   void cells_to_grains(System& sys) override;
-  void add_grain_forces(System& sys) override;
+  void hold_grain_forces(System& sys) override;              // -V_p grad p
+  void add_grain_forces(System& sys) override;               // the return flow's answer
   void reorder(System& sys, const Permutation& p) override;  // the per-grain arrays follow
   void probe(const System& sys, std::map<std::string, double>& out) const override;
   void save(StateWriter& w) const override;

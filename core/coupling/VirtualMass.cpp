@@ -40,8 +40,8 @@ void VirtualMass::add_exchange(System& sys) {
   const std::size_t n = g.size();
   if (vref_.size() != n) {
     dudt_.assign(n, {});
-    ledger_.assign(n, {});
     pending_.assign(n, {});
+    held_time_ = 0;
     vref_ = g.velocity;
   }
   if (g.empty()) return;
@@ -50,11 +50,11 @@ void VirtualMass::add_exchange(System& sys) {
   for (std::size_t i = 0; i < n; ++i) {
     if (g.fixed[i]) continue;
     // F_vm impulse of the last interval: m_a (sum dt Du/Dt - change of v).
-    pending_[i] += g.added_mass[i] * (ledger_[i] - (g.velocity[i] - vref_[i]));
-    ledger_[i] = {};
+    pending_[i] += g.added_mass[i] * (held_time_ * dudt_[i] - (g.velocity[i] - vref_[i]));
     vref_[i] = g.velocity[i];
     if (two_way_) w.spread(i, (-1.0 / dt_next) * pending_[i], sys.fluid->explicit_force);
   }
+  held_time_ = 0;
 }
 
 void VirtualMass::fluid_advanced(System&, double) {
@@ -65,14 +65,15 @@ void VirtualMass::cells_to_grains(System& sys) {
   sample_at_grains(sys, sys.fluid->dudt, dudt_);
 }
 
-void VirtualMass::add_grain_forces(System& sys) {
+void VirtualMass::hold_grain_forces(System& sys) {
   GrainSet& g = sys.grains;
   if (dudt_.size() != g.size()) return;
-  const double h = eval_weight_ * sys.clock.dt;
-  for (std::size_t i = 0; i < g.size(); ++i) {
-    g.force[i] += g.added_mass[i] * dudt_[i];
-    if (!g.fixed[i]) ledger_[i] += h * dudt_[i];
-  }
+  for (std::size_t i = 0; i < g.size(); ++i) g.held_force[i] += g.added_mass[i] * dudt_[i];
+}
+
+void VirtualMass::add_grain_forces(System& sys) {
+  if (dudt_.size() != sys.grains.size()) return;
+  held_time_ += eval_weight_ * sys.clock.dt;
   eval_weight_ = 1.0;
 }
 
@@ -88,13 +89,14 @@ Vec3 VirtualMass::pending_impulse(const System& sys, const std::vector<Vec3>& v)
   Vec3 s;
   const GrainSet& g = sys.grains;
   for (std::size_t i = 0; i < vref_.size() && i < g.size(); ++i)
-    if (!g.fixed[i]) s += pending_[i] + g.added_mass[i] * (ledger_[i] - (v[i] - vref_[i]));
+    if (!g.fixed[i])
+      s += pending_[i] + g.added_mass[i] * (held_time_ * dudt_[i] - (v[i] - vref_[i]));
   return s;
 }
 
 void VirtualMass::save(StateWriter& w) const {
   w.put("virtual_mass/vref", flatten(vref_));
-  w.put("virtual_mass/ledger", flatten(ledger_));
+  w.put("virtual_mass/held_time", std::vector<double>{held_time_});
   w.put("virtual_mass/pending", flatten(pending_));
   w.put("virtual_mass/dudt", flatten(dudt_));
   w.put("virtual_mass/eval_weight", std::vector<double>{eval_weight_});
@@ -103,13 +105,16 @@ void VirtualMass::save(StateWriter& w) const {
 void VirtualMass::load(const StateReader& r) {
   if (!r.has("virtual_mass/vref")) return;
   vref_ = unflatten(r.get_real("virtual_mass/vref"));
-  ledger_ = unflatten(r.get_real("virtual_mass/ledger"));
+  if (!r.has("virtual_mass/held_time"))
+    throw InputError("virtual_mass", "the checkpoint has no virtual_mass/held_time",
+                     "restart from a checkpoint written by this version of bedshear, or rerun");
+  held_time_ = r.get_real("virtual_mass/held_time").at(0);
   pending_ = unflatten(r.get_real("virtual_mass/pending"));
   dudt_ = unflatten(r.get_real("virtual_mass/dudt"));
   // A restart evaluates no forces before its first step: the weight goes on as it was.
   eval_weight_ = r.get_real("virtual_mass/eval_weight").at(0);
   const std::size_t n = vref_.size();
-  if (ledger_.size() != n || pending_.size() != n || dudt_.size() != n)
+  if (pending_.size() != n || dudt_.size() != n)
     throw InputError("virtual_mass", "the saved virtual-mass arrays differ in length",
                      "restart from a checkpoint written by a run of this scene");
 }
@@ -117,7 +122,6 @@ void VirtualMass::load(const StateReader& r) {
 void VirtualMass::reorder(System& /*sys*/, const Permutation& p) {
   permute(dudt_, p);
   permute(vref_, p);
-  permute(ledger_, p);
   permute(pending_, p);
 }
 

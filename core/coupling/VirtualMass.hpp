@@ -24,7 +24,8 @@ class VirtualMass final : public Effect {
   void add_exchange(System& sys) override;
   void fluid_advanced(System& sys, double dt) override;
   void cells_to_grains(System& sys) override;
-  void add_grain_forces(System& sys) override;
+  void hold_grain_forces(System& sys) override;              // C rho_f V_p Du_f/Dt
+  void add_grain_forces(System& sys) override;               // counts the time it was applied
   void reorder(System& sys, const Permutation& p) override;  // the per-grain arrays follow
   GrainForce grain_force() const override {
     return {"force_virtual_mass", "fluid",
@@ -44,8 +45,10 @@ class VirtualMass final : public Effect {
   bool two_way_;
   std::vector<Vec3> dudt_;     // Du_f/Dt at each grain, m/s^2
   std::vector<Vec3> vref_;     // grain velocity at the last fluid step, m/s
-  std::vector<Vec3> ledger_;   // sum of dt Du_f/Dt applied since then, m/s
   std::vector<Vec3> pending_;  // reaction owed to the liquid, N s
+  // Time the held Du_f/Dt was applied since then, s (the first evaluation of a run counts half:
+  // Verlet applies it half): each grain got m_a held_time_ Du_f/Dt.
+  double held_time_ = 0;
   double eval_weight_ = 0.5;
 };
 

@@ -12,10 +12,10 @@ void ViscousForce::cells_to_grains(System& sys) {
   sample_at_grains(sys, sys.fluid->div_tau, div_tau_);
 }
 
-void ViscousForce::add_grain_forces(System& sys) {
+void ViscousForce::hold_grain_forces(System& sys) {
   GrainSet& g = sys.grains;
   if (div_tau_.size() != g.size()) return;
-  for (std::size_t i = 0; i < g.size(); ++i) g.force[i] += g.volume(i) * div_tau_[i];
+  for (std::size_t i = 0; i < g.size(); ++i) g.held_force[i] += g.volume(i) * div_tau_[i];
 }
 
 void ViscousForce::reorder(System& /*sys*/, const Permutation& p) {

@@ -14,7 +14,7 @@ class ViscousForce final : public Effect {
   std::string_view name() const override { return "viscous_force"; }
   bool liquid_side() const override { return true; }
   void cells_to_grains(System& sys) override;
-  void add_grain_forces(System& sys) override;
+  void hold_grain_forces(System& sys) override;
   void reorder(System& sys, const Permutation& p) override;  // the per-grain arrays follow
   GrainForce grain_force() const override {
     return {"force_viscous", "fluid", "viscous-stress force V_p div(tau) on each grain"};

@@ -1,5 +1,7 @@
 #include "grains/GrainSet.hpp"
 
+#include <algorithm>
+
 namespace bedshear {
 
 void GrainSet::add(std::int64_t grain_id, const Vec3& x, double diameter, double density,
@@ -43,6 +45,7 @@ void GrainSet::permute(const Permutation& p) {
   bedshear::permute(velocity_estimate, p);
   bedshear::permute(omega_estimate, p);
   bedshear::permute(force, p);
+  bedshear::permute(held_force, p);
   bedshear::permute(torque, p);
   bedshear::permute(radius, p);
   bedshear::permute(mass, p);
@@ -53,7 +56,10 @@ void GrainSet::permute(const Permutation& p) {
 }
 
 void GrainSet::clear_forces() {
-  for (auto& f : force) f = {};
+  if (held_force.size() == force.size())
+    std::copy(held_force.begin(), held_force.end(), force.begin());
+  else
+    for (auto& f : force) f = {};
   for (auto& t : torque) t = {};
 }
 

@@ -17,7 +17,11 @@ struct GrainSet {
   // Full-step estimates of v and omega at the force evaluation, for velocity-dependent forces
   // (the integrator sets them, see sim/VelocityVerlet.hpp); not part of the state.
   std::vector<Vec3> velocity_estimate, omega_estimate;
-  std::vector<Vec3> force;      // N, total force of the current step
+  std::vector<Vec3> force;  // N, total force of the current step
+  // N, the part of `force` that stays the same until the next fluid step (Effect.hpp,
+  // hold_grain_forces): each DEM step's forces start from it. Empty without a fluid; rebuilt at
+  // every fluid step, so not part of the state.
+  std::vector<Vec3> held_force;
   std::vector<Vec3> torque;     // N m
   std::vector<double> radius;   // m
   std::vector<double> mass;     // kg
@@ -37,6 +41,7 @@ struct GrainSet {
   void add(std::int64_t grain_id, const Vec3& x, double diameter, double density, int species_index,
            const Vec3& v = {}, const Vec3& w = {});
   void reserve(std::size_t n);
+  // The forces to the held ones (zero when none are held), the torques to zero.
   void clear_forces();
   // Every per-grain array in the new order (the estimates too, when sized).
   void permute(const Permutation& p);

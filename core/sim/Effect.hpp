@@ -10,8 +10,11 @@
 //   advance_fluid      the liquid solver
 //   fluid_advanced     bookkeeping of the fluid step just taken (impulses given, pending terms)
 //   cells_to_grains    sample the new fluid fields at the grains
+//   (the loop zeroes the held forces, GrainSet::held_force)
+//   hold_grain_forces  add the part of the grain force that stays the same over the fluid step
 // then `coupling_interval` DEM steps, each:
-//   integrator first half (kick + drift), wrap periodic positions, zero the forces
+//   integrator first half (kick + drift), wrap periodic positions, set the forces to the held
+//   ones
 //   add_grain_forces   every effect adds its force
 //   grain_forces_added the forces of the step are complete (probes read them)
 //   integrator second half (kick)
@@ -61,6 +64,10 @@ class Effect {
   virtual void advance_fluid(System&, double /*dt*/) {}
   virtual void fluid_advanced(System&, double /*dt*/) {}
   virtual void cells_to_grains(System&) {}
+  // Adds into sys.grains.held_force the force that is the same at every DEM step until the next
+  // fluid step (e.g. -V_p grad p): each step starts from it instead of from zero, so it costs one
+  // pass per fluid step, not one per DEM step. It is part of what grain_force() records.
+  virtual void hold_grain_forces(System&) {}
   virtual void add_grain_forces(System&) {}
   virtual void grain_forces_added(System&) {}
 

@@ -73,7 +73,8 @@ void Simulation::compute_grain_forces(bool record) {
   std::vector<Vec3> before;
   recorded_.clear();
   std::vector<const Effect*> by;
-  for (auto& e : effects_) {
+  for (std::size_t k = 0; k < effects_.size(); ++k) {
+    Effect* e = effects_[k].get();
     GrainForce what = e->grain_force();
     if (what.name.empty()) {
       e->add_grain_forces(sys_);
@@ -83,8 +84,10 @@ void Simulation::compute_grain_forces(bool record) {
     e->add_grain_forces(sys_);
     std::vector<Vec3> part(f.size());
     for (std::size_t i = 0; i < f.size(); ++i) part[i] = f[i] - before[i];
+    if (k < held_parts_.size() && held_parts_[k].size() == part.size())
+      for (std::size_t i = 0; i < part.size(); ++i) part[i] += held_parts_[k][i];
     recorded_.push_back({std::move(what), std::move(part)});
-    by.push_back(e.get());
+    by.push_back(e);
   }
   for (std::size_t k = 0; k < by.size(); ++k) by[k]->complete_grain_force(sys_, recorded_[k].force);
   for (auto& e : effects_) e->grain_forces_added(sys_);
@@ -107,6 +110,27 @@ void Simulation::fluid_step(bool advance) {
   }
   for (std::size_t k = 0; k < n; ++k)
     timed(cost_.effects[k].to_grains, [&] { effects_[k]->cells_to_grains(sys_); });
+  hold_grain_forces(!advance || record_next_);
+}
+
+void Simulation::hold_grain_forces(bool record) {
+  std::vector<Vec3>& held = sys_.grains.held_force;
+  held.assign(sys_.grains.size(), Vec3{});
+  held_parts_.assign(record ? effects_.size() : 0, {});
+  std::vector<Vec3> before;
+  for (std::size_t k = 0; k < effects_.size(); ++k) {
+    timed(cost_.effects[k].to_grains, [&] {
+      // The record takes each effect's share as the change it made: the sums stay those of the
+      // steps that record nothing.
+      const bool share = record && !effects_[k]->grain_force().name.empty();
+      if (share) before = held;
+      effects_[k]->hold_grain_forces(sys_);
+      if (!share) return;
+      std::vector<Vec3>& part = held_parts_[k];
+      part.resize(held.size());
+      for (std::size_t i = 0; i < held.size(); ++i) part[i] = held[i] - before[i];
+    });
+  }
 }
 
 void Simulation::reorder(const Permutation& p) {
@@ -114,6 +138,7 @@ void Simulation::reorder(const Permutation& p) {
   sys_.grains.permute(p);
   for (auto& e : effects_) e->reorder(sys_, p);
   for (auto& r : recorded_) permute(r.force, p);
+  for (auto& h : held_parts_) permute(h, p);
   ++reorders_;
 }
 

@@ -63,6 +63,7 @@ class Simulation {
   void compute_grain_forces(bool record);  // adds every effect's forces to cleared ones
   void keep_grain_order();                 // applies the order an effect asks for
   void fluid_step(bool advance);           // the fluid phases; without `advance`, no solve
+  void hold_grain_forces(bool record);     // the held forces; `record`: each effect's share
   void sync_profile();
   template <class F>
   void timed(double& total, F&& f);
@@ -71,6 +72,7 @@ class Simulation {
   bool initialised_ = false;
   bool record_next_ = false;  // record the forces of the next fluid step's last DEM step
   std::vector<RecordedForce> recorded_;
+  std::vector<std::vector<Vec3>> held_parts_;  // by effect: its held force, when recorded
   bool profiling_ = false;
   bool keep_order_ = true;
   long long reorders_ = 0;

@@ -80,6 +80,25 @@ std::unique_ptr<Simulation> build() {
   return build_simulation(scene(), builtin_effects(), warnings);
 }
 
+// The same fall with every fluid force, whose pressure gradient, viscous force and virtual
+// mass are held over a fluid step (Effect::hold_grain_forces), and 50 DEM steps per fluid step,
+// so that re-sorts fall between fluid steps.
+std::unique_ptr<Simulation> build_held() {
+  std::string text = kScene;
+  const auto insert = [&](const std::string& after, const std::string& what) {
+    const std::size_t at = text.find(after);
+    EXPECT_NE(at, std::string::npos) << after;
+    text.replace(at, after.size(), after + what);
+  };
+  insert("[effects.drag]\n",
+         "[effects.pressure_gradient]\n[effects.viscous_force]\n"
+         "[effects.virtual_mass]\n");
+  text.replace(text.find("coupling_interval = 10"), 22, "coupling_interval = 50");
+  std::vector<std::string> warnings;
+  return build_simulation(parse_scene(text, "scene.toml", builtin_effects()), builtin_effects(),
+                          warnings);
+}
+
 std::filesystem::path temp(const std::string& name) {
   return std::filesystem::temp_directory_path() /
          ("bedshear_grain_order_" + name + "_" + std::to_string(::getpid()));
@@ -216,6 +235,33 @@ TEST(GrainOrder, ARunInSpatialOrderAgreesWithOneInTheGivenOrder) {
   for (const auto& v : given->system().grains.velocity) moved = std::max(moved, norm(v));
   EXPECT_GT(moved, 0.02);   // m/s: falling, g (1 - 1000/2500) 4 ms = 0.024 m/s
   EXPECT_LT(worst, 1e-12);  // m, against grains of 2 mm
+}
+
+TEST(GrainOrder, HeldForcesFollowEveryReSortBetweenFluidSteps) {
+  // The held forces are a per-grain sum made at the fluid step (GrainSet::held_force); the
+  // contacts ask for a new order whenever they rebuild their neighbour list, at any DEM step.
+  auto sorted = build_held(), given = build_held();
+  given->set_grain_order(false);
+  long long within = 0;  // fluid steps with a re-sort among their DEM steps
+  for (int n = 0; n < 200; ++n) {
+    const long long before = sorted->reorders();
+    sorted->step();
+    given->step();
+    if (n > 0 && sorted->reorders() > before) ++within;
+  }
+  ASSERT_GT(within, 0);
+  EXPECT_EQ(given->reorders(), 0);
+  // Not zero: the liquid's pressure carries the grains' buoyancy.
+  double held = 0;
+  for (const Vec3& f : sorted->system().grains.held_force) held = std::max(held, norm(f));
+  EXPECT_GT(held, 1e-5);  // N: rho_f V g of a 2 mm grain is 4.1e-5 N
+  const auto x1 = by_id(sorted->system().grains), x2 = by_id(given->system().grains);
+  double worst = 0;
+  for (const auto& [id, x] : x1) worst = std::max(worst, norm(x - x2.at(id)));
+  // m, against grains of 2 mm, over 20 ms of their fall (9 re-sorts between fluid steps): the
+  // two orders differ in the order of sums only (measured 1.4e-16 m). Held forces left in the
+  // old order after a re-sort give grains other grains' buoyancy: 1.2e-2 m.
+  EXPECT_LT(worst, 1e-12);
 }
 
 TEST(GrainOrder, IdsStayInPlaceInEverySnapshotWhileTheRunReSorts) {
