@@ -208,7 +208,7 @@ BoundReport bound_void_fraction(const Grid& grid, const GrainSet& g,
     }
     std::sort(touched.begin(), touched.end());
     for (std::size_t m : touched) {
-      out.cell.push_back(m);
+      out.cell.push_back(static_cast<GrainWeights::CellIndex>(m));
       out.weight.push_back(acc[m]);
       acc[m] = 0.0;
       seen[m] = 0;

@@ -1,5 +1,7 @@
 #include "coupling/CouplingState.hpp"
 
+#include <limits>
+
 #include "common/Error.hpp"
 #include "coupling/BoundVoidFraction.hpp"
 #include "coupling/VoidFractionCentre.hpp"
@@ -31,6 +33,9 @@ const GrainWeights& grain_weights(System& sys) {
       s.weights.grains() == sys.grains.size())
     return s.weights;
   const Grid& grid = sys.fluid->grid;
+  if (grid.cells() > std::numeric_limits<GrainWeights::CellIndex>::max())
+    throw InputError("fluid.cells", "a grid of 2^32 cells or more",
+                     "use fewer cells: the kernel weights index cells in 32 bits");
   if (s.kernel)
     s.kernel->weights(grid, sys.grains, s.weights);
   else

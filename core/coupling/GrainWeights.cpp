@@ -12,7 +12,7 @@ void GrainWeights::append(const std::vector<std::size_t>& cells, const std::vect
   if (std::adjacent_find(cells.begin(), cells.end(), std::greater_equal<>()) == cells.end()) {
     for (std::size_t o = 0; o < cells.size(); ++o)
       if (w[o] != 0.0) {
-        cell.push_back(cells[o]);
+        cell.push_back(static_cast<CellIndex>(cells[o]));
         weight.push_back(w[o]);
       }
     start.push_back(cell.size());
@@ -29,7 +29,7 @@ void GrainWeights::append(const std::vector<std::size_t>& cells, const std::vect
     if (cell.size() > first && cell.back() == cells[o])
       weight.back() += w[o];
     else {
-      cell.push_back(cells[o]);
+      cell.push_back(static_cast<CellIndex>(cells[o]));
       weight.push_back(w[o]);
     }
   }
@@ -37,9 +37,12 @@ void GrainWeights::append(const std::vector<std::size_t>& cells, const std::vect
 }
 
 void GrainWeights::set_cell_volumes(const std::vector<double>& cell_volume) {
-  weight_over_volume.resize(weight.size());
+  // Appended, not resized and overwritten: clear() keeps the capacity, and a resize would first
+  // zero every entry (about 8 MB a fluid step for the paper's bed).
+  weight_over_volume.clear();
+  weight_over_volume.reserve(weight.size());
   for (std::size_t e = 0; e < weight.size(); ++e)
-    weight_over_volume[e] = weight[e] / cell_volume[cell[e]];
+    weight_over_volume.push_back(weight[e] / cell_volume[cell[e]]);
 }
 
 }  // namespace bedshear

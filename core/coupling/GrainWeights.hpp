@@ -4,6 +4,7 @@
 // and the sampling of fluid fields at the grains all use these same weights, so that what a
 // grain takes from the liquid is exactly what the liquid gives (see docs/coupling.md).
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "common/Error.hpp"
@@ -13,7 +14,10 @@ namespace bedshear {
 
 struct GrainWeights {
   std::vector<std::size_t> start{0};  // size grains + 1
-  std::vector<std::size_t> cell;
+  // A cell index in 4 bytes: every sample and spread streams the entries, 12 bytes each instead
+  // of 16. grain_weights() refuses grids of 2^32 cells or more.
+  using CellIndex = std::uint32_t;
+  std::vector<CellIndex> cell;
   std::vector<double> weight;
   std::vector<double> weight_over_volume;  // weight[e] / volume of cell[e], see set_cell_volumes
 

@@ -113,7 +113,7 @@ void VoidFractionKernelGaussian::weights(const Grid& grid, const GrainSet& g,
         for (std::size_t a = 0; a < cx.size(); ++a) {
           const double wc = wx[a] * wy[b] * wz[c];
           if (wc == 0.0) continue;
-          out.cell.push_back(grid.index(cx[a], cy[b], cz[c]));
+          out.cell.push_back(static_cast<GrainWeights::CellIndex>(grid.index(cx[a], cy[b], cz[c])));
           out.weight.push_back(wc);
         }
     out.start.push_back(out.cell.size());

@@ -65,6 +65,12 @@ FluidEffect::FluidEffect(const Params& p, System& sys) {
     n[a] = static_cast<int>(cells[a]);
   }
   const double n_cells = static_cast<double>(n[0]) * n[1] * n[2];
+  // The grains' kernel weights index cells in 32 bits (coupling/GrainWeights.hpp).
+  if (n_cells >= 4294967296.0)
+    throw InputError(
+        "fluid.cells",
+        fmt::format("a grid of {} x {} x {} cells: 2^32 cells or more", n[0], n[1], n[2]),
+        "use fewer cells (the grains' weights index cells in 32 bits)");
   check_memory(n_cells * kBytesPerCell, "fluid.cells",
                fmt::format("a grid of {} x {} x {} cells", n[0], n[1], n[2]), "use fewer cells");
   const Domain& d = sys.domain;

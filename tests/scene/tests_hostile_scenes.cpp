@@ -153,6 +153,16 @@ TEST(HostileScenes, FluidGridsAreRefusedWithTheMemoryTheyNeed) {
   EXPECT_TRUE(has(m, "4096 x 4096 x 2 cells would need at least")) << m;
 }
 
+TEST(HostileScenes, FluidGridsOf2To32CellsAreRefusedWhateverTheMemory) {
+  // 4096 x 4096 x 256 = 2^32 cells: more than the grains' 32-bit cell index holds, refused
+  // before the memory check (which a machine with 18 TB would pass).
+  const std::string m =
+      error_of(replaced(kGenerated, "[effects.gravity]",
+                        "[effects.gravity]\n[effects.fluid]\ncells = [4096, 4096, 256]"));
+  EXPECT_TRUE(has(m, "fluid.cells")) << m;
+  EXPECT_TRUE(has(m, "2^32 cells or more")) << m;
+}
+
 TEST(HostileScenes, LongDottedKeysAreRefusedBeforeParsing) {
   std::string key = "x";
   for (int i = 0; i < 300000; ++i) key += ".x";
