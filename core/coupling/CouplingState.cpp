@@ -33,9 +33,9 @@ const GrainWeights& grain_weights(System& sys) {
       s.weights.grains() == sys.grains.size())
     return s.weights;
   const Grid& grid = sys.fluid->grid;
+  // Scenes are refused such grids at fluid.cells; this guards grids built otherwise.
   if (grid.cells() > std::numeric_limits<GrainWeights::CellIndex>::max())
-    throw InputError("fluid.cells", "a grid of 2^32 cells or more",
-                     "use fewer cells: the kernel weights index cells in 32 bits");
+    throw Error("coupling: the kernel weights index cells in 32 bits; the grid has more cells");
   if (s.kernel)
     s.kernel->weights(grid, sys.grains, s.weights);
   else
