@@ -75,6 +75,9 @@ void PeriodicXSolver::factor(const SpMat& M, int nx, std::size_t lines, double p
       throw NumericalError("fluid: factorisation of a periodic-x mode operator failed");
     }
   }
+  std::vector<const InterleavedLdlt::Factor*> lanes;
+  for (int c = 0; c < nx; ++c) lanes.push_back(fac_[static_cast<std::size_t>(wave_[c])].get());
+  modes_.build(lanes);
 }
 
 void PeriodicXSolver::solve(const double* b, double* x) const {
@@ -82,6 +85,15 @@ void PeriodicXSolver::solve(const double* b, double* x) const {
   Eigen::Map<const Eigen::MatrixXd> B(b, nx_, L);
   Eigen::Map<Eigen::MatrixXd> X(x, nx_, L);
   hat_.noalias() = B.transpose() * Q_;  // lines x modes: each mode a contiguous column
+  modes_.solve(hat_.data());
+  X.noalias() = Q_ * hat_.transpose();
+}
+
+void PeriodicXSolver::solve_per_mode(const double* b, double* x) const {
+  const auto L = static_cast<Eigen::Index>(lines_);
+  Eigen::Map<const Eigen::MatrixXd> B(b, nx_, L);
+  Eigen::Map<Eigen::MatrixXd> X(x, nx_, L);
+  hat_.noalias() = B.transpose() * Q_;
   // The cosine and sine columns of a wavenumber are adjacent and share a factor: solved as one
   // two-column block (column by column inside, so the same bits as two solves).
   for (int m = 0; m < nx_;) {

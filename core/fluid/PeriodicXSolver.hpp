@@ -3,6 +3,7 @@
 // M = I_x (x) K2 + T_x (x) diag(ax), with T_x the periodic second difference. A real Fourier basis
 // Q in x diagonalises T_x (eigenvalues 2 - 2 cos(2 pi m / nx)), so M^{-1} b = Q (K2 + mu_m ax)^{-1}
 // Q^T b: one small sparse Cholesky per wavenumber (Eigen SimplicialLDLT) and two dense products.
+// The modes' solves run interleaved (InterleavedLdlt), with the bits of one solve per mode.
 // It is exact for uniform coefficients and a preconditioner (x-averaged coefficients) otherwise.
 #include <memory>
 #include <vector>
@@ -10,6 +11,8 @@
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
+
+#include "fluid/InterleavedLdlt.hpp"
 
 namespace bedshear {
 
@@ -22,6 +25,8 @@ class PeriodicXSolver {
   // operator it stands for must carry the same term (add_pin).
   void factor(const SpMat& M, int nx, std::size_t lines, double pin = 0);
   void solve(const double* b, double* x) const;
+  // The same with one Eigen solve per mode: the reference the interleaved solve is tested against.
+  void solve_per_mode(const double* b, double* x) const;
   bool ready() const { return !fac_.empty(); }
   static void add_pin(std::vector<Eigen::Triplet<double>>& t, int nx, double pin);
 
@@ -31,6 +36,7 @@ class PeriodicXSolver {
   Eigen::MatrixXd Q_;
   std::vector<int> wave_;  // wavenumber of each column of Q_
   std::vector<std::unique_ptr<Eigen::SimplicialLDLT<SpMat>>> fac_;
+  InterleavedLdlt modes_;                                    // fac_ with a lane per column of Q_
   std::vector<Eigen::Index> pattern_outer_, pattern_inner_;  // of the analysed K2
   mutable Eigen::MatrixXd hat_;
 };

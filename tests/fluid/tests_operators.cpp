@@ -1,4 +1,7 @@
 // Discrete operators of the staggered grid against identities they must satisfy exactly.
+#include <array>
+#include <cstring>
+
 #include <gtest/gtest.h>
 
 #include "fluid/MacOperators.hpp"
@@ -80,6 +83,7 @@ TEST(FluidOperators, ProjectionSatisfiesVariableAlphaContinuity) {
   EXPECT_LT(res.cwiseAbs().maxCoeff(), 1e-9);  // against a divergence of O(100) 1/s before
   EXPECT_LT(std::abs(incompat * s), 1e-12);    // returned in the units of the scaled rhs
 }
+
 }  // namespace
 }  // namespace bedshear
 
@@ -149,6 +153,31 @@ TEST(FluidOperators, PeriodicXSolverRefactorsWithAFreshSolversBits) {
     kept.solve(b.data(), x.data());
     fresh.solve(b.data(), y.data());
     for (Eigen::Index i = 0; i < n; ++i) ASSERT_EQ(x[i], y[i]) << "g " << g << " entry " << i;
+  }
+}
+
+// The interleaved solve of every mode at once against one Eigen solve per mode: the same bits, on
+// the paper's projection operator (pinned, x-averaged bed-like coefficients, 42 x 16 x 15) and on
+// an odd nx (no Nyquist mode), with zeros in the right-hand side (Eigen skips their columns).
+TEST(FluidOperators, PeriodicXSolverInterleavedModesGiveThePerModeBits) {
+  for (const auto& [nx, ny, nz] : {std::array{42, 16, 15}, std::array{7, 5, 6}}) {
+    const MacOperators ops(paper_grid(nx, ny, nz, 2.0));
+    const auto C = static_cast<Eigen::Index>(ops.lay.cells());
+    Eigen::VectorXd coef(static_cast<Eigen::Index>(ops.lay.size));
+    for (int a = 0; a < 3; ++a)  // uniform along x, as the projection's x-averaged ones
+      for (Eigen::Index f = 0; f < ops.length(a); ++f)
+        coef[ops.begin(a) + f] = 0.4 + 0.3 * std::sin(0.37 * static_cast<double>(f / nx) + a);
+    PoissonOperator op(ops, false);
+    const SpMat& S = op.assemble(coef);
+    PeriodicXSolver s;
+    s.factor(S, nx, static_cast<std::size_t>(C / nx), S.coeff(0, 0));
+    Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(C, -1, 2).array().sin();
+    for (Eigen::Index c = 0; c < C; c += 5) b[c] = 0;
+    Eigen::VectorXd x(C), y(C);
+    s.solve(b.data(), x.data());
+    s.solve_per_mode(b.data(), y.data());
+    ASSERT_EQ(0, std::memcmp(x.data(), y.data(), sizeof(double) * static_cast<std::size_t>(C)))
+        << "nx " << nx << ": max difference " << (x - y).cwiseAbs().maxCoeff();
   }
 }
 
