@@ -104,10 +104,11 @@ void VirtualMass::save(StateWriter& w) const {
 
 void VirtualMass::load(const StateReader& r) {
   if (!r.has("virtual_mass/vref")) return;
-  vref_ = unflatten(r.get_real("virtual_mass/vref"));
+  // Checked before anything is restored: a refused checkpoint leaves the effect as it was.
   if (!r.has("virtual_mass/held_time"))
     throw InputError("virtual_mass", "the checkpoint has no virtual_mass/held_time",
                      "restart from a checkpoint written by this version of bedshear, or rerun");
+  vref_ = unflatten(r.get_real("virtual_mass/vref"));
   held_time_ = r.get_real("virtual_mass/held_time").at(0);
   pending_ = unflatten(r.get_real("virtual_mass/pending"));
   dudt_ = unflatten(r.get_real("virtual_mass/dudt"));

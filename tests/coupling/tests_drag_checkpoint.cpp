@@ -8,11 +8,8 @@
 #include <cmath>
 
 #include "coupling/Drag.hpp"
-#include "coupling/VoidFraction.hpp"
 #include "sim/MakeEffect.hpp"
-#include "sim/Simulation.hpp"
-#include "tests/coupling/MockLiquid.hpp"
-#include "tests/coupling/TestGrains.hpp"
+#include "tests/coupling/MovingGrainsInLiquid.hpp"
 #include "tests/io/MemoryState.hpp"
 
 namespace bedshear {
@@ -32,20 +29,7 @@ class WithoutRunningMean final : public StateWriter {
 };
 
 Simulation sheared_grains() {
-  System sys;
-  const Grid grid = Grid::box({0, 0, 0}, {0.012, 0.009, 0.015}, 6, 5, 7, 1.0, true);
-  sys.domain.lo = grid.lo;
-  sys.domain.hi = grid.hi;
-  sys.domain.periodic[0] = sys.domain.periodic[1] = true;
-  sys.grains = test::random_grains(grid, 30, 0.002, 7);
-  test::random_vectors(sys.grains.velocity, {0.05, 0.05, 0.05}, 3);
-  sys.clock.dt = 1e-5;
-  sys.clock.coupling_interval = 10;
-  std::vector<std::unique_ptr<Effect>> effects;
-  effects.push_back(std::make_unique<test::MockLiquid>(sys, grid, false));
-  effects.push_back(make_effect<VoidFraction>(sys, {{"kernel", std::string("gaussian")}}));
-  effects.push_back(make_effect<Drag>(sys));
-  return Simulation(std::move(sys), std::move(effects));
+  return test::moving_grains_in_liquid([](System& sys) { return make_effect<Drag>(sys); }, 7, 3);
 }
 
 std::map<std::string, double> probe(const Simulation& sim) {
