@@ -9,6 +9,7 @@
 
 #include "coupling/BoundVoidFraction.hpp"
 #include "coupling/GrainWeights.hpp"
+#include "coupling/ReturnFlow.hpp"
 #include "coupling/VoidFractionKernel.hpp"
 #include "sim/System.hpp"
 
@@ -30,14 +31,10 @@ struct CouplingState {
   // other grains make them stale even within the same step.
   std::vector<std::int64_t> weights_ids;
   std::vector<double> cell_volume;  // of the fluid grid, cached
-  // The drag's return-flow answer for the pressure-gradient force (Drag, return_flow =
-  // "implicit"): per grain K (1 - alpha)/alpha^2, N s/m, and the velocity the liquid saw, m/s.
-  // Written in add_exchange, read in cells_to_grains of the same fluid step; empty when lagged.
-  std::vector<double> return_flow_k;
-  std::vector<Vec3> return_flow_vref;
-  // The return flow's drag on the grain, K (1 - alpha)/alpha, N s/m: along z the liquid is
-  // given it back (PressureGradientForce), so the walls hold all of that answer.
-  std::vector<double> return_flow_liquid_k;
+  // The drag's implicit return flow (null without a drag), and whether a pressure-gradient force
+  // takes the pressure part of its answer (set when that force is built).
+  std::shared_ptr<ReturnFlow> return_flow;
+  bool return_flow_pressure = false;
 };
 
 // The coupling state of `sys`, created on first use.

@@ -37,18 +37,23 @@ SectionSchema Drag::schema() {
           {"fluid"}};
 }
 
-Drag::Drag(const Params& p, System&)
+Drag::Drag(const Params& p, System& sys)
     : law_(make_drag_law(p.text("law"), "drag.law")),
       two_way_(p.boolean("two_way")),
       implicit_return_(p.text("return_flow") == "implicit"),
-      self_(make_self_induced(p.text("self_induced"), "drag.self_induced")) {}
+      self_(make_self_induced(p.text("self_induced"), "drag.self_induced")),
+      rf_(std::make_shared<ReturnFlow>()) {
+  coupling_state(sys).return_flow = rf_;
+}
 
-void Drag::resize(std::size_t n) {
+void Drag::resize(System& sys) {
+  const std::size_t n = sys.grains.size();
   if (k_.size() == n) return;
+  ReturnFlow& rf = *rf_;
   k_.assign(n, 0.0);
-  kr_.assign(n, 0.0);
-  vseen_.assign(n, {});
-  vsum_.assign(n, {});
+  rf.drag_k.assign(n, 0.0);
+  rf.vseen.assign(n, {});
+  rf.vsum.assign(n, {});
   uf_.assign(n, {});
   vref_.assign(n, {});
   ledger_.assign(n, {});
@@ -61,14 +66,12 @@ void Drag::resize(std::size_t n) {
 void Drag::add_exchange(System& sys) {
   FluidField& f = *sys.fluid;
   const GrainSet& g = sys.grains;
-  resize(g.size());
+  resize(sys);
   if (g.empty()) return;
   const GrainWeights& w = grain_weights(sys);
   const double dt_next = sys.clock.fluid_dt();
-  CouplingState& cs = coupling_state(sys);
-  cs.return_flow_k.assign(implicit_return_ ? g.size() : 0, 0.0);
-  cs.return_flow_vref.assign(implicit_return_ ? g.size() : 0, Vec3{});
-  cs.return_flow_liquid_k.assign(implicit_return_ ? g.size() : 0, 0.0);
+  ReturnFlow& rf = *rf_;
+  rf.pressure_k.assign(implicit_return_ ? g.size() : 0, 0.0);
   for (std::size_t i = 0; i < g.size(); ++i) {
     // What the grain got during the last interval minus what the liquid gave for it.
     if (!g.fixed[i]) pending_[i] += ledger_[i] - (promised_dt_ * k_[i]) * (uf_[i] - vref_[i]);
@@ -85,32 +88,28 @@ void Drag::add_exchange(System& sys) {
     const Vec3 u = w.sample(i, f.u) - us_[i];
     // The liquid's continuity saw the grains move over the last interval (alpha's change), so
     // the return flow it drives answers their mean velocity then, not v(t_n).
-    vseen_[i] = vsum_count_ > 0 ? (1.0 / static_cast<double>(vsum_count_)) * vsum_[i]
-                                : g.motion_velocity(i);
-    vsum_[i] = {};
+    rf.vseen[i] =
+        rf.count > 0 ? (1.0 / static_cast<double>(rf.count)) * rf.vsum[i] : g.motion_velocity(i);
+    rf.vsum[i] = {};
     // The liquid drags towards that same mean: a sample v(t_n) of a grain rattling on its
     // contacts (period ~2 fluid steps in a settled bed) is in phase opposition to the alpha
     // change the liquid sees, and the two together drive the rattling (docs/coupling.md).
-    const Vec3 v = vseen_[i];
+    const Vec3 v = rf.vseen[i];
     k_[i] = law_->coefficient({2 * g.radius[i], a, norm(u - v), f.density, f.viscosity});
     vref_[i] = v;
     uf_[i] = u;
     // A packed bed's alpha: below the densest packing alpha only reflects cells smaller than
     // a grain.
     const double ab = std::max(a, kDensestPackingAlpha);
-    kr_[i] = implicit_return_ && !g.fixed[i] ? k_[i] * (1 - ab) / ab : 0.0;
-    if (implicit_return_) {
-      cs.return_flow_k[i] = kr_[i] / ab;
-      cs.return_flow_vref[i] = vseen_[i];
-      cs.return_flow_liquid_k[i] = kr_[i];
-    }
+    rf.drag_k[i] = implicit_return_ && !g.fixed[i] ? k_[i] * (1 - ab) / ab : 0.0;
+    if (implicit_return_) rf.pressure_k[i] = rf.drag_k[i] / ab;
     if (two_way_) {
       w.spread(i, k_[i], f.beta, k_[i] * (v + us_[i]), f.beta_up, (-1.0 / dt_next) * pending_[i],
                f.explicit_force);
     }
   }
   promised_dt_ = 0;
-  vsum_count_ = 0;
+  rf.count = 0;
 }
 
 void Drag::fluid_advanced(System&, double dt) {
@@ -121,31 +120,75 @@ void Drag::fluid_advanced(System&, double dt) {
   }
 }
 
+void Drag::grains_to_cells(System&) {
+  // The interval's totals for the pressure gradient to hand to the liquid, with the interval's
+  // coefficients (add_exchange replaces them); the drift's time integral restarts.
+  ReturnFlow& rf = *rf_;
+  rf.impulse = rf.pending_impulse();
+  rf.liquid_z.assign(rf.drift_time.size(), 0.0);
+  for (std::size_t i = 0; i < rf.drift_time.size() && i < rf.drag_k.size(); ++i)
+    rf.liquid_z[i] = -rf.drag_k[i] * rf.drift_time[i].z;
+  std::fill(rf.drift_time.begin(), rf.drift_time.end(), Vec3{});
+}
+
 void Drag::cells_to_grains(System& sys) {
   const GrainSet& g = sys.grains;
-  resize(g.size());
+  resize(sys);
   if (g.empty()) return;
   const GrainWeights& w = grain_weights(sys);
   // The velocity the liquid's drag acted on: the grains then get exactly the opposite.
   for (std::size_t i = 0; i < g.size(); ++i) uf_[i] = w.sample(i, sys.fluid->u_exchange) - us_[i];
 }
 
-void Drag::add_grain_forces(System& sys) {
-  GrainSet& g = sys.grains;
-  if (!sys.fluid || k_.size() != g.size()) return;
-  const double h = eval_weight_ * sys.clock.dt;
+namespace {
+// One DEM step of the drag and of the return flow's answer; `Pressure`: with its pressure part.
+// No sum over the grains: its additions would chain each grain to the one before.
+template <bool Pressure>
+void answer(GrainSet& g, ReturnFlow& rf, const std::vector<double>& k, const std::vector<Vec3>& uf,
+            std::vector<Vec3>& ledger, double h) {
+  const double mean = 1.0 / static_cast<double>(rf.count + 1);
   for (std::size_t i = 0; i < g.size(); ++i) {
-    const Vec3 v = g.motion_velocity(i);
+    const bool held = g.fixed[i] == GrainSet::kHeld, free = g.fixed[i] == GrainSet::kFree;
+    const Vec3 v = held ? Vec3{} : g.velocity[i];  // motion_velocity
     // The answer follows the interval's running mean: the return flow answers the grains'
     // drift, not their rattling within it (which the liquid at the fluid step cannot see).
-    const Vec3 vmean = (1.0 / static_cast<double>(vsum_count_ + 1)) * (vsum_[i] + v);
-    const Vec3 F = k_[i] * (uf_[i] - v) - kr_[i] * (vmean - vseen_[i]);
+    const Vec3 drift = mean * (rf.vsum[i] + v) - rf.vseen[i];
+    const Vec3 F = k[i] * (uf[i] - v) - rf.drag_k[i] * drift;
     g.force[i] += F;
-    if (!g.fixed[i]) ledger_[i] += h * F;  // fixed grains pass their drag to their support
-    vsum_[i] += v;
+    if (free) ledger[i] += h * F;  // fixed grains pass their drag to their support
+    rf.vsum[i] += v;
+    if constexpr (Pressure) {
+      g.force[i] -= rf.pressure_k[i] * drift;  // the pressure gradient's part (ReturnFlow)
+      rf.drift_time[i] += h * drift;
+    }
   }
-  ++vsum_count_;
+}
+}  // namespace
+
+void Drag::add_grain_forces(System& sys) {
+  GrainSet& g = sys.grains;
+  ReturnFlow& rf = *rf_;
+  rf.answered = false;
+  if (!sys.fluid || k_.size() != g.size()) return;
+  const double h = eval_weight_ * sys.clock.dt;
+  const bool pressure =
+      coupling_state(sys).return_flow_pressure && rf.pressure_k.size() == g.size();
+  if (pressure) {
+    if (rf.drift_time.size() != g.size()) rf.drift_time.assign(g.size(), Vec3{});
+    answer<true>(g, rf, k_, uf_, ledger_, h);
+  } else {
+    answer<false>(g, rf, k_, uf_, ledger_, h);
+  }
+  rf.answered = pressure;
+  ++rf.count;
   eval_weight_ = 1.0;
+}
+
+void Drag::complete_grain_force(const System&, std::vector<Vec3>& f) const {
+  // The pressure's part of the return flow belongs to the pressure gradient's record.
+  const ReturnFlow& rf = *rf_;
+  if (!rf.answered) return;
+  for (std::size_t i = 0; i < f.size(); ++i) f[i] += rf.pressure_force(i);
 }
 
 StepLimit Drag::step_limit(const System& sys) const {
@@ -214,12 +257,14 @@ Vec3 Drag::pending_impulse(const System& sys) const {
 void Drag::probe(const System& sys, std::map<std::string, double>& out) const {
   Vec3 F;
   double kmax = 0;
+  const ReturnFlow& rf = *rf_;
+  // No evaluation yet in this interval (or a checkpoint from before the count): no drift.
+  const bool drifts = rf.count > 0 && rf.drag_k.size() == k_.size();
   for (std::size_t i = 0; i < k_.size() && i < sys.grains.size(); ++i) {
     const Vec3 v = sys.grains.motion_velocity(i);
-    // No evaluation yet in this interval (or a checkpoint from before the count): no drift.
     const Vec3 drift =
-        vsum_count_ > 0 ? (1.0 / static_cast<double>(vsum_count_)) * vsum_[i] - vseen_[i] : Vec3{};
-    F += k_[i] * (uf_[i] - v) - kr_[i] * drift;
+        drifts ? (1.0 / static_cast<double>(rf.count)) * rf.vsum[i] - rf.vseen[i] : Vec3{};
+    F += k_[i] * (uf_[i] - v) - (drifts ? rf.drag_k[i] : 0.0) * drift;
     kmax = std::max(kmax, k_[i]);
   }
   out["drag/force_x"] = F.x;
@@ -236,9 +281,15 @@ void Drag::save(StateWriter& w) const {
   w.put("drag/pending", flatten(pending_));
   w.put("drag/promised_dt", std::vector<double>{promised_dt_});
   w.put("drag/eval_weight", std::vector<double>{eval_weight_});
-  w.put("drag/vseen", flatten(vseen_));
-  w.put("drag/vsum", flatten(vsum_));
-  w.put("drag/vsum_count", std::vector<double>{static_cast<double>(vsum_count_)});
+  const ReturnFlow& rf = *rf_;
+  w.put("drag/vseen", flatten(rf.vseen));
+  w.put("drag/vsum", flatten(rf.vsum));
+  w.put("drag/vsum_count", std::vector<double>{static_cast<double>(rf.count)});
+  // The interval's coefficients too: the next fluid step's totals for the liquid are taken with
+  // them (grains_to_cells), before add_exchange replaces them.
+  w.put("drag/drift_time", flatten(rf.drift_time));
+  w.put("drag/return_drag_k", rf.drag_k);
+  w.put("drag/return_pressure_k", rf.pressure_k);
   if (self_) {
     w.put("drag/self_velocity", flatten(us_));
     self_->save(w, "drag/self_induced_");
@@ -247,6 +298,12 @@ void Drag::save(StateWriter& w) const {
 
 void Drag::load(const StateReader& r) {
   if (!r.has("drag/k")) return;
+  // Checkpoints before the one pass kept the pressure part's impulse under pressure_gradient/,
+  // as a total that cannot be split back into the grains' drift. Checked before anything is
+  // restored: a refused checkpoint leaves the effect as it was.
+  if (r.has("pressure_gradient/return_impulse") && !r.has("drag/drift_time"))
+    throw InputError("drag", "the checkpoint keeps the return flow's impulse in the older form",
+                     "restart from a checkpoint written by this version of bedshear, or rerun");
   k_ = r.get_real("drag/k");
   uf_ = unflatten(r.get_real("drag/uf"));
   vref_ = unflatten(r.get_real("drag/vref"));
@@ -256,31 +313,46 @@ void Drag::load(const StateReader& r) {
   // A restart evaluates no forces before its first step: the weight goes on as it was.
   eval_weight_ = r.get_real("drag/eval_weight").at(0);
   const std::size_t n = k_.size();
-  kr_.assign(n, 0.0);  // recomputed by add_exchange before the next grain force
-  vseen_.assign(n, {});
-  vsum_.assign(n, {});
-  vsum_count_ = 0;
-  if (r.has("drag/vsum")) {
-    vseen_ = unflatten(r.get_real("drag/vseen"));
-    vsum_ = unflatten(r.get_real("drag/vsum"));
-    vsum_count_ = static_cast<long long>(r.get_real("drag/vsum_count").at(0));
+  ReturnFlow& rf = *rf_;
+  rf.drag_k.assign(n, 0.0);  // recomputed by add_exchange before the next grain force
+  rf.pressure_k.clear();
+  if (r.has("drag/return_drag_k")) {
+    rf.drag_k = r.get_real("drag/return_drag_k");
+    rf.pressure_k = r.get_real("drag/return_pressure_k");
   }
+  rf.vseen.assign(n, {});
+  rf.vsum.assign(n, {});
+  rf.count = 0;
+  if (r.has("drag/vsum")) {
+    rf.vseen = unflatten(r.get_real("drag/vseen"));
+    rf.vsum = unflatten(r.get_real("drag/vsum"));
+    rf.count = static_cast<long long>(r.get_real("drag/vsum_count").at(0));
+  }
+  rf.drift_time.clear();
+  if (r.has("drag/drift_time")) rf.drift_time = unflatten(r.get_real("drag/drift_time"));
+  rf.impulse = {};
+  rf.liquid_z.clear();
   us_.assign(n, {});
   if (self_ && r.has("drag/self_velocity")) {
     us_ = unflatten(r.get_real("drag/self_velocity"));
     self_->load(r, "drag/self_induced_");
   }
-  if (uf_.size() != n || vref_.size() != n || vsum_.size() != n || vseen_.size() != n ||
-      ledger_.size() != n || pending_.size() != n || us_.size() != n)
+  if (uf_.size() != n || vref_.size() != n || rf.vsum.size() != n || rf.vseen.size() != n ||
+      ledger_.size() != n || pending_.size() != n || us_.size() != n || rf.drag_k.size() != n ||
+      (!rf.pressure_k.empty() && rf.pressure_k.size() != n) ||
+      (!rf.drift_time.empty() && rf.drift_time.size() != n))
     throw InputError("drag", "the saved drag arrays differ in length",
                      "restart from a checkpoint written by a run of this scene");
 }
 
 void Drag::reorder(System& /*sys*/, const Permutation& p) {
   permute(k_, p);
-  permute(kr_, p);
-  permute(vseen_, p);
-  permute(vsum_, p);
+  ReturnFlow& rf = *rf_;
+  permute(rf.drag_k, p);
+  permute(rf.pressure_k, p);
+  permute(rf.vseen, p);
+  permute(rf.vsum, p);
+  permute(rf.drift_time, p);
   permute(uf_, p);
   permute(vref_, p);
   permute(ledger_, p);

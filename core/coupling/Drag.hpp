@@ -30,12 +30,17 @@
 // (alpha -> 1), and the drag part's impulse reaches the liquid by the ledger.
 // docs/coupling.md, "Time stepping and stability".
 //
+// With a pressure-gradient force in the scene, the same pass over the grains applies the return
+// flow's pressure part too (ReturnFlow): the two parts share the running mean, and one pass
+// streams the grains' data once. The force record gives that part to the pressure gradient.
+//
 // With `self_induced`, the velocity the drag uses (on both sides) is the sampled one minus the
 // grain's own disturbance (SelfInducedBalachandar2019), held over the fluid step.
 #include <memory>
 
 #include "common/Params.hpp"
 #include "coupling/DragLaw.hpp"
+#include "coupling/ReturnFlow.hpp"
 #include "coupling/SelfInducedBalachandar2019.hpp"
 #include "sim/Effect.hpp"
 
@@ -47,10 +52,12 @@ class Drag final : public Effect {
   Drag(const Params& p, System& sys);
   std::string_view name() const override { return "drag"; }
   bool liquid_side() const override { return true; }
+  void grains_to_cells(System& sys) override;  // the return flow's totals of the interval
   void add_exchange(System& sys) override;
   void fluid_advanced(System& sys, double dt) override;
   void cells_to_grains(System& sys) override;
-  void add_grain_forces(System& sys) override;
+  void add_grain_forces(System& sys) override;  // with the pressure's part of the return flow
+  void complete_grain_force(const System& sys, std::vector<Vec3>& f) const override;  // less it
   StepLimit step_limit(const System& sys) const override;
   std::vector<std::string> advice(const System& sys) const override;
   void probe(const System& sys, std::map<std::string, double>& out) const override;
@@ -67,17 +74,16 @@ class Drag final : public Effect {
   Vec3 pending_impulse(const System& sys) const;
 
  private:
-  void resize(std::size_t n);
+  void resize(System& sys);
   std::unique_ptr<DragLaw> law_;
   bool two_way_ = true;
   bool implicit_return_ = true;
   std::unique_ptr<SelfInducedBalachandar2019> self_;  // null: the sampled velocity as it is
   std::vector<Vec3> us_;                              // its disturbance at each grain, m/s
   std::vector<double> k_;                             // K of each grain for this fluid step, N s/m
-  std::vector<double> kr_;     // K (1 - alpha)/alpha, the return flow's drag, N s/m
-  std::vector<Vec3> vseen_;    // mean grain velocity over the interval before the fluid step
-  std::vector<Vec3> vsum_;     // sum of the grain velocities of this interval's evaluations
-  long long vsum_count_ = 0;   // evaluations in vsum_
+  // The return flow's coefficients, velocities and running mean, published in the coupling
+  // state for the pressure-gradient force.
+  std::shared_ptr<ReturnFlow> rf_;
   std::vector<Vec3> uf_;       // fluid velocity at each grain, m/s
   std::vector<Vec3> vref_;     // grain velocity the liquid's drag used, m/s
   std::vector<Vec3> ledger_;   // impulse given to each grain since the last fluid step, N s

@@ -12,36 +12,31 @@ namespace bedshear {
 class PressureGradientForce final : public Effect {
  public:
   static SectionSchema schema();
-  PressureGradientForce(const Params&, System&) {}
+  // Asks the drag for the return flow's pressure part (CouplingState::return_flow_pressure).
+  PressureGradientForce(const Params&, System& sys);
   std::string_view name() const override { return "pressure_gradient"; }
   bool liquid_side() const override { return true; }
   void add_exchange(System& sys) override;
   void fluid_advanced(System& sys, double dt) override;
   void cells_to_grains(System& sys) override;
-  void hold_grain_forces(System& sys) override;              // -V_p grad p
-  void add_grain_forces(System& sys) override;               // the return flow's answer
-  void reorder(System& sys, const Permutation& p) override;  // the per-grain arrays follow
+  void hold_grain_forces(System& sys) override;  // -V_p grad p
+  // The return flow's answer is applied by the drag's pass over the grains (ReturnFlow); the
+  // record gives it to this force.
+  void complete_grain_force(const System& sys, std::vector<Vec3>& f) const override;
+  void reorder(System& sys, const Permutation& p) override;  // grad p at the grains follows
   void probe(const System& sys, std::map<std::string, double>& out) const override;
   void save(StateWriter& w) const override;
   void load(const StateReader& r) override;
   // The return flow's impulse given to the grains that the liquid has not yet taken, N s.
-  Vec3 pending_impulse() const { return impulse_; }
+  Vec3 pending_impulse(const System& sys) const;
   GrainForce grain_force() const override {
     return {"force_pressure", "fluid", "pressure-gradient force -V_p grad p on each grain"};
   }
 
  private:
-  std::vector<Vec3> grad_p_;      // at each grain, Pa/m
-  std::vector<double> kr_;        // the return flow's pressure answer, N s/m (empty: lagged)
-  std::vector<Vec3> vref_;        // the velocity it answers from, m/s
-  std::vector<Vec3> vsum_;        // sum of the grains' velocities over this interval, m/s
-  std::vector<double> kl_;        // the return flow's drag coefficient, N s/m (empty: lagged)
-  std::vector<double> liquid_z_;  // that drag's z impulse owed to the liquid, N s
-  long long vcount_ = 0;          // evaluations in vsum_
-  Vec3 impulse_;                  // of that answer since the last fluid step, N s
-  double eval_weight_ = 0.5;      // the first force evaluation of a run is half-applied by Verlet
-  double given_z_ = 0;            // z impulse of that answer over the finished fluid steps, N s
-  double given_liquid_z_ = 0;     // liquid_z_ over the finished fluid steps, N s
+  std::vector<Vec3> grad_p_;   // at each grain, Pa/m
+  double given_z_ = 0;         // z impulse of the return flow's answer over the finished steps, N s
+  double given_liquid_z_ = 0;  // the z impulse handed to the liquid over the finished steps, N s
 };
 
 }  // namespace bedshear

@@ -10,13 +10,7 @@
 #include <map>
 
 #include "coupling/CouplingState.hpp"
-#include "coupling/Drag.hpp"
-#include "coupling/PressureGradientForce.hpp"
-#include "coupling/VoidFraction.hpp"
-#include "sim/MakeEffect.hpp"
-#include "sim/Simulation.hpp"
-#include "tests/coupling/MockLiquid.hpp"
-#include "tests/coupling/TestGrains.hpp"
+#include "tests/coupling/ReturnFlowScene.hpp"
 
 namespace bedshear {
 namespace {
@@ -30,21 +24,7 @@ struct Impulses {
 // on the grains: buoyancy alone lifts them, faster in each interval, so every grain drifts
 // upwards and every grain's return-flow impulse has the same sign.
 Impulses released_grains(const std::string& return_flow) {
-  const Grid grid = Grid::box({0, 0, 0}, {0.012, 0.009, 0.015}, 6, 5, 7, 1.5, true);
-  System sys;
-  sys.domain.lo = grid.lo;
-  sys.domain.hi = grid.hi;
-  sys.domain.periodic[0] = sys.domain.periodic[1] = true;
-  sys.grains = test::random_grains(grid, 120, 0.002, 3);
-  sys.gravity = {0, 0, -9.81};
-  sys.clock.dt = 2e-5;
-  sys.clock.coupling_interval = 10;
-  std::vector<std::unique_ptr<Effect>> effects;
-  effects.push_back(std::make_unique<test::MockLiquid>(sys, grid, true));
-  effects.push_back(make_effect<VoidFraction>(sys, {{"kernel", std::string("gaussian")}}));
-  effects.push_back(make_effect<Drag>(sys, {{"return_flow", return_flow}}));
-  effects.push_back(make_effect<PressureGradientForce>(sys));
-  Simulation sim(std::move(sys), std::move(effects));
+  Simulation sim = test::grains_in_return_flow(true, return_flow, true);
   sim.initialise();
   Impulses r;
   // Each step opens with a fluid step, which fixes each grain's alpha; the bounds are taken from

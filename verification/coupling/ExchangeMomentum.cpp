@@ -75,7 +75,7 @@ CaseResult exchange_momentum(const Options& opt) {
         }
         p -= drag->pending_impulse(s).x;
         if (vme) p -= vme->pending_impulse(s, vs).x;
-        if (pgf) p -= pgf->pending_impulse().x;
+        if (pgf) p -= pgf->pending_impulse(s).x;
         return p;
       };
       const double p0 = total();

@@ -49,7 +49,7 @@ Vec3 MomentumBudget::total() const {
     p -= vm->pending_impulse(s, vs);
   // Its z part is given to nobody (the walls hold the pressure along z): only x and y pend.
   if (auto* pg = dynamic_cast<PressureGradientForce*>(sim_.find("pressure_gradient"))) {
-    const Vec3 j = pg->pending_impulse();
+    const Vec3 j = pg->pending_impulse(s);
     p.x -= j.x;
     p.y -= j.y;
   }
