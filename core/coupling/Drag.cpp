@@ -148,14 +148,14 @@ void answer(GrainSet& g, ReturnFlow& rf, const std::vector<double>& k, const std
             std::vector<Vec3>& ledger, double h) {
   const double mean = 1.0 / static_cast<double>(rf.count + 1);
   for (std::size_t i = 0; i < g.size(); ++i) {
-    const bool held = g.fixed[i] == GrainSet::kHeld, free = g.fixed[i] == GrainSet::kFree;
+    const bool held = g.fixed[i] == GrainSet::kHeld, loose = g.fixed[i] == GrainSet::kFree;
     const Vec3 v = held ? Vec3{} : g.velocity[i];  // motion_velocity
     // The answer follows the interval's running mean: the return flow answers the grains'
     // drift, not their rattling within it (which the liquid at the fluid step cannot see).
     const Vec3 drift = mean * (rf.vsum[i] + v) - rf.vseen[i];
     const Vec3 F = k[i] * (uf[i] - v) - rf.drag_k[i] * drift;
     g.force[i] += F;
-    if (free) ledger[i] += h * F;  // fixed grains pass their drag to their support
+    if (loose) ledger[i] += h * F;  // fixed grains pass their drag to their support
     rf.vsum[i] += v;
     if constexpr (Pressure) {
       g.force[i] -= rf.pressure_k[i] * drift;  // the pressure gradient's part (ReturnFlow)
