@@ -127,7 +127,7 @@ void Drag::grains_to_cells(System&) {
   rf.impulse = rf.pending_impulse();
   rf.liquid_z.assign(rf.drift_time.size(), 0.0);
   for (std::size_t i = 0; i < rf.drift_time.size() && i < rf.drag_k.size(); ++i)
-    rf.liquid_z[i] = -rf.drag_k[i] * rf.drift_time[i].z;
+    rf.liquid_z[i] = rf.owed_liquid_z(i);
   std::fill(rf.drift_time.begin(), rf.drift_time.end(), Vec3{});
 }
 

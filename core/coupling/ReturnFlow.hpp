@@ -47,11 +47,13 @@ struct ReturnFlow {
       for (std::size_t i = 0; i < drift_time.size(); ++i) j -= pressure_k[i] * drift_time[i];
     return j;
   }
-  // The drag part's z impulse owed to the liquid over this interval so far, N s.
+  // The drag part's z impulse owed to the liquid for grain i over this interval so far, N s.
+  double owed_liquid_z(std::size_t i) const { return -drag_k[i] * drift_time[i].z; }
+  // The same summed over the grains, N s.
   double pending_liquid_z() const {
     double z = 0;
     if (drag_k.size() == drift_time.size())
-      for (std::size_t i = 0; i < drift_time.size(); ++i) z -= drag_k[i] * drift_time[i].z;
+      for (std::size_t i = 0; i < drift_time.size(); ++i) z += owed_liquid_z(i);
     return z;
   }
 };
