@@ -27,24 +27,29 @@ void PeriodicXSolver::factor(const SpMat& M, int nx, std::size_t lines, double p
   if (nx >= 2)
     for (Eigen::Index q = 0; q < L; ++q) K2.coeffRef(q, q) -= 2 * ax[q];
 
-  // Real orthonormal Fourier basis.
-  Q_.resize(nx, nx);
+  // Real orthonormal Fourier basis, cosines (with the mean and, for even nx, the Nyquist mode)
+  // before sines. A cosine takes the same value at i and nx - i and a sine the opposite, so each
+  // transform acts on the line folded at x = 0, half the size (fold / unfold).
+  nc_ = nx / 2 + 1;
+  ns_ = nx - nc_;
+  Ce_.resize(nc_, nc_);
+  So_.resize(ns_, ns_);
   wave_.assign(static_cast<std::size_t>(nx), 0);
   const double pi = std::numbers::pi;
-  for (int i = 0; i < nx; ++i) Q_(i, 0) = 1 / std::sqrt(double(nx));
-  int col = 1;
-  for (int m = 1; 2 * m < nx; ++m) {
-    for (int i = 0; i < nx; ++i) {
-      Q_(i, col) = std::sqrt(2.0 / nx) * std::cos(2 * pi * m * i / nx);
-      Q_(i, col + 1) = std::sqrt(2.0 / nx) * std::sin(2 * pi * m * i / nx);
+  for (int i = 0; i < nc_; ++i)
+    for (int m = 0; m < nc_; ++m) {
+      if (m == 0)
+        Ce_(i, m) = 1 / std::sqrt(double(nx));
+      else if (2 * m == nx)
+        Ce_(i, m) = (i % 2 ? -1.0 : 1.0) / std::sqrt(double(nx));
+      else
+        Ce_(i, m) = std::sqrt(2.0 / nx) * std::cos(2 * pi * m * i / nx);
     }
-    wave_[col] = wave_[col + 1] = m;
-    col += 2;
-  }
-  if (nx % 2 == 0 && nx >= 2) {
-    for (int i = 0; i < nx; ++i) Q_(i, col) = (i % 2 ? -1.0 : 1.0) / std::sqrt(double(nx));
-    wave_[col] = nx / 2;
-  }
+  for (int i = 1; i <= ns_; ++i)
+    for (int m = 1; m <= ns_; ++m)
+      So_(i - 1, m - 1) = std::sqrt(2.0 / nx) * std::sin(2 * pi * m * i / nx);
+  for (int m = 0; m < nc_; ++m) wave_[static_cast<std::size_t>(m)] = m;
+  for (int m = 1; m <= ns_; ++m) wave_[static_cast<std::size_t>(nc_ + m - 1)] = m;
 
   // The modes' operators share the pattern of K2 (diagonal entries only change), and so do the
   // operators of the next call on the same grid: the symbolic analysis (ordering, elimination
@@ -80,30 +85,52 @@ void PeriodicXSolver::factor(const SpMat& M, int nx, std::size_t lines, double p
   modes_.build(lanes);
 }
 
-void PeriodicXSolver::solve(const double* b, double* x) const {
+void PeriodicXSolver::forward(const double* b) const {
   const auto L = static_cast<Eigen::Index>(lines_);
-  Eigen::Map<const Eigen::MatrixXd> B(b, nx_, L);
-  Eigen::Map<Eigen::MatrixXd> X(x, nx_, L);
-  hat_.noalias() = B.transpose() * Q_;  // lines x modes: each mode a contiguous column
+  fe_.resize(nc_, L);
+  fo_.resize(ns_, L);
+  for (Eigen::Index l = 0; l < L; ++l) {
+    const double* line = b + l * nx_;
+    fe_(0, l) = line[0];
+    for (int i = 1; i <= ns_; ++i) {
+      fe_(i, l) = line[i] + line[nx_ - i];
+      fo_(i - 1, l) = line[i] - line[nx_ - i];
+    }
+    if (nc_ > ns_ + 1) fe_(nc_ - 1, l) = line[nc_ - 1];  // even nx: the middle of the line
+  }
+  hat_.resize(L, nx_);  // lines x modes: each mode a contiguous column
+  hat_.leftCols(nc_).noalias() = fe_.transpose() * Ce_;
+  hat_.rightCols(ns_).noalias() = fo_.transpose() * So_;
+}
+
+void PeriodicXSolver::inverse(double* x) const {
+  const auto L = static_cast<Eigen::Index>(lines_);
+  fe_.noalias() = Ce_ * hat_.leftCols(nc_).transpose();
+  fo_.noalias() = So_ * hat_.rightCols(ns_).transpose();
+  for (Eigen::Index l = 0; l < L; ++l) {
+    double* line = x + l * nx_;
+    line[0] = fe_(0, l);
+    for (int i = 1; i <= ns_; ++i) {
+      line[i] = fe_(i, l) + fo_(i - 1, l);
+      line[nx_ - i] = fe_(i, l) - fo_(i - 1, l);
+    }
+    if (nc_ > ns_ + 1) line[nc_ - 1] = fe_(nc_ - 1, l);
+  }
+}
+
+void PeriodicXSolver::solve(const double* b, double* x) const {
+  forward(b);
   modes_.solve(hat_.data());
-  X.noalias() = Q_ * hat_.transpose();
+  inverse(x);
 }
 
 void PeriodicXSolver::solve_per_mode(const double* b, double* x) const {
-  const auto L = static_cast<Eigen::Index>(lines_);
-  Eigen::Map<const Eigen::MatrixXd> B(b, nx_, L);
-  Eigen::Map<Eigen::MatrixXd> X(x, nx_, L);
-  hat_.noalias() = B.transpose() * Q_;
-  // The cosine and sine columns of a wavenumber are adjacent and share a factor: solved as one
-  // two-column block (column by column inside, so the same bits as two solves).
-  for (int m = 0; m < nx_;) {
-    int k = 1;
-    while (m + k < nx_ && wave_[m + k] == wave_[m]) ++k;
-    auto block = hat_.middleCols(m, k);
-    block = fac_[wave_[m]]->solve(block);
-    m += k;
+  forward(b);
+  for (int m = 0; m < nx_; ++m) {
+    auto column = hat_.col(m);
+    column = fac_[static_cast<std::size_t>(wave_[static_cast<std::size_t>(m)])]->solve(column);
   }
-  X.noalias() = Q_ * hat_.transpose();
+  inverse(x);
 }
 
 void PeriodicXSolver::add_pin(std::vector<Eigen::Triplet<double>>& t, int nx, double pin) {

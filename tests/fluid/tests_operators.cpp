@@ -40,17 +40,21 @@ TEST(FluidOperators, ViscousMatrixSymmetricAndExactForLinearProfile) {
   EXPECT_LT(r.cwiseAbs().maxCoeff(), 1e-13 * op2.K.diagonal().maxCoeff());
 }
 
+// Odd and even nx (the even ones have a Nyquist mode, the folded line a middle point), one and two
+// cells (no sine mode) and the paper's 42.
 TEST(FluidOperators, PeriodicXSolverInvertsItsOperator) {
-  const MacOperators ops(paper_grid(7, 5, 6, 2.0));
-  const Eigen::Index n = ops.length(1);
-  SpMat M = 0.3 * SpMat(ops.K.block(ops.begin(1), ops.begin(1), n, n));
-  M += SpMat(ops.volume.segment(ops.begin(1), n).asDiagonal());
-  PeriodicXSolver s;
-  s.factor(M, 7, ops.lay.lines(1));
-  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -1, 2).array().sin();
-  Eigen::VectorXd x(n);
-  s.solve(b.data(), x.data());
-  EXPECT_LT((M * x - b).norm(), 1e-12 * b.norm());
+  for (const int nx : {1, 2, 3, 7, 8, 42}) {
+    const MacOperators ops(paper_grid(nx, 5, 6, 2.0));
+    const Eigen::Index n = ops.length(1);
+    SpMat M = 0.3 * SpMat(ops.K.block(ops.begin(1), ops.begin(1), n, n));
+    M += SpMat(ops.volume.segment(ops.begin(1), n).asDiagonal());
+    PeriodicXSolver s;
+    s.factor(M, nx, ops.lay.lines(1));
+    const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -1, 2).array().sin();
+    Eigen::VectorXd x(n);
+    s.solve(b.data(), x.data());
+    EXPECT_LT((M * x - b).norm(), 1e-12 * b.norm()) << "nx " << nx;
+  }
 }
 
 TEST(FluidOperators, ProjectionSatisfiesVariableAlphaContinuity) {
