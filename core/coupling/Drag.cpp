@@ -75,7 +75,10 @@ void Drag::add_exchange(System& sys) {
   for (std::size_t i = 0; i < g.size(); ++i) {
     // What the grain got during the last interval minus what the liquid gave for it.
     if (!g.fixed[i]) pending_[i] += ledger_[i] - (promised_dt_ * k_[i]) * (uf_[i] - vref_[i]);
-    const double a = std::clamp(w.sample(i, f.alpha), 1e-6, 1.0);
+    double alpha = 0;
+    Vec3 u_sampled;
+    w.sample(i, f.alpha, alpha, f.u, u_sampled);
+    const double a = std::clamp(alpha, 1e-6, 1.0);
     if (self_) {
       const double s2 = spread_variance(w, i, g.position[i], f.grid);
       // The grain pushed the liquid with minus the drag it received over the interval.
@@ -85,7 +88,7 @@ void Drag::add_exchange(System& sys) {
       us_[i] = self_->velocity(i, s2, f.density, a);
     }
     ledger_[i] = {};
-    const Vec3 u = w.sample(i, f.u) - us_[i];
+    const Vec3 u = u_sampled - us_[i];
     // The liquid's continuity saw the grains move over the last interval (alpha's change), so
     // the return flow it drives answers their mean velocity then, not v(t_n).
     rf.vseen[i] =

@@ -37,12 +37,14 @@ void GrainWeights::append(const std::vector<std::size_t>& cells, const std::vect
 }
 
 void GrainWeights::set_cell_volumes(const std::vector<double>& cell_volume) {
-  // Appended, not resized and overwritten: clear() keeps the capacity, and a resize would first
-  // zero every entry (about 8 MB a fluid step for the paper's bed).
-  weight_over_volume.clear();
-  weight_over_volume.reserve(weight.size());
-  for (std::size_t e = 0; e < weight.size(); ++e)
-    weight_over_volume.push_back(weight[e] / cell_volume[cell[e]]);
+  // Sized, then written by index: a loop of appends cannot be vectorised, and the zeroing of the
+  // resize is a memset, cheaper than the appends' checks.
+  weight_over_volume.resize(weight.size());
+  const CellIndex* c = cell.data();
+  const double* w = weight.data();
+  const double* v = cell_volume.data();
+  double* out = weight_over_volume.data();
+  for (std::size_t e = 0; e < weight.size(); ++e) out[e] = w[e] / v[c[e]];
 }
 
 }  // namespace bedshear

@@ -38,6 +38,20 @@ struct GrainWeights {
     for (std::size_t e = start[i]; e < start[i + 1]; ++e) s += weight[e] * f[cell[e]];
     return s;
   }
+  // Two kernel averages at grain i in one pass: each takes the same additions in the same order
+  // as sample() alone.
+  template <class A, class B>
+  void sample(std::size_t i, const std::vector<A>& fa, A& sa, const std::vector<B>& fb,
+              B& sb) const {
+    A a{};
+    B b{};
+    for (std::size_t e = start[i]; e < start[i + 1]; ++e) {
+      a += weight[e] * fa[cell[e]];
+      b += weight[e] * fb[cell[e]];
+    }
+    sa = a;
+    sb = b;
+  }
   // Divides once per fluid step what every spread of the step would divide again.
   void set_cell_volumes(const std::vector<double>& cell_volume);
   void check_volumes() const {

@@ -107,15 +107,27 @@ void VoidFractionKernelGaussian::weights(const Grid& grid, const GrainSet& g,
     weights_1d(fy, grid.periodic_y, p.y, s, cut, ay, cy, wy);
     weights_1d(grid.zf, false, p.z, s, cut, az, cz, wz);
     // Each 1-D list is increasing, so the tensor product lists each cell once in increasing
-    // order: appended as GrainWeights::append would, without its copy and check.
+    // order: appended as GrainWeights::append would, without its copy and check, and written in
+    // place (a product that underflows to zero is dropped by not advancing).
+    const std::size_t first = out.cell.size();
+    const std::size_t most = cx.size() * cy.size() * cz.size();
+    out.cell.resize(first + most);
+    out.weight.resize(first + most);
+    GrainWeights::CellIndex* cell = out.cell.data() + first;
+    double* weight = out.weight.data() + first;
+    std::size_t n = 0;
     for (std::size_t c = 0; c < cz.size(); ++c)
-      for (std::size_t b = 0; b < cy.size(); ++b)
+      for (std::size_t b = 0; b < cy.size(); ++b) {
+        const std::size_t row = grid.index(0, cy[b], cz[c]);
         for (std::size_t a = 0; a < cx.size(); ++a) {
           const double wc = wx[a] * wy[b] * wz[c];
-          if (wc == 0.0) continue;
-          out.cell.push_back(static_cast<GrainWeights::CellIndex>(grid.index(cx[a], cy[b], cz[c])));
-          out.weight.push_back(wc);
+          cell[n] = static_cast<GrainWeights::CellIndex>(row + static_cast<std::size_t>(cx[a]));
+          weight[n] = wc;
+          n += wc != 0.0 ? 1 : 0;
         }
+      }
+    out.cell.resize(first + n);
+    out.weight.resize(first + n);
     out.start.push_back(out.cell.size());
   }
 }

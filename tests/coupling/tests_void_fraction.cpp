@@ -231,5 +231,66 @@ TEST(VoidFractionKernelGaussian, TouchedCellsGiveThePlainSumsBits) {
       }
 }
 
+// The Gaussian kernel writes its tensor product in place (speed work): it must list the cells and
+// weights GrainWeights::append gives for the product of the 1-D weights, bit for bit; the volumes'
+// division and the two-field sample are checked against their plain forms on the same weights.
+TEST(VoidFractionKernelGaussian, InPlaceTensorProductGivesTheAppendsBits) {
+  const Grid grid = Grid::box({0, 0, 0}, {0.012, 0.009, 0.015}, 8, 6, 10, 2.0);
+  const GrainSet g = test::random_grains(grid, 60, 0.003);
+  const double width = 0.5, cutoff = 3.0;
+  GrainWeights fast, plain;
+  VoidFractionKernelGaussian(width, cutoff).weights(grid, g, fast);
+  auto faces = [](double lo, double hi, int n) {
+    std::vector<double> f(static_cast<std::size_t>(n) + 1);
+    for (int k = 0; k <= n; ++k) f[k] = lo + (hi - lo) * k / n;
+    f[n] = hi;
+    return f;
+  };
+  const auto fx = faces(grid.lo.x, grid.hi.x, grid.nx), fy = faces(grid.lo.y, grid.hi.y, grid.ny);
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    const double s = width * 2 * g.radius[i];
+    std::vector<int> cx, cy, cz;
+    std::vector<double> wx, wy, wz;
+    VoidFractionKernelGaussian::weights_1d(fx, grid.periodic_x, g.position[i].x, s, cutoff * s, cx,
+                                           wx);
+    VoidFractionKernelGaussian::weights_1d(fy, grid.periodic_y, g.position[i].y, s, cutoff * s, cy,
+                                           wy);
+    VoidFractionKernelGaussian::weights_1d(grid.zf, false, g.position[i].z, s, cutoff * s, cz, wz);
+    std::vector<std::size_t> cells;
+    std::vector<double> w;
+    for (std::size_t c = 0; c < cz.size(); ++c)
+      for (std::size_t b = 0; b < cy.size(); ++b)
+        for (std::size_t a = 0; a < cx.size(); ++a) {
+          cells.push_back(grid.index(cx[a], cy[b], cz[c]));
+          w.push_back(wx[a] * wy[b] * wz[c]);
+        }
+    plain.append(cells, w);
+  }
+  ASSERT_EQ(fast.start, plain.start);
+  ASSERT_EQ(fast.cell, plain.cell);
+  for (std::size_t e = 0; e < plain.weight.size(); ++e) ASSERT_EQ(fast.weight[e], plain.weight[e]);
+
+  const auto vol = volumes(grid);
+  fast.set_cell_volumes(vol);
+  ASSERT_EQ(fast.weight_over_volume.size(), fast.weight.size());
+  for (std::size_t e = 0; e < fast.weight.size(); ++e)
+    ASSERT_EQ(fast.weight_over_volume[e], fast.weight[e] / vol[fast.cell[e]]);
+
+  std::vector<double> alpha(grid.cells());
+  std::vector<Vec3> u(grid.cells());
+  for (std::size_t c = 0; c < grid.cells(); ++c) {
+    alpha[c] = 0.4 + 0.5 * std::sin(0.7 * static_cast<double>(c));
+    u[c] = {std::cos(0.3 * static_cast<double>(c)), 0.1 * static_cast<double>(c % 7), -0.2};
+  }
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    double a = 0;
+    Vec3 v;
+    fast.sample(i, alpha, a, u, v);
+    ASSERT_EQ(a, fast.sample(i, alpha)) << "grain " << i;
+    const Vec3 v1 = fast.sample(i, u);
+    ASSERT_TRUE(v.x == v1.x && v.y == v1.y && v.z == v1.z) << "grain " << i;
+  }
+}
+
 }  // namespace
 }  // namespace bedshear
