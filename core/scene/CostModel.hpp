@@ -21,9 +21,9 @@
 namespace bedshear {
 
 struct CostConstants {
-  double grain_step = 1.01e-7;          // c_grain, s per grain and DEM step
-  double cell_step = 2.33e-6;           // c_cell, s per cell and fluid step
-  double coupled_grain_step = 2.15e-6;  // c_coupled_grain, s per grain and fluid step
+  double grain_step = 8.7e-8;           // c_grain, s per grain and DEM step
+  double cell_step = 1.2e-6;            // c_cell, s per cell and fluid step
+  double coupled_grain_step = 1.67e-6;  // c_coupled_grain, s per grain and fluid step
   double base_bytes = 6.94e7;           // b_base: the executable, libraries, HDF5 buffers
   double grain_bytes = 2.11e3;          // b_grain: grain arrays, contact list and histories
   double cell_bytes = 5.23e3;           // b_cell: fields, solver vectors and factorisations
