@@ -75,6 +75,35 @@ void Walls::setup(System& sys) {
   near_.clear();  // listed again at the next evaluation
 }
 
+namespace {
+
+// A plane's listed grains are a sparse, increasing subset of the Morton order (the floor's layer
+// comes in runs between the layers above it), which the hardware prefetcher does not follow on a
+// bed larger than the cache: what the offer and the evaluation read of a grain is requested this
+// many grains ahead. Measured at 100 000 grains, the walls' time a third less; at 1 000, within
+// the noise (docs/dem.md, "Cost per grain-step"). A hint only: it changes no result.
+constexpr std::size_t kPrefetchAhead = 16;
+
+// Inlined where it is used: a call to a function that only prefetches is one without effects,
+// which the optimiser removes.
+[[gnu::always_inline]] inline void prefetch_grain(const GrainSet& g, const Vec3* ve, const Vec3* we,
+                                                  const ContactSlots& slots, std::size_t i,
+                                                  std::size_t slot) {
+  __builtin_prefetch(&g.position[i]);
+  __builtin_prefetch(&g.radius[i]);
+  __builtin_prefetch(&ve[i]);
+  __builtin_prefetch(&we[i]);
+  __builtin_prefetch(&g.velocity[i]);
+  __builtin_prefetch(&g.omega[i]);
+  __builtin_prefetch(&g.mass[i]);
+  __builtin_prefetch(&slots.touch[slot]);
+  __builtin_prefetch(&slots.xi[slot]);
+  __builtin_prefetch(&g.force[i], 1);
+  __builtin_prefetch(&g.torque[i], 1);
+}
+
+}  // namespace
+
 void Walls::add_grain_forces(System& sys) {
   GrainSet& g = sys.grains;
   const std::size_t n = g.size();
@@ -131,6 +160,10 @@ void Walls::add_grain_forces(System& sys) {
     const std::int32_t* listed = near_[p].data();
     for (std::size_t q = 0; q < count; ++q) {
       const std::size_t i = everyone ? q : static_cast<std::size_t>(listed[q]);
+      if (!everyone && q + kPrefetchAhead < count) {
+        const auto ahead = static_cast<std::size_t>(listed[q + kPrefetchAhead]);
+        prefetch_grain(g, ve, we_, slots_, ahead, ahead * nw + p);
+      }
       const double r = g.radius[i];
       const double gap = sign * ((&g.position[i].x)[axis] - origin);
       const std::size_t s = i * nw + p;
