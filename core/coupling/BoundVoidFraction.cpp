@@ -149,7 +149,8 @@ std::vector<std::pair<std::size_t, Row>> plan(const Grid& grid, const std::vecto
 
 BoundReport bound_void_fraction(const Grid& grid, const GrainSet& g,
                                 const std::vector<double>& cell_volume, double alpha_min,
-                                GrainWeights& w, GrainWeights& scratch) {
+                                GrainWeights& w, GrainWeights& scratch,
+                                std::vector<double>& solid) {
   BoundReport report;
   report.entries_in = report.entries = w.cell.size();
   const std::size_t n = grid.cells();
@@ -165,8 +166,8 @@ BoundReport bound_void_fraction(const Grid& grid, const GrainSet& g,
   // 1. Plan on the cell field alone, then 2. map each grain's weights through it once: a
   // grain's share in an over-full cell moves as the cell's solid does, so every grain's weights
   // still sum to 1 and define the bounded alpha exactly.
-  const std::vector<std::pair<std::size_t, Row>> rows =
-      plan(grid, cap, solid_volume(g, w, n), report.moved);
+  solid = solid_volume(g, w, n);
+  const std::vector<std::pair<std::size_t, Row>> rows = plan(grid, cap, solid, report.moved);
   if (rows.empty()) return report;
   report.sweeps = 1;
   std::vector<int> row_of(n, -1);
@@ -217,6 +218,7 @@ BoundReport bound_void_fraction(const Grid& grid, const GrainSet& g,
   }
   report.entries = out.cell.size();
   std::swap(w, out);
+  solid = solid_volume(g, w, n);
   return report;
 }
 
@@ -224,7 +226,8 @@ BoundReport bound_void_fraction(const Grid& grid, const GrainSet& g,
                                 const std::vector<double>& cell_volume, double alpha_min,
                                 GrainWeights& w) {
   GrainWeights scratch;
-  return bound_void_fraction(grid, g, cell_volume, alpha_min, w, scratch);
+  std::vector<double> solid;
+  return bound_void_fraction(grid, g, cell_volume, alpha_min, w, scratch, solid);
 }
 
 }  // namespace bedshear

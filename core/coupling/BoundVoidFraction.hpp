@@ -25,10 +25,12 @@ struct BoundReport {
 
 // Throws NumericalError when the grains hold more than (1 - alpha_min) of the whole grid.
 // `scratch` (any content) keeps its memory for the next call: the time loop calls this every
-// fluid step, and fresh weight arrays of a 10 000-grain bed cost page faults each time.
+// fluid step, and fresh weight arrays of a 10 000-grain bed cost page faults each time. `solid`
+// returns the solid volume per cell of the weights as they return (solid_volume), which the
+// bound has at hand when it moves nothing.
 BoundReport bound_void_fraction(const Grid& grid, const GrainSet& g,
                                 const std::vector<double>& cell_volume, double alpha_min,
-                                GrainWeights& w, GrainWeights& scratch);
+                                GrainWeights& w, GrainWeights& scratch, std::vector<double>& solid);
 BoundReport bound_void_fraction(const Grid& grid, const GrainSet& g,
                                 const std::vector<double>& cell_volume, double alpha_min,
                                 GrainWeights& w);

@@ -2,6 +2,7 @@
 add_library(bedshear_coupling
   CouplingState.cpp
   GrainWeights.cpp
+  GrainSamples.cpp
   BoundVoidFraction.cpp
   VoidFractionCentre.cpp
   VoidFractionDivided.cpp

@@ -40,13 +40,32 @@ const GrainWeights& grain_weights(System& sys) {
     s.kernel->weights(grid, sys.grains, s.weights);
   else
     VoidFractionCentre().weights(grid, sys.grains, s.weights);
-  if (s.bound && s.alpha_min > 0)
+  const bool bounded = s.bound && s.alpha_min > 0;
+  if (bounded)
     s.bound_report = bound_void_fraction(grid, sys.grains, cell_volumes(sys), s.alpha_min,
-                                         s.weights, s.bound_scratch);
+                                         s.weights, s.bound_scratch, s.solid);
   s.weights.set_cell_volumes(cell_volumes(sys));
   s.weights_step = sys.clock.step;
   s.weights_ids = sys.grains.id;
+  ++s.weights_version;
+  if (bounded) s.solid_version = s.weights_version;
   return s.weights;
+}
+
+const std::vector<double>& solid_in_cells(System& sys) {
+  const GrainWeights& w = grain_weights(sys);
+  CouplingState& s = coupling_state(sys);
+  if (s.solid_version != s.weights_version) {
+    s.solid = solid_volume(sys.grains, w, sys.fluid->grid.cells());
+    s.solid_version = s.weights_version;
+  }
+  return s.solid;
+}
+
+const std::vector<Vec3>& fluid_at_grains(System& sys, GrainSamples::Field field) {
+  const GrainWeights& w = grain_weights(sys);
+  CouplingState& s = coupling_state(sys);
+  return s.samples.at(w, s.weights_version, *sys.fluid, field);
 }
 
 }  // namespace bedshear

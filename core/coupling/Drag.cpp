@@ -138,9 +138,9 @@ void Drag::cells_to_grains(System& sys) {
   const GrainSet& g = sys.grains;
   resize(sys);
   if (g.empty()) return;
-  const GrainWeights& w = grain_weights(sys);
   // The velocity the liquid's drag acted on: the grains then get exactly the opposite.
-  for (std::size_t i = 0; i < g.size(); ++i) uf_[i] = w.sample(i, sys.fluid->u_exchange) - us_[i];
+  const std::vector<Vec3>& u = fluid_at_grains(sys, &FluidField::u_exchange);
+  for (std::size_t i = 0; i < g.size(); ++i) uf_[i] = u[i] - us_[i];
 }
 
 namespace {

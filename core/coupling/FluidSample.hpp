@@ -7,12 +7,12 @@
 
 namespace bedshear {
 
-inline void sample_at_grains(System& sys, const std::vector<Vec3>& field, std::vector<Vec3>& out) {
-  const GrainSet& g = sys.grains;
-  out.assign(g.size(), {});
-  if (g.empty()) return;
-  const GrainWeights& w = grain_weights(sys);
-  for (std::size_t i = 0; i < g.size(); ++i) out[i] = w.sample(i, field);
+inline void sample_at_grains(System& sys, GrainSamples::Field field, std::vector<Vec3>& out) {
+  if (sys.grains.empty()) {
+    out.clear();
+    return;
+  }
+  out = fluid_at_grains(sys, field);
 }
 
 }  // namespace bedshear

@@ -74,7 +74,7 @@ void PressureGradientForce::probe(const System& sys, std::map<std::string, doubl
 }
 
 void PressureGradientForce::cells_to_grains(System& sys) {
-  sample_at_grains(sys, sys.fluid->grad_p, grad_p_);
+  sample_at_grains(sys, &FluidField::grad_p, grad_p_);
 }
 
 void PressureGradientForce::hold_grain_forces(System& sys) {

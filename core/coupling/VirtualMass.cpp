@@ -62,7 +62,7 @@ void VirtualMass::fluid_advanced(System&, double) {
 }
 
 void VirtualMass::cells_to_grains(System& sys) {
-  sample_at_grains(sys, sys.fluid->dudt, dudt_);
+  sample_at_grains(sys, &FluidField::dudt, dudt_);
 }
 
 void VirtualMass::hold_grain_forces(System& sys) {

@@ -9,7 +9,7 @@ SectionSchema ViscousForce::schema() {
 }
 
 void ViscousForce::cells_to_grains(System& sys) {
-  sample_at_grains(sys, sys.fluid->div_tau, div_tau_);
+  sample_at_grains(sys, &FluidField::div_tau, div_tau_);
 }
 
 void ViscousForce::hold_grain_forces(System& sys) {

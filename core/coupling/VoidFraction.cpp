@@ -83,9 +83,8 @@ VoidFraction::VoidFraction(const Params& p, System& sys) {
 
 void VoidFraction::grains_to_cells(System& sys) {
   FluidField& f = *sys.fluid;
-  const GrainWeights& w = grain_weights(sys);
+  const std::vector<double>& solid = solid_in_cells(sys);
   const std::vector<double>& vol = cell_volumes(sys);
-  const std::vector<double> solid = solid_volume(sys.grains, w, f.grid.cells());
   // alpha_prev: the alpha of the previous fluid step (after a restart: the saved one); none at
   // the first step of a run. Called twice at the first step (initialise, then step): no shift.
   const bool new_step = written_step_ != sys.clock.step;

@@ -87,9 +87,15 @@ TEST_P(KernelConservation, DenseBedInCellsHalfAGrainWideStaysBounded) {
   kernel(GetParam())->weights(grid, g, w);
   const auto vol = volumes(grid);
   const double alpha_min = 0.3;
-  const BoundReport r = bound_void_fraction(grid, g, vol, alpha_min, w);
+  GrainWeights scratch;
+  std::vector<double> handed;
+  const BoundReport r = bound_void_fraction(grid, g, vol, alpha_min, w, scratch, handed);
   expect_conserving(grid, g, w);
   const auto solid = solid_volume(g, w, grid.cells());
+  // The solid the bound hands on (the void fraction's, without a pass of its own) is that of the
+  // weights it returns, bit for bit, whether it moved volume or not.
+  ASSERT_EQ(handed.size(), solid.size());
+  for (std::size_t c = 0; c < solid.size(); ++c) ASSERT_EQ(handed[c], solid[c]) << "cell " << c;
   for (std::size_t c = 0; c < solid.size(); ++c) {
     const double alpha = 1 - solid[c] / vol[c];
     EXPECT_GE(alpha, alpha_min - 1e-12) << "cell " << c;
