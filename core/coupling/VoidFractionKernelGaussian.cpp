@@ -16,22 +16,24 @@ int cell_of(const std::vector<double>& faces, double t) {
 }
 
 // Adds the integral of the Gaussian centred at xc, cut to [xc - cut, xc + cut] and to the domain,
-// over each cell; widens [kmin, kmax] to the cells it touched.
-void add_image(const std::vector<double>& faces, double xc, double s, double cut,
+// over each cell; widens [kmin, kmax] to the cells it touched. `edge`: erf at the cut.
+void add_image(const std::vector<double>& faces, double xc, double s, double cut, double edge,
                std::vector<double>& acc, int& kmin, int& kmax) {
-  const double lo = std::max(faces.front(), xc - cut);
-  const double hi = std::min(faces.back(), xc + cut);
+  const double lo_cut = xc - cut, hi_cut = xc + cut;
+  const double lo = std::max(faces.front(), lo_cut);
+  const double hi = std::min(faces.back(), hi_cut);
   if (hi <= lo) return;
   const double q = 1.0 / (std::numbers::sqrt2 * s);
   const int k0 = cell_of(faces, lo), k1 = cell_of(faces, hi);
   kmin = std::min(kmin, k0);
   kmax = std::max(kmax, k1);
   // A cell's lower end is the upper end of the one before (the same argument, so the same bits):
-  // one erf per face.
-  double below = std::erf((std::max(lo, faces[k0]) - xc) * q);
+  // one erf per face inside the cut; the cut's own ends take the constant where not clipped
+  // (faces[k0] <= lo, so the first lower end is lo).
+  double below = lo == lo_cut ? -edge : std::erf((std::max(lo, faces[k0]) - xc) * q);
   for (int k = k0; k <= k1; ++k) {
     const double a = std::max(lo, faces[k]), b = std::min(hi, faces[k + 1]);
-    const double above = std::erf((b - xc) * q);
+    const double above = b == hi && hi == hi_cut ? edge : std::erf((b - xc) * q);
     if (b > a) acc[k] += 0.5 * (above - below);
     below = above;
   }
@@ -50,13 +52,17 @@ void VoidFractionKernelGaussian::weights_1d(const std::vector<double>& faces, bo
                                             double x0, double s, double cut,
                                             std::vector<int>& cells, std::vector<double>& w) {
   std::vector<double> acc(faces.size() - 1, 0.0);
-  weights_1d(faces, periodic, x0, s, cut, acc, cells, w);
+  weights_1d(faces, periodic, x0, s, cut, std::erf(cut / (std::numbers::sqrt2 * s)), acc, cells, w);
+}
+
+double VoidFractionKernelGaussian::edge_erf(double cutoff) {
+  return std::erf(cutoff / std::numbers::sqrt2);
 }
 
 // `acc` is zero on entry and on return: only the cells the images touch are summed and reset,
 // which adds the same nonzero terms in the same order as a sum over every cell.
 void VoidFractionKernelGaussian::weights_1d(const std::vector<double>& faces, bool periodic,
-                                            double x0, double s, double cut,
+                                            double x0, double s, double cut, double edge,
                                             std::vector<double>& acc, std::vector<int>& cells,
                                             std::vector<double>& w) {
   const int n = static_cast<int>(faces.size()) - 1;
@@ -66,11 +72,11 @@ void VoidFractionKernelGaussian::weights_1d(const std::vector<double>& faces, bo
     const long long m0 = static_cast<long long>(std::floor((lo - x0 - cut) / L));
     const long long m1 = static_cast<long long>(std::ceil((hi - x0 + cut) / L));
     for (long long m = m0; m <= m1; ++m)
-      add_image(faces, x0 + static_cast<double>(m) * L, s, cut, acc, kmin, kmax);
+      add_image(faces, x0 + static_cast<double>(m) * L, s, cut, edge, acc, kmin, kmax);
   } else {
-    add_image(faces, x0, s, cut, acc, kmin, kmax);
-    add_image(faces, 2 * lo - x0, s, cut, acc, kmin, kmax);  // mirror in the wall at lo
-    add_image(faces, 2 * hi - x0, s, cut, acc, kmin, kmax);  // and at hi
+    add_image(faces, x0, s, cut, edge, acc, kmin, kmax);
+    add_image(faces, 2 * lo - x0, s, cut, edge, acc, kmin, kmax);  // mirror in the wall at lo
+    add_image(faces, 2 * hi - x0, s, cut, edge, acc, kmin, kmax);  // and at hi
   }
   double total = 0;
   for (int k = kmin; k <= kmax; ++k) total += acc[k];
@@ -99,13 +105,14 @@ void VoidFractionKernelGaussian::weights(const Grid& grid, const GrainSet& g,
   std::vector<int> cx, cy, cz;
   std::vector<double> wx, wy, wz;
   std::vector<double> ax(fx.size() - 1, 0.0), ay(fy.size() - 1, 0.0), az(grid.zf.size() - 1, 0.0);
+  const double edge = edge_erf(cutoff_);
   for (std::size_t i = 0; i < g.size(); ++i) {
     const double s = width_ * 2 * g.radius[i];
     const double cut = cutoff_ * s;
     const Vec3& p = g.position[i];
-    weights_1d(fx, grid.periodic_x, p.x, s, cut, ax, cx, wx);
-    weights_1d(fy, grid.periodic_y, p.y, s, cut, ay, cy, wy);
-    weights_1d(grid.zf, false, p.z, s, cut, az, cz, wz);
+    weights_1d(fx, grid.periodic_x, p.x, s, cut, edge, ax, cx, wx);
+    weights_1d(fy, grid.periodic_y, p.y, s, cut, edge, ay, cy, wy);
+    weights_1d(grid.zf, false, p.z, s, cut, edge, az, cz, wz);
     // Each 1-D list is increasing, so the tensor product lists each cell once in increasing
     // order: appended as GrainWeights::append would, without its copy and check, and written in
     // place (a product that underflows to zero is dropped by not advancing).

@@ -23,13 +23,19 @@ class VoidFractionKernelGaussian final : public VoidFractionKernel {
   void weights(const Grid& grid, const GrainSet& g, GrainWeights& out) const override;
 
   // The 1-D weights along one axis with cell faces `faces` (size n + 1): appends (cell, weight)
-  // with weights summing to 1.
+  // with weights summing to 1; the kernel is cut at x0 -+ cut.
   static void weights_1d(const std::vector<double>& faces, bool periodic, double x0, double s,
                          double cut, std::vector<int>& cells, std::vector<double>& w);
-  // The same with a scratch `acc` of one entry per cell, all zero (and left so).
+  // The same with a scratch `acc` of one entry per cell, all zero (and left so), and with
+  // `edge` = erf(cut / (sqrt2 s)) given: at an end of the cut that no wall or periodic side
+  // clips, the erf is that constant instead of an evaluation at xc -+ cut, whose argument
+  // differs from it only by the rounding of xc -+ cut (a relative 1e-15 at most, and each 1-D
+  // factor is normalised). Two of the n + 1 erfs of a grain's n cells, per axis.
   static void weights_1d(const std::vector<double>& faces, bool periodic, double x0, double s,
-                         double cut, std::vector<double>& acc, std::vector<int>& cells,
+                         double cut, double edge, std::vector<double>& acc, std::vector<int>& cells,
                          std::vector<double>& w);
+  // erf at the cut, for a cut at `cutoff` standard deviations.
+  static double edge_erf(double cutoff);
 
  private:
   double width_;

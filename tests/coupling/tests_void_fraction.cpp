@@ -190,12 +190,15 @@ TEST(VoidFractionKernelGaussian, MirrorsAtAWall) {
 }
 
 // The 1-D weights sum and reset only the cells the images touch (speed work): they must have the
-// bits of the plain sum over every cell, at walls, across periodic sides and far outside.
+// bits of the plain sum over every cell, at walls, across periodic sides and far outside. The plain
+// sum takes erf at an unclipped end of the cut as the constant erf(cut / (sqrt2 s)) too (`edge`);
+// with erf evaluated there instead, the weights agree to round-off.
 TEST(VoidFractionKernelGaussian, TouchedCellsGiveThePlainSumsBits) {
   std::vector<double> faces(43);
   for (int k = 0; k <= 42; ++k) faces[k] = 0.09 * k / 42;
-  auto plain = [&](bool periodic, double x0, double s, double cut, std::vector<int>& cells,
-                   std::vector<double>& w) {
+  auto plain = [&](bool periodic, double x0, double s, double cut, bool edge_constant,
+                   std::vector<int>& cells, std::vector<double>& w) {
+    const double edge = std::erf(cut / (std::numbers::sqrt2 * s));
     const int n = 42;
     const double L = faces.back() - faces.front(), q = 1.0 / (std::numbers::sqrt2 * s);
     std::vector<double> acc(n, 0.0), centres;
@@ -209,7 +212,11 @@ TEST(VoidFractionKernelGaussian, TouchedCellsGiveThePlainSumsBits) {
       const double lo = std::max(faces.front(), xc - cut), hi = std::min(faces.back(), xc + cut);
       for (int k = 0; k < n && hi > lo; ++k) {
         const double a = std::max(lo, faces[k]), b = std::min(hi, faces[k + 1]);
-        if (b > a) acc[k] += 0.5 * (std::erf((b - xc) * q) - std::erf((a - xc) * q));
+        const bool a_cut = edge_constant && a == lo && lo == xc - cut;
+        const bool b_cut = edge_constant && b == hi && hi == xc + cut;
+        const double ea = a_cut ? -edge : std::erf((a - xc) * q);
+        const double eb = b_cut ? edge : std::erf((b - xc) * q);
+        if (b > a) acc[k] += 0.5 * (eb - ea);
       }
     }
     double total = 0;
@@ -226,13 +233,19 @@ TEST(VoidFractionKernelGaussian, TouchedCellsGiveThePlainSumsBits) {
   for (const bool periodic : {true, false})
     for (const double x0 : {0.0, 0.0004, 0.0137, 0.045, 0.0893, 0.09, 0.0911})
       for (const double s : {0.001, 0.0015, 0.03}) {
-        std::vector<int> c1, c2;
-        std::vector<double> w1, w2;
-        VoidFractionKernelGaussian::weights_1d(faces, periodic, x0, s, 3 * s, acc, c1, w1);
-        plain(periodic, x0, s, 3 * s, c2, w2);
+        std::vector<int> c1, c2, c3;
+        std::vector<double> w1, w2, w3;
+        const double edge = std::erf(3 * s / (std::numbers::sqrt2 * s));
+        VoidFractionKernelGaussian::weights_1d(faces, periodic, x0, s, 3 * s, edge, acc, c1, w1);
+        plain(periodic, x0, s, 3 * s, true, c2, w2);
+        plain(periodic, x0, s, 3 * s, false, c3, w3);
         ASSERT_EQ(c1, c2) << periodic << " " << x0 << " " << s;
-        for (std::size_t e = 0; e < w1.size(); ++e)
+        ASSERT_EQ(c1, c3) << periodic << " " << x0 << " " << s;
+        for (std::size_t e = 0; e < w1.size(); ++e) {
           ASSERT_EQ(w1[e], w2[e]) << periodic << " " << x0 << " " << s << " entry " << e;
+          // Weights of at most 1: a few units of round-off.
+          EXPECT_NEAR(w1[e], w3[e], 2e-15) << periodic << " " << x0 << " " << s << " entry " << e;
+        }
         for (double a : acc) ASSERT_EQ(a, 0.0);
       }
 }
@@ -257,11 +270,14 @@ TEST(VoidFractionKernelGaussian, InPlaceTensorProductGivesTheAppendsBits) {
     const double s = width * 2 * g.radius[i];
     std::vector<int> cx, cy, cz;
     std::vector<double> wx, wy, wz;
-    VoidFractionKernelGaussian::weights_1d(fx, grid.periodic_x, g.position[i].x, s, cutoff * s, cx,
-                                           wx);
-    VoidFractionKernelGaussian::weights_1d(fy, grid.periodic_y, g.position[i].y, s, cutoff * s, cy,
-                                           wy);
-    VoidFractionKernelGaussian::weights_1d(grid.zf, false, g.position[i].z, s, cutoff * s, cz, wz);
+    const double edge = VoidFractionKernelGaussian::edge_erf(cutoff);
+    std::vector<double> ax(fx.size() - 1, 0.0), ay(fy.size() - 1, 0.0), az(grid.nz, 0.0);
+    VoidFractionKernelGaussian::weights_1d(fx, grid.periodic_x, g.position[i].x, s, cutoff * s,
+                                           edge, ax, cx, wx);
+    VoidFractionKernelGaussian::weights_1d(fy, grid.periodic_y, g.position[i].y, s, cutoff * s,
+                                           edge, ay, cy, wy);
+    VoidFractionKernelGaussian::weights_1d(grid.zf, false, g.position[i].z, s, cutoff * s, edge, az,
+                                           cz, wz);
     std::vector<std::size_t> cells;
     std::vector<double> w;
     for (std::size_t c = 0; c < cz.size(); ++c)
