@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "common/DefaultInit.hpp"
 #include "common/Error.hpp"
 #include "common/Vec3.hpp"
 
@@ -17,9 +18,12 @@ struct GrainWeights {
   // A cell index in 4 bytes: every sample and spread streams the entries, 12 bytes each instead
   // of 16. grain_weights() refuses grids of 2^32 cells or more.
   using CellIndex = std::uint32_t;
-  std::vector<CellIndex> cell;
-  std::vector<double> weight;
-  std::vector<double> weight_over_volume;  // weight[e] / volume of cell[e], see set_cell_volumes
+  // Sized and then written in full each fluid step: no zero-filling on resize (DefaultInit).
+  template <class T>
+  using Array = std::vector<T, DefaultInit<T>>;
+  Array<CellIndex> cell;
+  Array<double> weight;
+  Array<double> weight_over_volume;  // weight[e] / volume of cell[e], see set_cell_volumes
 
   std::size_t grains() const { return start.size() - 1; }
   void clear() {
