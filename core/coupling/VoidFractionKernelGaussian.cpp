@@ -8,11 +8,18 @@ namespace bedshear {
 
 namespace {
 
-// Index of the cell of `faces` holding t, clamped to [0, n - 1].
+// Index of the cell of `faces` holding t (faces[k] <= t < faces[k + 1]), clamped to [0, n - 1]:
+// what upper_bound gives, found from the guess of uniform faces and a walk to the right cell
+// (none on the uniform x and y faces, a few on graded z faces) instead of a binary search, whose
+// branches the processor mispredicts at every grain.
 int cell_of(const std::vector<double>& faces, double t) {
   const int n = static_cast<int>(faces.size()) - 1;
-  const auto it = std::upper_bound(faces.begin(), faces.end(), t);
-  return std::clamp(static_cast<int>(it - faces.begin()) - 1, 0, n - 1);
+  if (std::isnan(t)) return n - 1;  // as upper_bound: no face compares above it
+  const double r = (t - faces.front()) / (faces.back() - faces.front()) * n;
+  int k = r > 0 ? static_cast<int>(std::min(r, static_cast<double>(n - 1))) : 0;
+  while (k > 0 && faces[k] > t) --k;
+  while (k < n - 1 && faces[k + 1] <= t) ++k;
+  return k;
 }
 
 // Adds the integral of the Gaussian centred at xc, cut to [xc - cut, xc + cut] and to the domain,

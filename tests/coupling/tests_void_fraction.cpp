@@ -194,60 +194,68 @@ TEST(VoidFractionKernelGaussian, MirrorsAtAWall) {
 // sum takes erf at an unclipped end of the cut as the constant erf(cut / (sqrt2 s)) too (`edge`);
 // with erf evaluated there instead, the weights agree to round-off.
 TEST(VoidFractionKernelGaussian, TouchedCellsGiveThePlainSumsBits) {
-  std::vector<double> faces(43);
-  for (int k = 0; k <= 42; ++k) faces[k] = 0.09 * k / 42;
-  auto plain = [&](bool periodic, double x0, double s, double cut, bool edge_constant,
-                   std::vector<int>& cells, std::vector<double>& w) {
-    const double edge = std::erf(cut / (std::numbers::sqrt2 * s));
-    const int n = 42;
-    const double L = faces.back() - faces.front(), q = 1.0 / (std::numbers::sqrt2 * s);
-    std::vector<double> acc(n, 0.0), centres;
-    if (periodic)
-      for (long long m = static_cast<long long>(std::floor((faces.front() - x0 - cut) / L));
-           m <= static_cast<long long>(std::ceil((faces.back() - x0 + cut) / L)); ++m)
-        centres.push_back(x0 + static_cast<double>(m) * L);
-    else
-      centres = {x0, 2 * faces.front() - x0, 2 * faces.back() - x0};
-    for (double xc : centres) {
-      const double lo = std::max(faces.front(), xc - cut), hi = std::min(faces.back(), xc + cut);
-      for (int k = 0; k < n && hi > lo; ++k) {
-        const double a = std::max(lo, faces[k]), b = std::min(hi, faces[k + 1]);
-        const bool a_cut = edge_constant && a == lo && lo == xc - cut;
-        const bool b_cut = edge_constant && b == hi && hi == xc + cut;
-        const double ea = a_cut ? -edge : std::erf((a - xc) * q);
-        const double eb = b_cut ? edge : std::erf((b - xc) * q);
-        if (b > a) acc[k] += 0.5 * (eb - ea);
-      }
+  for (const bool graded : {false, true}) {
+    // Uniform faces as along x and y, and faces graded towards the floor as along z.
+    std::vector<double> faces(43);
+    for (int k = 0; k <= 42; ++k) {
+      const double u = static_cast<double>(k) / 42;
+      faces[k] = 0.09 * (graded ? u * u : u);
     }
-    double total = 0;
-    for (double v : acc) total += v;
-    cells.clear();
-    w.clear();
-    for (int k = 0; k < n; ++k)
-      if (acc[k] > 0) {
-        cells.push_back(k);
-        w.push_back(acc[k] / total);
-      }
-  };
-  std::vector<double> acc(42, 0.0);
-  for (const bool periodic : {true, false})
-    for (const double x0 : {0.0, 0.0004, 0.0137, 0.045, 0.0893, 0.09, 0.0911})
-      for (const double s : {0.001, 0.0015, 0.03}) {
-        std::vector<int> c1, c2, c3;
-        std::vector<double> w1, w2, w3;
-        const double edge = std::erf(3 * s / (std::numbers::sqrt2 * s));
-        VoidFractionKernelGaussian::weights_1d(faces, periodic, x0, s, 3 * s, edge, acc, c1, w1);
-        plain(periodic, x0, s, 3 * s, true, c2, w2);
-        plain(periodic, x0, s, 3 * s, false, c3, w3);
-        ASSERT_EQ(c1, c2) << periodic << " " << x0 << " " << s;
-        ASSERT_EQ(c1, c3) << periodic << " " << x0 << " " << s;
-        for (std::size_t e = 0; e < w1.size(); ++e) {
-          ASSERT_EQ(w1[e], w2[e]) << periodic << " " << x0 << " " << s << " entry " << e;
-          // Weights of at most 1: a few units of round-off.
-          EXPECT_NEAR(w1[e], w3[e], 2e-15) << periodic << " " << x0 << " " << s << " entry " << e;
+    auto plain = [&](bool periodic, double x0, double s, double cut, bool edge_constant,
+                     std::vector<int>& cells, std::vector<double>& w) {
+      const double edge = std::erf(cut / (std::numbers::sqrt2 * s));
+      const int n = 42;
+      const double L = faces.back() - faces.front(), q = 1.0 / (std::numbers::sqrt2 * s);
+      std::vector<double> acc(n, 0.0), centres;
+      if (periodic)
+        for (long long m = static_cast<long long>(std::floor((faces.front() - x0 - cut) / L));
+             m <= static_cast<long long>(std::ceil((faces.back() - x0 + cut) / L)); ++m)
+          centres.push_back(x0 + static_cast<double>(m) * L);
+      else
+        centres = {x0, 2 * faces.front() - x0, 2 * faces.back() - x0};
+      for (double xc : centres) {
+        const double lo = std::max(faces.front(), xc - cut), hi = std::min(faces.back(), xc + cut);
+        for (int k = 0; k < n && hi > lo; ++k) {
+          const double a = std::max(lo, faces[k]), b = std::min(hi, faces[k + 1]);
+          const bool a_cut = edge_constant && a == lo && lo == xc - cut;
+          const bool b_cut = edge_constant && b == hi && hi == xc + cut;
+          const double ea = a_cut ? -edge : std::erf((a - xc) * q);
+          const double eb = b_cut ? edge : std::erf((b - xc) * q);
+          if (b > a) acc[k] += 0.5 * (eb - ea);
         }
-        for (double a : acc) ASSERT_EQ(a, 0.0);
       }
+      double total = 0;
+      for (double v : acc) total += v;
+      cells.clear();
+      w.clear();
+      for (int k = 0; k < n; ++k)
+        if (acc[k] > 0) {
+          cells.push_back(k);
+          w.push_back(acc[k] / total);
+        }
+    };
+    std::vector<double> acc(42, 0.0);
+    std::vector<double> centres{0.0, 0.0004, 0.0137, 0.045, 0.0893, 0.09, 0.0911};
+    for (int m = 0; m <= 40; ++m) centres.push_back(-0.005 + 0.1 * m / 40);  // every cell
+    for (const bool periodic : {true, false})
+      for (const double x0 : centres)
+        for (const double s : {0.001, 0.0015, 0.03}) {
+          std::vector<int> c1, c2, c3;
+          std::vector<double> w1, w2, w3;
+          const double edge = std::erf(3 * s / (std::numbers::sqrt2 * s));
+          VoidFractionKernelGaussian::weights_1d(faces, periodic, x0, s, 3 * s, edge, acc, c1, w1);
+          plain(periodic, x0, s, 3 * s, true, c2, w2);
+          plain(periodic, x0, s, 3 * s, false, c3, w3);
+          ASSERT_EQ(c1, c2) << graded << periodic << " " << x0 << " " << s;
+          ASSERT_EQ(c1, c3) << graded << periodic << " " << x0 << " " << s;
+          for (std::size_t e = 0; e < w1.size(); ++e) {
+            ASSERT_EQ(w1[e], w2[e]) << periodic << " " << x0 << " " << s << " entry " << e;
+            // Weights of at most 1: a few units of round-off.
+            EXPECT_NEAR(w1[e], w3[e], 2e-15) << periodic << " " << x0 << " " << s << " entry " << e;
+          }
+          for (double a : acc) ASSERT_EQ(a, 0.0);
+        }
+  }
 }
 
 // The Gaussian kernel writes its tensor product in place (speed work): it must list the cells and
