@@ -19,11 +19,21 @@ const std::vector<double>& cell_volumes(System& sys) {
   const Grid& grid = sys.fluid->grid;
   if (s.cell_volume.size() != grid.cells()) {
     s.cell_volume.resize(grid.cells());
+    s.cell_inverse_volume.resize(grid.cells());
     for (int k = 0; k < grid.nz; ++k)
       for (int j = 0; j < grid.ny; ++j)
-        for (int i = 0; i < grid.nx; ++i) s.cell_volume[grid.index(i, j, k)] = grid.volume(k);
+        for (int i = 0; i < grid.nx; ++i) {
+          const std::size_t c = grid.index(i, j, k);
+          s.cell_volume[c] = grid.volume(k);
+          s.cell_inverse_volume[c] = 1.0 / s.cell_volume[c];
+        }
   }
   return s.cell_volume;
+}
+
+const std::vector<double>& cell_inverse_volumes(System& sys) {
+  cell_volumes(sys);
+  return coupling_state(sys).cell_inverse_volume;
 }
 
 const GrainWeights& grain_weights(System& sys) {
@@ -44,7 +54,7 @@ const GrainWeights& grain_weights(System& sys) {
   if (bounded)
     s.bound_report = bound_void_fraction(grid, sys.grains, cell_volumes(sys), s.alpha_min,
                                          s.weights, s.bound_scratch, s.solid);
-  s.weights.set_cell_volumes(cell_volumes(sys));
+  s.weights.set_inverse_volumes(cell_inverse_volumes(sys));
   s.weights_step = sys.clock.step;
   s.weights_ids = sys.grains.id;
   ++s.weights_version;

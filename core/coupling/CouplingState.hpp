@@ -32,7 +32,8 @@ struct CouplingState {
   // The grains' ids in the order the weights list them: a new order (Simulation::reorder) or
   // other grains make them stale even within the same step.
   std::vector<std::int64_t> weights_ids;
-  std::vector<double> cell_volume;  // of the fluid grid, cached
+  std::vector<double> cell_volume;          // of the fluid grid, cached
+  std::vector<double> cell_inverse_volume;  // 1 / cell_volume, cached with it
   std::vector<double> solid;        // solid volume per cell of the weights, see solid_in_cells
   std::uint64_t solid_version = 0;  // the weights_version `solid` belongs to
   GrainSamples samples;             // fluid fields at the grains, see fluid_at_grains
@@ -48,8 +49,9 @@ CouplingState& coupling_state(System& sys);
 // The weights for the grains' current positions (recomputed once per DEM step). Requires a fluid.
 const GrainWeights& grain_weights(System& sys);
 
-// Cell volumes of the fluid grid.
+// Cell volumes of the fluid grid, and their inverses.
 const std::vector<double>& cell_volumes(System& sys);
+const std::vector<double>& cell_inverse_volumes(System& sys);
 
 // Solid volume per cell of the current weights (solid_volume), m^3: the bound's own when it
 // ran for these weights.

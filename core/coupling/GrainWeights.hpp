@@ -23,7 +23,7 @@ struct GrainWeights {
   using Array = std::vector<T, DefaultInit<T>>;
   Array<CellIndex> cell;
   Array<double> weight;
-  Array<double> weight_over_volume;  // weight[e] / volume of cell[e], see set_cell_volumes
+  Array<double> weight_over_volume;  // weight[e] / volume of cell[e], see set_inverse_volumes
 
   std::size_t grains() const { return start.size() - 1; }
   void clear() {
@@ -56,14 +56,16 @@ struct GrainWeights {
     sa = a;
     sb = b;
   }
-  // Divides once per fluid step what every spread of the step would divide again.
-  void set_cell_volumes(const std::vector<double>& cell_volume);
+  // Divides once per fluid step what every spread of the step would divide again, as a product
+  // with the cell's 1 / volume (within an ulp of the quotient; a division per entry was the
+  // pass's whole cost).
+  void set_inverse_volumes(const std::vector<double>& inverse_cell_volume);
   void check_volumes() const {
     if (weight_over_volume.size() != weight.size())
-      throw Error("coupling: weights spread before set_cell_volumes");
+      throw Error("coupling: weights spread before set_inverse_volumes");
   }
   // Adds q * w_ic / volume_c to cell c of `f` for every entry of grain i (after
-  // set_cell_volumes with the weights as they are now).
+  // set_inverse_volumes with the weights as they are now).
   template <class T>
   void spread(std::size_t i, const T& q, std::vector<T>& f) const {
     check_volumes();
