@@ -71,6 +71,13 @@ struct GrainWeights {
     check_volumes();
     for (std::size_t e = start[i]; e < start[i + 1]; ++e) f[cell[e]] += weight_over_volume[e] * q;
   }
+  // The spread of a vector with only its component `axis` nonzero, q along it: that component
+  // alone takes the additions (the others would add zeros).
+  void spread_component(std::size_t i, double q, std::vector<Vec3>& f, int axis) const {
+    check_volumes();
+    for (std::size_t e = start[i]; e < start[i + 1]; ++e)
+      (&f[cell[e]].x)[axis] += weight_over_volume[e] * q;
+  }
   // Three spreads of grain i in one pass: each field takes the same additions in the same order.
   template <class A, class B, class C>
   void spread(std::size_t i, const A& qa, std::vector<A>& fa, const B& qb, std::vector<B>& fb,

@@ -37,7 +37,7 @@ void PressureGradientForce::add_exchange(System& sys) {
   if (rf->liquid_z.size() == sys.grains.size() && !rf->liquid_z.empty()) {
     const GrainWeights& w = grain_weights(sys);
     for (std::size_t i = 0; i < rf->liquid_z.size(); ++i)
-      if (rf->liquid_z[i] != 0) w.spread(i, Vec3{0, 0, rf->liquid_z[i] / dt}, f.explicit_force);
+      if (rf->liquid_z[i] != 0) w.spread_component(i, rf->liquid_z[i] / dt, f.explicit_force, 2);
   }
   // Along the periodic directions the pressure's force sums to zero over the box, so the return
   // flow's answer given to the grains since the last fluid step goes to the liquid over this

@@ -84,5 +84,27 @@ TEST(GrainSamples, ServesEachFieldAsSampledAloneAndNeverStale) {
   EXPECT_TRUE(same_bits(samples.at(s.w, version, g, &FluidField::dudt), alone(g.dudt)));
 }
 
+// The spread of one component (the pressure gradient's liquid_z): the bits of the spread of the
+// vector with zeros in the other components, which leaves those as they were.
+TEST(GrainWeights, SpreadComponentGivesTheVectorSpreadsBits) {
+  WeightedGrains s;
+  std::vector<double> inverse(s.grid.cells());
+  for (int k = 0; k < s.grid.nz; ++k)
+    for (int j = 0; j < s.grid.ny; ++j)
+      for (int i = 0; i < s.grid.nx; ++i) inverse[s.grid.index(i, j, k)] = 1.0 / s.grid.volume(k);
+  s.w.set_inverse_volumes(inverse);
+  for (int axis = 0; axis < 3; ++axis) {
+    std::vector<Vec3> a = random_field(s.grid.cells(), 5), b = a;
+    for (std::size_t i = 0; i < s.w.grains(); ++i) {
+      const double q = 1e-3 * static_cast<double>(i) - 0.02;
+      Vec3 v{};
+      (&v.x)[axis] = q;
+      s.w.spread(i, v, a);
+      s.w.spread_component(i, q, b, axis);
+    }
+    EXPECT_TRUE(same_bits(a, b)) << "axis " << axis;
+  }
+}
+
 }  // namespace
 }  // namespace bedshear
