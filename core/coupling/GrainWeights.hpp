@@ -57,8 +57,8 @@ struct GrainWeights {
     sb = b;
   }
   // Divides once per fluid step what every spread of the step would divide again, as a product
-  // with the cell's 1 / volume (within an ulp of the quotient; a division per entry was the
-  // pass's whole cost).
+  // with the cell's 1 / volume (within three roundings of the quotient; a division per entry was
+  // the pass's whole cost).
   void set_inverse_volumes(const std::vector<double>& inverse_cell_volume);
   void check_volumes() const {
     if (weight_over_volume.size() != weight.size())
