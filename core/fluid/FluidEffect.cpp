@@ -163,7 +163,8 @@ void FluidEffect::publish(const System& sys, std::vector<Dataset>& out) const {
 }
 
 // The solver restarts its integrator at every step from its State (see VansSolver), so that
-// state is exact; the preconditioner and projection caches are rebuilt from the same inputs.
+// state is exact; the preconditioner and projection caches are rebuilt from the same inputs,
+// the projection's x-averaged solver from the coefficients it was last factored at.
 void FluidEffect::save(StateWriter& w) const {
   const VansSolver::State s = solver_->state();
   w.put("fluid/velocity", s.u);
@@ -173,6 +174,7 @@ void FluidEffect::save(StateWriter& w) const {
   w.put("fluid/alpha_faces", s.alpha_faces);
   w.put("fluid/alpha_cells", s.alpha_cells);
   w.put("fluid/pressure", s.p);
+  w.put("fluid/projection_reference", s.projection_reference);
   w.put("fluid/scalars",
         std::vector<double>{s.t_end, s.dt_last, s.h_last, max_residual_run_, s.lid_mean});
 }
@@ -186,6 +188,10 @@ void FluidEffect::load(const StateReader& r) {
   s.alpha_faces = r.get_real("fluid/alpha_faces");
   s.alpha_cells = r.get_real("fluid/alpha_cells");
   s.p = r.get_real("fluid/pressure");
+  if (!r.has("fluid/projection_reference"))
+    throw InputError("checkpoint", "fluid/projection_reference is missing",
+                     "restart from a checkpoint written by this version");
+  s.projection_reference = r.get_real("fluid/projection_reference");
   const auto sc = r.get_real("fluid/scalars");
   if (sc.size() != 5)
     throw InputError("checkpoint", "fluid/scalars has the wrong length",

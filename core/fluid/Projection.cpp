@@ -3,39 +3,9 @@
 #include <Eigen/IterativeLinearSolvers>
 
 #include "common/Error.hpp"
+#include "fluid/SmoothedModePreconditioner.hpp"
 
 namespace bedshear {
-
-namespace {
-
-// Adapts the periodic-x solver to Eigen's preconditioner concept.
-class ModePreconditioner {
- public:
-  using StorageIndex = int;
-  ModePreconditioner() = default;
-  template <class M>
-  ModePreconditioner& analyzePattern(const M&) {
-    return *this;
-  }
-  template <class M>
-  ModePreconditioner& factorize(const M&) {
-    return *this;
-  }
-  template <class M>
-  ModePreconditioner& compute(const M&) {
-    return *this;
-  }
-  template <class R>
-  Eigen::VectorXd solve(const R& b) const {
-    Eigen::VectorXd in = b, out(in.size());
-    solver->solve(in.data(), out.data());
-    return out;
-  }
-  Eigen::ComputationInfo info() const { return Eigen::Success; }
-  const PeriodicXSolver* solver = nullptr;
-};
-
-}  // namespace
 
 void Projection::set_coefficients(const Eigen::VectorXd& coef) {
   if (coef_.size() == coef.size() && coef_ == coef) return;
@@ -49,13 +19,36 @@ void Projection::set_coefficients(const Eigen::VectorXd& coef) {
     m = c.colwise().mean().replicate(nx, 1);
   }
   uniform_ = (mean - coef).cwiseAbs().maxCoeff() <= 1e-14 * coef.cwiseAbs().maxCoeff();
-  if (coef_mean_.size() != mean.size() || coef_mean_ != mean) {
-    coef_mean_ = mean;
-    const SpMat& Sm = mean_operator_.assemble(mean);
-    pin_ = Sm.coeff(0, 0);
-    pre_.factor(Sm, nx, ops_.lay.cells() / nx, pin_);  // the solver adds the pin itself
-  }
+  // The direct solve needs the operator of exactly these coefficients; conjugate gradients only
+  // need a preconditioner near them.
+  bool refactor = coef_mean_.size() != mean.size();
+  if (!refactor && uniform_) refactor = coef_mean_ != mean;
+  if (!refactor && !uniform_)
+    refactor =
+        ((mean - coef_mean_).array().abs() > kRefactorDrift * coef_mean_.array().abs()).any();
+  if (refactor) factor(mean);
   if (!uniform_) full_operator_.assemble(coef, pin_);
+}
+
+void Projection::factor(const Eigen::VectorXd& mean) {
+  coef_mean_ = mean;
+  const SpMat& Sm = mean_operator_.assemble(mean);
+  pin_ = Sm.coeff(0, 0);
+  const int nx = ops_.lay.n[0];
+  pre_.factor(Sm, nx, ops_.lay.cells() / static_cast<std::size_t>(nx), pin_);  // adds the pin
+  ++factorisations_;
+}
+
+void Projection::set_reference(const std::vector<double>& mean) {
+  coef_ = Eigen::VectorXd();  // the next set_coefficients assembles
+  if (mean.empty()) {
+    coef_mean_ = Eigen::VectorXd();
+    return;
+  }
+  if (mean.size() != ops_.lay.size)
+    throw InputError("checkpoint", "fluid/projection_reference does not match the grid",
+                     "restart with the same fluid.cells and domain");
+  factor(Eigen::Map<const Eigen::VectorXd>(mean.data(), static_cast<Eigen::Index>(mean.size())));
 }
 
 int Projection::solve(Eigen::VectorXd r, Eigen::VectorXd& phi, double& incompatibility) {
@@ -67,8 +60,8 @@ int Projection::solve(Eigen::VectorXd r, Eigen::VectorXd& phi, double& incompati
     pre_.solve(r.data(), phi.data());
     return 0;
   }
-  Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper, ModePreconditioner> cg;
-  cg.preconditioner().solver = &pre_;
+  Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper, SmoothedModePreconditioner> cg;
+  cg.preconditioner().bind(pre_, full_operator_.matrix());
   cg.setTolerance(tolerance);
   cg.setMaxIterations(2000);
   cg.compute(full_operator_.matrix());

@@ -243,6 +243,7 @@ VansSolver::State VansSolver::state() const {
   s.dt_last = dt_last_;
   s.h_last = integrator_->last_step();
   s.lid_mean = lid_mean_;
+  s.projection_reference = projection_.reference();
   return s;
 }
 
@@ -268,6 +269,7 @@ void VansSolver::set_state(const State& s) {
   t_end_ = s.t_end;
   dt_last_ = s.dt_last;
   lid_mean_ = s.lid_mean;
+  projection_.set_reference(s.projection_reference);
   integrator_->set_initial_step(s.h_last);
 }
 

@@ -68,6 +68,7 @@ class VansSolver final : private SplitOde {
   // bit-for-bit when this is restored.
   struct State {
     std::vector<double> u, p, u_start, u_mean, u_exchange, alpha_faces, alpha_cells;
+    std::vector<double> projection_reference;  // Projection::reference
     double t_end = 0, dt_last = 0, h_last = 0, lid_mean = 0;
   };
   State state() const;

@@ -1,0 +1,209 @@
+// The projection's conjugate gradients and their preconditioner on a settled bed's coefficients.
+#include <random>
+
+#include <gtest/gtest.h>
+#include <Eigen/IterativeLinearSolvers>
+
+#include "common/Error.hpp"
+#include "fluid/MacOperators.hpp"
+#include "fluid/PeriodicXSolver.hpp"
+#include "fluid/PoissonOperator.hpp"
+#include "fluid/Projection.hpp"
+#include "fluid/SmoothedModePreconditioner.hpp"
+
+namespace bedshear {
+namespace {
+
+// The paper's mesh with a bed in its lower half: alpha drawn per cell in [0.3, 0.6] (cells about
+// a grain wide see whole grains or gaps), liquid above, and the face coefficient alpha_f c with
+// the drag's response c = 1 / (1 + dt K / (rho alpha)) of a Carman-Kozeny-like K.
+struct Bed {
+  MacOperators ops{Grid::box({0, 0, 0}, {0.1, 0.04, 0.03}, 42, 16, 15, 1.0, false)};
+  Eigen::VectorXd coef, rhs;
+  Bed() {
+    const auto C = static_cast<Eigen::Index>(ops.lay.cells());
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> u(0.3, 0.6), s(-1, 1);
+    Eigen::VectorXd alpha(C);
+    rhs.resize(C);
+    for (int k = 0; k < 15; ++k)
+      for (int j = 0; j < 16; ++j)
+        for (int i = 0; i < 42; ++i) {
+          const auto c = static_cast<Eigen::Index>(ops.lay.cell(i, j, k));
+          alpha[c] = k < 7 ? u(rng) : 1.0;
+          rhs[c] = s(rng);
+        }
+    const Eigen::VectorXd af = ops.to_faces * alpha;
+    coef = af.array() / (1 + 40 * (1 - af.array()).square() / af.array().cube());
+  }
+  // The x-averaged solver as Projection builds it; returns its pin.
+  double factor_mean(PeriodicXSolver& M) const {
+    const int nx = ops.lay.n[0];
+    Eigen::VectorXd mean(coef.size());
+    for (int a = 0; a < 3; ++a) {
+      Eigen::Map<const Eigen::MatrixXd> c(coef.data() + ops.begin(a), nx, ops.length(a) / nx);
+      Eigen::Map<Eigen::MatrixXd>(mean.data() + ops.begin(a), nx, ops.length(a) / nx) =
+          c.colwise().mean().replicate(nx, 1);
+    }
+    PoissonOperator mean_op(ops, false);
+    const double pin = mean_op.assemble(mean).coeff(0, 0);
+    M.factor(mean_op.matrix(), nx, ops.lay.cells() / static_cast<std::size_t>(nx), pin);
+    return pin;
+  }
+};
+
+TEST(SmoothedModePreconditioner, IsSymmetricAndPositiveOnABed) {
+  Bed bed;
+  PoissonOperator full(bed.ops, true);
+  PeriodicXSolver M;
+  const double pin = bed.factor_mean(M);
+  const SpMat& S = full.assemble(bed.coef, pin);
+  SmoothedModePreconditioner B;
+  B.bind(M, S);
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> n(0, 1);
+  for (int round = 0; round < 5; ++round) {
+    Eigen::VectorXd x(bed.rhs.size()), y(bed.rhs.size()), Bx, By;
+    for (Eigen::Index i = 0; i < x.size(); ++i) {
+      x[i] = n(rng);
+      y[i] = n(rng);
+    }
+    B.apply(x, Bx);
+    B.apply(y, By);
+    EXPECT_NEAR(x.dot(By), y.dot(Bx), 1e-12 * x.norm() * By.norm()) << "round " << round;
+    EXPECT_GT(x.dot(Bx), 0) << "round " << round;
+  }
+}
+
+// The plain x-averaged solve as CG's preconditioner: the reference for the iteration count.
+struct PlainMode {
+  using StorageIndex = int;
+  template <class M>
+  PlainMode& analyzePattern(const M&) {
+    return *this;
+  }
+  template <class M>
+  PlainMode& factorize(const M&) {
+    return *this;
+  }
+  template <class M>
+  PlainMode& compute(const M&) {
+    return *this;
+  }
+  template <class R>
+  Eigen::VectorXd solve(const R& b) const {
+    Eigen::VectorXd in = b, out(in.size());
+    solver->solve(in.data(), out.data());
+    return out;
+  }
+  Eigen::ComputationInfo info() const { return Eigen::Success; }
+  const PeriodicXSolver* solver = nullptr;
+};
+
+TEST(SmoothedModePreconditioner, HalvesTheIterationsOfASettledBed) {
+  Bed bed;
+  Projection P(bed.ops);
+  P.set_coefficients(bed.coef);
+  Eigen::VectorXd phi;
+  double incompat = 0;
+  const int smoothed = P.solve(bed.rhs, phi, incompat);
+
+  // The same system by hand, with the plain preconditioner.
+  PoissonOperator full(bed.ops, true);
+  PeriodicXSolver M;
+  const double pin = bed.factor_mean(M);
+  Eigen::VectorXd r = bed.rhs;
+  r -= (r.sum() / bed.ops.cell_volume.sum()) * bed.ops.cell_volume;
+  Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper, PlainMode> cg;
+  cg.preconditioner().solver = &M;
+  cg.setTolerance(P.tolerance);
+  cg.setMaxIterations(2000);
+  cg.compute(full.assemble(bed.coef, pin));
+  const Eigen::VectorXd ref = -cg.solve(r);  // Projection solves with -r
+  ASSERT_EQ(cg.info(), Eigen::Success);
+  const int plain = static_cast<int>(cg.iterations());
+
+  RecordProperty("smoothed", smoothed);
+  RecordProperty("plain", plain);
+  EXPECT_LE(smoothed, 0.6 * plain) << "smoothed " << smoothed << ", plain " << plain;
+  // Both meet the same relative tolerance on the same system.
+  EXPECT_LT((phi - ref).norm(), 1e-10 * ref.norm());
+}
+
+// Residual of the projection's system for phi: S phi = -(r - its compatible part's removal).
+double relative_residual(const MacOperators& ops, const Eigen::VectorXd& coef, double pin,
+                         Eigen::VectorXd r, const Eigen::VectorXd& phi) {
+  r -= (r.sum() / ops.cell_volume.sum()) * ops.cell_volume;
+  PoissonOperator full(ops, true);
+  return (full.assemble(coef, pin) * phi + r).norm() / r.norm();
+}
+
+TEST(Projection, RefactorsItsPreconditionerOnlyWhenTheMeanDrifts) {
+  Bed bed;
+  Projection P(bed.ops);
+  Eigen::VectorXd phi;
+  double incompat = 0;
+  P.set_coefficients(bed.coef);
+  EXPECT_EQ(P.factorisations(), 1);
+  // Within the drift allowed: the stale solver still preconditions to the full tolerance.
+  const double within = 1 + 0.5 * Projection::kRefactorDrift;
+  P.set_coefficients(within * bed.coef);
+  EXPECT_EQ(P.factorisations(), 1);
+  const int it = P.solve(bed.rhs, phi, incompat);
+  EXPECT_GT(it, 0);
+  Projection fresh(bed.ops);
+  fresh.set_coefficients(within * bed.coef);
+  Eigen::VectorXd phi_fresh;
+  const int it_fresh = fresh.solve(bed.rhs, phi_fresh, incompat);
+  EXPECT_LE(it, it_fresh + 2) << "stale " << it << ", fresh " << it_fresh;
+  EXPECT_LT((phi - phi_fresh).norm(), 1e-10 * phi_fresh.norm());
+  // Beyond it on some face: refactored.
+  Eigen::VectorXd moved = within * bed.coef;
+  moved.head(bed.ops.lay.n[0]) *= 1 + 2 * Projection::kRefactorDrift;
+  P.set_coefficients(moved);
+  EXPECT_EQ(P.factorisations(), 2);
+}
+
+// Uniform along x the x-averaged solve is the solve: refactored on any change, exact.
+TEST(Projection, UniformCoefficientsAreSolvedExactlyAfterAnyChange) {
+  Bed bed;
+  const int nx = bed.ops.lay.n[0];
+  Eigen::VectorXd coef(bed.coef.size());
+  for (Eigen::Index f = 0; f < coef.size(); ++f)
+    coef[f] = 0.5 + 0.4 * std::sin(0.1 * static_cast<double>(f / nx));
+  Projection P(bed.ops);
+  Eigen::VectorXd phi;
+  double incompat = 0;
+  for (const double scale : {1.0, 1.0001, 1.01}) {
+    P.set_coefficients(scale * coef);
+    EXPECT_EQ(P.solve(bed.rhs, phi, incompat), 0) << "scale " << scale;
+    PoissonOperator mean_op(bed.ops, false);
+    const double pin = mean_op.assemble(scale * coef).coeff(0, 0);
+    EXPECT_LT(relative_residual(bed.ops, scale * coef, pin, bed.rhs, phi), 1e-12)
+        << "scale " << scale;
+  }
+  EXPECT_EQ(P.factorisations(), 3);
+}
+
+// A restart hands the factored mean over: the continuation solves with the same bits.
+TEST(Projection, ContinuesWithTheSameBitsFromItsReference) {
+  Bed bed;
+  Projection run(bed.ops);
+  run.set_coefficients(bed.coef);
+  const double within = 1 + 0.5 * Projection::kRefactorDrift;
+  Projection restarted(bed.ops);
+  restarted.set_reference(run.reference());
+  Eigen::VectorXd a, b;
+  double ia = 0, ib = 0;
+  run.set_coefficients(within * bed.coef);
+  restarted.set_coefficients(within * bed.coef);
+  EXPECT_EQ(restarted.factorisations(), 1);
+  run.solve(bed.rhs, a, ia);
+  restarted.solve(bed.rhs, b, ib);
+  ASSERT_EQ(a.size(), b.size());
+  for (Eigen::Index i = 0; i < a.size(); ++i) ASSERT_EQ(a[i], b[i]) << "entry " << i;
+  EXPECT_THROW(restarted.set_reference(std::vector<double>(3, 1.0)), InputError);
+}
+
+}  // namespace
+}  // namespace bedshear
