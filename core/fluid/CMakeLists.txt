@@ -1,7 +1,7 @@
 # Volume-averaged Navier-Stokes on a staggered grid; SUNDIALS appears only in the adapter
 # (ArkodeIntegrator.cpp and its vector operations, SundialsEigenOps.cpp).
 add_library(bedshear_fluid MacLayout.cpp InterleavedLdlt.cpp PeriodicXSolver.cpp MacOperators.cpp PoissonOperator.cpp Projection.cpp
-            SmoothedModePreconditioner.cpp
+            SmoothedModePreconditioner.cpp PoissonStencil.cpp
             Convection.cpp ViscousStencil.cpp ArkodeIntegrator.cpp SundialsEigenOps.cpp
             VansSolver.cpp SolverFailure.cpp
             FluidEffect.cpp)

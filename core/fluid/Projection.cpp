@@ -1,9 +1,11 @@
 #include "fluid/Projection.hpp"
 
-#include <Eigen/IterativeLinearSolvers>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
 
 #include "common/Error.hpp"
-#include "fluid/SmoothedModePreconditioner.hpp"
 
 namespace bedshear {
 
@@ -27,7 +29,10 @@ void Projection::set_coefficients(const Eigen::VectorXd& coef) {
     refactor =
         ((mean - coef_mean_).array().abs() > kRefactorDrift * coef_mean_.array().abs()).any();
   if (refactor) factor(mean);
-  if (!uniform_) full_operator_.assemble(coef, pin_);
+  if (!uniform_) {
+    stencil_.set(full_operator_.assemble(coef, pin_), pin_);
+    smoothed_.bind(pre_, stencil_);
+  }
 }
 
 void Projection::factor(const Eigen::VectorXd& mean) {
@@ -60,17 +65,33 @@ int Projection::solve(Eigen::VectorXd r, Eigen::VectorXd& phi, double& incompati
     pre_.solve(r.data(), phi.data());
     return 0;
   }
-  Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper, SmoothedModePreconditioner> cg;
-  cg.preconditioner().bind(pre_, full_operator_.matrix());
-  cg.setTolerance(tolerance);
-  cg.setMaxIterations(2000);
-  cg.compute(full_operator_.matrix());
-  phi = cg.solve(r);
-  if (cg.info() != Eigen::Success)
-    throw NumericalError("fluid: pressure projection did not converge (CG error " +
-                         std::to_string(cg.error()) + " after " + std::to_string(cg.iterations()) +
-                         " iterations)");
-  return static_cast<int>(cg.iterations());
+  // Preconditioned conjugate gradients: Eigen's algorithm and stopping rule (|r|^2 below
+  // tol^2 |b|^2, iterations counted as Eigen counts them) on the stencil's products.
+  phi.setZero(r.size());
+  const double rhs2 = r.squaredNorm();
+  if (rhs2 == 0) return 0;
+  const double threshold =
+      std::max(tolerance * tolerance * rhs2, std::numeric_limits<double>::min());
+  Eigen::VectorXd& res = r;  // from phi = 0
+  q_.resize(r.size());
+  smoothed_.apply(res, dir_);
+  double abs_new = res.dot(dir_);
+  double res2 = rhs2;
+  for (int i = 0; i < kMaxIterations; ++i) {
+    stencil_.product(dir_.data(), q_.data());
+    const double step = abs_new / dir_.dot(q_);
+    phi += step * dir_;
+    res -= step * q_;
+    res2 = res.squaredNorm();
+    if (res2 < threshold) return i;
+    smoothed_.apply(res, z_);
+    const double abs_old = abs_new;
+    abs_new = res.dot(z_);
+    dir_ = z_ + (abs_new / abs_old) * dir_;
+  }
+  throw NumericalError("fluid: pressure projection did not converge (CG error " +
+                       std::to_string(std::sqrt(res2 / rhs2)) + " after " +
+                       std::to_string(kMaxIterations) + " iterations)");
 }
 
 }  // namespace bedshear

@@ -12,13 +12,18 @@
 
 #include "fluid/MacOperators.hpp"
 #include "fluid/PoissonOperator.hpp"
+#include "fluid/PoissonStencil.hpp"
+#include "fluid/SmoothedModePreconditioner.hpp"
 
 namespace bedshear {
 
 class Projection {
  public:
   explicit Projection(const MacOperators& ops)
-      : ops_(ops), full_operator_(ops, true), mean_operator_(ops, false) {}
+      : ops_(ops),
+        full_operator_(ops, true),
+        mean_operator_(ops, false),
+        stencil_(ops.lay, full_operator_.matrix()) {}
   // Face coefficient alpha_f c (velocity-sized). Assembles when it changes. The x-averaged
   // solver is refactored when its x-mean changes if the coefficients are uniform along x (it is
   // the solve), and otherwise (it preconditions) once the x-mean on some face has moved by more
@@ -44,7 +49,11 @@ class Projection {
   bool uniform_ = false;
   PoissonOperator full_operator_;  // with the pin
   PoissonOperator mean_operator_;  // of the x-averaged coefficients, without
+  PoissonStencil stencil_;         // the full operator's values, as products
   PeriodicXSolver pre_;
+  SmoothedModePreconditioner smoothed_;
+  Eigen::VectorXd dir_, q_, z_;  // conjugate gradients' work vectors
+  static constexpr int kMaxIterations = 2000;
   double pin_ = 0;
   long factorisations_ = 0;
   void factor(const Eigen::VectorXd& mean);

@@ -14,6 +14,7 @@
 #include <Eigen/Sparse>
 
 #include "fluid/PeriodicXSolver.hpp"
+#include "fluid/PoissonStencil.hpp"
 
 namespace bedshear {
 
@@ -21,39 +22,16 @@ class SmoothedModePreconditioner {
  public:
   static constexpr double kOmega = 2.0 / 3.0;
 
-  // S symmetric with the pin (column j holds row j); both must outlive the uses.
-  void bind(const PeriodicXSolver& mean, const SpMat& S);
+  // S as a stencil, its values set; both must outlive the uses.
+  void bind(const PeriodicXSolver& mean, const PoissonStencil& S);
   // z = B r.
   void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const;
 
-  // Eigen's preconditioner concept (ConjugateGradient): binding happens before compute().
-  using StorageIndex = int;
-  template <class M>
-  SmoothedModePreconditioner& analyzePattern(const M&) {
-    return *this;
-  }
-  template <class M>
-  SmoothedModePreconditioner& factorize(const M&) {
-    return *this;
-  }
-  template <class M>
-  SmoothedModePreconditioner& compute(const M&) {
-    return *this;
-  }
-  template <class R>
-  Eigen::VectorXd solve(const R& b) const {
-    r_ = b;
-    Eigen::VectorXd z;
-    apply(r_, z);
-    return z;
-  }
-  Eigen::ComputationInfo info() const { return Eigen::Success; }
-
  private:
   const PeriodicXSolver* mean_ = nullptr;
-  const SpMat* S_ = nullptr;
+  const PoissonStencil* S_ = nullptr;
   Eigen::VectorXd sweep_;  // w / diag(S)
-  mutable Eigen::VectorXd r_, t_, c_;
+  mutable Eigen::VectorXd t_, c_;
 };
 
 }  // namespace bedshear

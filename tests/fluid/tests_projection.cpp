@@ -1,5 +1,6 @@
 // The projection's conjugate gradients and their preconditioner on a settled bed's coefficients.
 #include <random>
+#include <string>
 
 #include <gtest/gtest.h>
 #include <Eigen/IterativeLinearSolvers>
@@ -8,6 +9,7 @@
 #include "fluid/MacOperators.hpp"
 #include "fluid/PeriodicXSolver.hpp"
 #include "fluid/PoissonOperator.hpp"
+#include "fluid/PoissonStencil.hpp"
 #include "fluid/Projection.hpp"
 #include "fluid/SmoothedModePreconditioner.hpp"
 
@@ -58,8 +60,10 @@ TEST(SmoothedModePreconditioner, IsSymmetricAndPositiveOnABed) {
   PeriodicXSolver M;
   const double pin = bed.factor_mean(M);
   const SpMat& S = full.assemble(bed.coef, pin);
+  PoissonStencil stencil(bed.ops.lay, S);
+  stencil.set(S, pin);
   SmoothedModePreconditioner B;
-  B.bind(M, S);
+  B.bind(M, stencil);
   std::mt19937_64 rng(11);
   std::normal_distribution<double> n(0, 1);
   for (int round = 0; round < 5; ++round) {
@@ -203,6 +207,56 @@ TEST(Projection, ContinuesWithTheSameBitsFromItsReference) {
   ASSERT_EQ(a.size(), b.size());
   for (Eigen::Index i = 0; i < a.size(); ++i) ASSERT_EQ(a[i], b[i]) << "entry " << i;
   EXPECT_THROW(restarted.set_reference(std::vector<double>(3, 1.0)), InputError);
+}
+
+// The stencil equals the sparse product on every kind of grid the projection meets: one and two
+// cells along a periodic direction (two: both neighbours one cell), walls, periodic y, stretched
+// z, the pin on and off, and the paper's mesh.
+TEST(PoissonStencil, EqualsTheSparseProduct) {
+  struct Case {
+    int nx, ny, nz;
+    double stretch;
+    bool py;
+  };
+  for (const Case c :
+       {Case{6, 5, 4, 3.0, false}, Case{7, 4, 6, 1.0, true}, Case{1, 6, 5, 1.0, false},
+        Case{2, 2, 5, 4.0, true}, Case{3, 1, 5, 2.0, true}, Case{2, 1, 1, 1.0, false},
+        Case{42, 16, 15, 1.0, false}}) {
+    const MacOperators ops(
+        Grid::box({0, 0, 0}, {0.1, 0.04, 0.03}, c.nx, c.ny, c.nz, c.stretch, c.py));
+    PoissonOperator full(ops, true);
+    PoissonStencil stencil(ops.lay, full.matrix());
+    const auto C = static_cast<Eigen::Index>(ops.lay.cells());
+    for (const double pin : {0.0, 2.5}) {
+      const Eigen::VectorXd coef =
+          (Eigen::VectorXd::Random(static_cast<Eigen::Index>(ops.lay.size)).array() + 1.5).matrix();
+      const SpMat& S = full.assemble(coef, pin);
+      stencil.set(S, pin);
+      const Eigen::VectorXd x = Eigen::VectorXd::Random(C), a = Eigen::VectorXd::Random(C);
+      Eigen::VectorXd Sx(C), r(C);
+      stencil.product(x.data(), Sx.data());
+      stencil.residual(a.data(), x.data(), r.data());
+      const Eigen::VectorXd ref = S * x;
+      const double scale =
+          (S.cwiseAbs() * Eigen::VectorXd::Ones(C)).maxCoeff() * x.cwiseAbs().maxCoeff();
+      const std::string at = std::to_string(c.nx) + "x" + std::to_string(c.ny) + "x" +
+                             std::to_string(c.nz) + " pin " + std::to_string(pin);
+      EXPECT_LT((Sx - ref).cwiseAbs().maxCoeff(), 1e-14 * scale) << at;
+      EXPECT_LT((r - (a - ref)).cwiseAbs().maxCoeff(), 1e-14 * scale) << at;
+      for (Eigen::Index i = 0; i < C; ++i)
+        ASSERT_EQ(stencil.diagonal()[static_cast<std::size_t>(i)], S.coeff(i, i)) << at;
+    }
+  }
+}
+
+TEST(PoissonStencil, RefusesAnOperatorThatIsNotSevenPoint) {
+  const MacOperators ops(Grid::box({0, 0, 0}, {0.1, 0.04, 0.03}, 4, 3, 3, 1.0, false));
+  PoissonOperator full(ops, true);
+  SpMat S = full.matrix();
+  S.coeffRef(20, 3) = 1.0;  // a coupling across the box
+  S.coeffRef(3, 20) = 1.0;
+  S.makeCompressed();
+  EXPECT_THROW(PoissonStencil(ops.lay, S), Error);
 }
 
 }  // namespace
