@@ -11,6 +11,7 @@ add_library(bedshear_coupling
   SelfInducedBalachandar2019.cpp
   VoidFraction.cpp
   Drag.cpp
+  DragAnswer.cpp
   PressureGradientForce.cpp
   ViscousForce.cpp
   VirtualMass.cpp)

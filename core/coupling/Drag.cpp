@@ -9,6 +9,7 @@
 #include "common/Error.hpp"
 #include "common/Flatten.hpp"
 #include "coupling/CouplingState.hpp"
+#include "coupling/DragAnswer.hpp"
 
 namespace bedshear {
 
@@ -143,31 +144,6 @@ void Drag::cells_to_grains(System& sys) {
   for (std::size_t i = 0; i < g.size(); ++i) uf_[i] = u[i] - us_[i];
 }
 
-namespace {
-// One DEM step of the drag and of the return flow's answer; `Pressure`: with its pressure part.
-// No sum over the grains: its additions would chain each grain to the one before.
-template <bool Pressure>
-void answer(GrainSet& g, ReturnFlow& rf, const std::vector<double>& k, const std::vector<Vec3>& uf,
-            std::vector<Vec3>& ledger, double h) {
-  const double mean = 1.0 / static_cast<double>(rf.count + 1);
-  for (std::size_t i = 0; i < g.size(); ++i) {
-    const bool held = g.fixed[i] == GrainSet::kHeld, loose = g.fixed[i] == GrainSet::kFree;
-    const Vec3 v = held ? Vec3{} : g.velocity[i];  // motion_velocity
-    // The answer follows the interval's running mean: the return flow answers the grains'
-    // drift, not their rattling within it (which the liquid at the fluid step cannot see).
-    const Vec3 drift = mean * (rf.vsum[i] + v) - rf.vseen[i];
-    const Vec3 F = k[i] * (uf[i] - v) - rf.drag_k[i] * drift;
-    g.force[i] += F;
-    if (loose) ledger[i] += h * F;  // fixed grains pass their drag to their support
-    rf.vsum[i] += v;
-    if constexpr (Pressure) {
-      g.force[i] -= rf.pressure_k[i] * drift;  // the pressure gradient's part (ReturnFlow)
-      rf.drift_time[i] += h * drift;
-    }
-  }
-}
-}  // namespace
-
 void Drag::add_grain_forces(System& sys) {
   GrainSet& g = sys.grains;
   ReturnFlow& rf = *rf_;
@@ -176,12 +152,8 @@ void Drag::add_grain_forces(System& sys) {
   const double h = eval_weight_ * sys.clock.dt;
   const bool pressure =
       coupling_state(sys).return_flow_pressure && rf.pressure_k.size() == g.size();
-  if (pressure) {
-    if (rf.drift_time.size() != g.size()) rf.drift_time.assign(g.size(), Vec3{});
-    answer<true>(g, rf, k_, uf_, ledger_, h);
-  } else {
-    answer<false>(g, rf, k_, uf_, ledger_, h);
-  }
+  if (pressure && rf.drift_time.size() != g.size()) rf.drift_time.assign(g.size(), Vec3{});
+  drag_answer(g, rf, k_, uf_, ledger_, h, pressure);
   rf.answered = pressure;
   ++rf.count;
   eval_weight_ = 1.0;
