@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 #include "common/Error.hpp"
 
@@ -53,11 +54,16 @@ PoissonStencil::PoissonStencil(const MacLayout& lay, const SpMat& S)
       if (!accounted[static_cast<std::size_t>(s)] && (col >= nx || S.innerIndexPtr()[s] >= nx))
         throw Error("poisson stencil: the operator is not a seven-point operator with a pin");
   diag_.assign(static_cast<std::size_t>(C), 0.0);
-  full_diag_ = lx_ = ly_ = lz_ = diag_;
+  full_diag_ = row_abs_ = lx_ = ly_ = lz_ = diag_;
 }
 
 void PoissonStencil::set(const SpMat& S, double pin) {
   const double* v = S.valuePtr();
+  for (std::size_t c = 0; c < row_abs_.size(); ++c) {  // column c is row c
+    double sum = 0;
+    for (int s = S.outerIndexPtr()[c]; s < S.outerIndexPtr()[c + 1]; ++s) sum += std::abs(v[s]);
+    row_abs_[c] = sum;
+  }
   pin_entry_ = pin > 0 ? pin / nx_ : 0.0;
   std::array<std::vector<double>*, 3> low = {&lx_, &ly_, &lz_};
   for (std::size_t c = 0; c < diag_.size(); ++c) {

@@ -25,16 +25,17 @@ class PoissonStencil {
   void residual(const double* a, const double* x, double* out) const;
   // out = S x.
   void product(const double* x, double* out) const;
-  // diag(S), pin included.
+  // diag(S) and sum_j |S_ij|, pin included.
   const std::vector<double>& diagonal() const { return full_diag_; }
+  const std::vector<double>& absolute_row_sums() const { return row_abs_; }
 
  private:
   template <bool WithA>
   void apply(const double* a, const double* x, double* out) const;
   int nx_ = 0, ny_ = 0, nz_ = 0;
   bool periodic_y_ = false;
-  std::vector<double> diag_, full_diag_, lx_, ly_, lz_;  // lower couplings, pin left out
-  double pin_entry_ = 0;                                 // pin / nx
+  std::vector<double> diag_, full_diag_, row_abs_, lx_, ly_, lz_;  // lower couplings, pin left out
+  double pin_entry_ = 0;                                           // pin / nx
   // Slots in S's values: the diagonal, the lower neighbours along x, y, z (-1: none or itself),
   // and how many faces join the pair (two along a periodic direction of two cells).
   std::vector<long> slot_diag_;

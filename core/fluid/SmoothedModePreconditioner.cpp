@@ -5,7 +5,7 @@ namespace bedshear {
 void SmoothedModePreconditioner::bind(const PeriodicXSolver& mean, const PoissonStencil& S) {
   mean_ = &mean;
   S_ = &S;
-  const std::vector<double>& d = S.diagonal();
+  const std::vector<double>& d = S.absolute_row_sums();
   sweep_ = kOmega * Eigen::Map<const Eigen::VectorXd>(d.data(), static_cast<Eigen::Index>(d.size()))
                         .cwiseInverse();
 }

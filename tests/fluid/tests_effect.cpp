@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <string>
+#include <utility>
 
 #include "common/Error.hpp"
 #include "fluid/FluidEffect.hpp"
@@ -80,6 +82,39 @@ TEST(FluidEffect, CheckpointContinuesBitForBit) {
   for (std::size_t c = 0; c < a.fluid->u.size(); ++c) {
     ASSERT_EQ(a.fluid->u[c].x, b.fluid->u[c].x);
     ASSERT_EQ(a.fluid->dudt[c].x, b.fluid->dudt[c].x);
+  }
+}
+
+// A checkpoint without the coefficients the projection's solver was factored at cannot continue
+// with the same bits: refused, naming the dataset, rather than refactored silently.
+class Without final : public StateReader {
+ public:
+  Without(const StateReader& r, std::string hidden) : r_(r), hidden_(std::move(hidden)) {}
+  std::vector<double> get_real(const std::string& n) const override { return r_.get_real(n); }
+  std::vector<std::int64_t> get_int(const std::string& n) const override { return r_.get_int(n); }
+  bool has(const std::string& n) const override { return n != hidden_ && r_.has(n); }
+
+ private:
+  const StateReader& r_;
+  std::string hidden_;
+};
+
+TEST(FluidEffect, CheckpointWithoutTheProjectionReferenceIsRefused) {
+  Params p = Params::defaults(FluidEffect::schema());
+  p.set("cells", std::vector<double>{6, 8, 6});
+  System a = paper_system(), b = paper_system();
+  FluidEffect ea(p, a), eb(p, b);
+  ea.setup(a);
+  ea.advance_fluid(a, 1e-4);
+  MemoryState mem;
+  ea.save(mem);
+  ASSERT_TRUE(mem.has("fluid/projection_reference"));
+  try {
+    eb.load(Without(mem, "fluid/projection_reference"));
+    FAIL() << "loaded a checkpoint without fluid/projection_reference";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("fluid/projection_reference"), std::string::npos)
+        << e.what();
   }
 }
 

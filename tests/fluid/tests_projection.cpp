@@ -3,6 +3,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 #include <Eigen/IterativeLinearSolvers>
 
 #include "common/Error.hpp"
@@ -15,6 +16,18 @@
 
 namespace bedshear {
 namespace {
+
+// The x-mean of each line of each component block, spread over the line (as Projection takes it).
+Eigen::VectorXd x_mean(const MacOperators& ops, const Eigen::VectorXd& coef) {
+  const int nx = ops.lay.n[0];
+  Eigen::VectorXd mean(coef.size());
+  for (int a = 0; a < 3; ++a) {
+    Eigen::Map<const Eigen::MatrixXd> c(coef.data() + ops.begin(a), nx, ops.length(a) / nx);
+    Eigen::Map<Eigen::MatrixXd>(mean.data() + ops.begin(a), nx, ops.length(a) / nx) =
+        c.colwise().mean().replicate(nx, 1);
+  }
+  return mean;
+}
 
 // The paper's mesh with a bed in its lower half: alpha drawn per cell in [0.3, 0.6] (cells about
 // a grain wide see whole grains or gaps), liquid above, and the face coefficient alpha_f c with
@@ -41,12 +54,7 @@ struct Bed {
   // The x-averaged solver as Projection builds it; returns its pin.
   double factor_mean(PeriodicXSolver& M) const {
     const int nx = ops.lay.n[0];
-    Eigen::VectorXd mean(coef.size());
-    for (int a = 0; a < 3; ++a) {
-      Eigen::Map<const Eigen::MatrixXd> c(coef.data() + ops.begin(a), nx, ops.length(a) / nx);
-      Eigen::Map<Eigen::MatrixXd>(mean.data() + ops.begin(a), nx, ops.length(a) / nx) =
-          c.colwise().mean().replicate(nx, 1);
-    }
+    const Eigen::VectorXd mean = x_mean(ops, coef);
     PoissonOperator mean_op(ops, false);
     const double pin = mean_op.assemble(mean).coeff(0, 0);
     M.factor(mean_op.matrix(), nx, ops.lay.cells() / static_cast<std::size_t>(nx), pin);
@@ -77,6 +85,60 @@ TEST(SmoothedModePreconditioner, IsSymmetricAndPositiveOnABed) {
     EXPECT_NEAR(x.dot(By), y.dot(Bx), 1e-12 * x.norm() * By.norm()) << "round " << round;
     EXPECT_GT(x.dot(Bx), 0) << "round " << round;
   }
+}
+
+// Positive definite where the pin dominates a row: the first line's cells with coefficients a
+// twentieth of the rest, so their diagonal is a fraction of the pin (x-mean of the first line).
+// There a sweep over the plain diagonal would not contract (its 2/3 D^-1 S reaches 2 or more);
+// over the absolute row sums it does, and every eigenvalue of B stays positive.
+TEST(SmoothedModePreconditioner, StaysPositiveDefiniteWhereThePinDominatesARow) {
+  const MacOperators ops(Grid::box({0, 0, 0}, {0.1, 0.04, 0.03}, 8, 4, 4, 1.0, false));
+  const auto C = static_cast<Eigen::Index>(ops.lay.cells());
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.3, 1.0);
+  Eigen::VectorXd coef(static_cast<Eigen::Index>(ops.lay.size));
+  for (Eigen::Index f = 0; f < coef.size(); ++f) coef[f] = u(rng);
+  // Faces of the first line's cells: those the operator's first nx rows reach.
+  const SpMat Dt = ops.D.transpose();
+  for (int i = 0; i < ops.lay.n[0]; ++i)
+    for (SpMat::InnerIterator it(Dt, i); it; ++it) coef[it.row()] *= 0.05;
+  // A pin of the x-mean of the unscaled coefficients' first diagonal entry, as a large one.
+  PoissonOperator mean_op(ops, false), full(ops, true);
+  const int nx = ops.lay.n[0];
+  const Eigen::VectorXd mean = x_mean(ops, coef);
+  const double pin = 20 * mean_op.assemble(mean).coeff(0, 0);
+  PeriodicXSolver M;
+  M.factor(mean_op.matrix(), nx, ops.lay.cells() / static_cast<std::size_t>(nx), pin);
+  const SpMat& S = full.assemble(coef, pin);
+  const Eigen::MatrixXd Sd = S.toDense();
+  // The hazard is there: 2/3 of the plain diagonal's inverse times S reaches 2.
+  const Eigen::VectorXd isd = Sd.diagonal().cwiseSqrt().cwiseInverse();
+  const Eigen::MatrixXd plain = (2.0 / 3.0) * isd.asDiagonal() * Sd * isd.asDiagonal();
+  ASSERT_GE(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(plain).eigenvalues().maxCoeff(), 2.0);
+  PoissonStencil stencil(ops.lay, S);
+  stencil.set(S, pin);
+  // The sweep itself contracts: w over the absolute row sums, times S, stays below 2.
+  const Eigen::VectorXd isa =
+      Eigen::Map<const Eigen::VectorXd>(stencil.absolute_row_sums().data(), C)
+          .cwiseSqrt()
+          .cwiseInverse();
+  const Eigen::MatrixXd l1 =
+      SmoothedModePreconditioner::kOmega * isa.asDiagonal() * Sd * isa.asDiagonal();
+  EXPECT_LT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(l1).eigenvalues().maxCoeff(), 2.0);
+  SmoothedModePreconditioner B;
+  B.bind(M, stencil);
+  Eigen::MatrixXd Bd(C, C);
+  Eigen::VectorXd e = Eigen::VectorXd::Zero(C), col;
+  for (Eigen::Index j = 0; j < C; ++j) {
+    e[j] = 1;
+    B.apply(e, col);
+    Bd.col(j) = col;
+    e[j] = 0;
+  }
+  EXPECT_LT((Bd - Bd.transpose()).cwiseAbs().maxCoeff(), 1e-12 * Bd.cwiseAbs().maxCoeff());
+  const Eigen::MatrixXd Bs = 0.5 * (Bd + Bd.transpose());
+  const Eigen::VectorXd lambda = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Bs).eigenvalues();
+  EXPECT_GT(lambda.minCoeff(), 0) << "largest " << lambda.maxCoeff();
 }
 
 // The plain x-averaged solve as CG's preconditioner: the reference for the iteration count.
@@ -243,8 +305,12 @@ TEST(PoissonStencil, EqualsTheSparseProduct) {
                              std::to_string(c.nz) + " pin " + std::to_string(pin);
       EXPECT_LT((Sx - ref).cwiseAbs().maxCoeff(), 1e-14 * scale) << at;
       EXPECT_LT((r - (a - ref)).cwiseAbs().maxCoeff(), 1e-14 * scale) << at;
-      for (Eigen::Index i = 0; i < C; ++i)
-        ASSERT_EQ(stencil.diagonal()[static_cast<std::size_t>(i)], S.coeff(i, i)) << at;
+      const Eigen::VectorXd abs_sums = Eigen::RowVectorXd::Ones(C) * S.cwiseAbs();
+      for (Eigen::Index i = 0; i < C; ++i) {
+        const auto u = static_cast<std::size_t>(i);
+        ASSERT_EQ(stencil.diagonal()[u], S.coeff(i, i)) << at;
+        ASSERT_NEAR(stencil.absolute_row_sums()[u], abs_sums[i], 1e-14 * abs_sums[i]) << at;
+      }
     }
   }
 }
