@@ -70,6 +70,10 @@ int Projection::solve(Eigen::VectorXd r, Eigen::VectorXd& phi, double& incompati
   phi.setZero(r.size());
   const double rhs2 = r.squaredNorm();
   if (rhs2 == 0) return 0;
+  if (!std::isfinite(rhs2))
+    throw NumericalError(
+        "fluid: the pressure projection's right-hand side is not finite (the "
+        "predicted velocity or d(alpha)/dt diverged)");
   const double threshold =
       std::max(tolerance * tolerance * rhs2, std::numeric_limits<double>::min());
   Eigen::VectorXd& res = r;  // from phi = 0

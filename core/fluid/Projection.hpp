@@ -6,8 +6,8 @@
 // operator S = D diag(alpha_f c / V_f) D^T is symmetric; its constant null space (Neumann walls,
 // periodic sides) is removed by pinning the x-mean of one line (see PeriodicXSolver::add_pin).
 // Uniform coefficients along x: the periodic-x direct solver is exact. Otherwise: conjugate
-// gradients (Eigen) preconditioned by that solver built on the x-averaged coefficients between
-// two damped Jacobi sweeps (SmoothedModePreconditioner).
+// gradients (Eigen's algorithm, on PoissonStencil's products) preconditioned by that solver built
+// on the x-averaged coefficients between two damped Jacobi sweeps (SmoothedModePreconditioner).
 #include <vector>
 
 #include "fluid/MacOperators.hpp"

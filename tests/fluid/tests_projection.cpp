@@ -1,4 +1,5 @@
 // The projection's conjugate gradients and their preconditioner on a settled bed's coefficients.
+#include <limits>
 #include <random>
 #include <string>
 
@@ -269,6 +270,23 @@ TEST(Projection, ContinuesWithTheSameBitsFromItsReference) {
   ASSERT_EQ(a.size(), b.size());
   for (Eigen::Index i = 0; i < a.size(); ++i) ASSERT_EQ(a[i], b[i]) << "entry " << i;
   EXPECT_THROW(restarted.set_reference(std::vector<double>(3, 1.0)), InputError);
+}
+
+// A diverged prediction reaches the projection as a non-finite right-hand side: named at once,
+// not after the iteration limit.
+TEST(Projection, NonFiniteRightHandSideIsNamed) {
+  Bed bed;
+  Projection P(bed.ops);
+  P.set_coefficients(bed.coef);
+  Eigen::VectorXd r = bed.rhs, phi;
+  r[17] = std::numeric_limits<double>::quiet_NaN();
+  double incompat = 0;
+  try {
+    P.solve(r, phi, incompat);
+    FAIL() << "solved a right-hand side with a NaN";
+  } catch (const NumericalError& e) {
+    EXPECT_NE(std::string(e.what()).find("not finite"), std::string::npos) << e.what();
+  }
 }
 
 // The stencil equals the sparse product on every kind of grid the projection meets: one and two
