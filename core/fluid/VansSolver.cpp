@@ -205,19 +205,34 @@ void VansSolver::write_views(FluidField& f, const Vec3& gravity) const {
   const auto C = p_.size();
   const double rho = props_.density, mu = props_.viscosity;
   const Eigen::VectorXd gp = ops_.G * p_;
-  // The viscous stress the liquid applied over the step: at the integrator's mean velocity.
-  Eigen::VectorXd lap = ops_.K * u_mean_ - lid_mean_ * ops_.lid_K;
-  lap = -lap.cwiseQuotient(ops_.volume);
+  // The viscous stress the liquid applied over the step: at the integrator's mean velocity,
+  // -(K u_mean - lid K_lid) / V, from the stencil of nu V^-1 K the integrator uses.
+  Eigen::VectorXd lap(u_.size());
+  viscous_.apply(u_mean_.data(), lap.data());
+  lap = (lid_mean_ * lid_scaled_ - lap) / nu_;
   convection_.apply(u_, conv_);
   const Eigen::VectorXd du =
       dt_last_ > 0 ? Eigen::VectorXd((u_ - u_start_) / dt_last_) : Eigen::VectorXd::Zero(u_.size());
   const Eigen::VectorXd material = du + conv_.cwiseQuotient(alpha_f_);
+  Eigen::VectorXd uc(C), ue(C), tc(C), dc(C);
   for (int a = 0; a < 3; ++a) {
-    const Eigen::VectorXd uc = ops_.to_centres[a] * u_;
-    const Eigen::VectorXd ue = ops_.to_centres[a] * u_exchange_;
+    // Four fields on the same averaging in one pass over its entries, each with the additions
+    // of its own sparse product (column by column from zero), so the same bits.
+    const SpMat& T = ops_.to_centres[a];
+    uc.setZero();
+    ue.setZero();
+    tc.setZero();
+    dc.setZero();
+    for (Eigen::Index j = 0; j < T.outerSize(); ++j)
+      for (SpMat::InnerIterator it(T, j); it; ++it) {
+        const Eigen::Index c = it.row();
+        const double v = it.value();
+        uc[c] += v * u_[j];
+        ue[c] += v * u_exchange_[j];
+        tc[c] += v * lap[j];
+        dc[c] += v * material[j];
+      }
     const Eigen::VectorXd gc = ops_.grad_to_centres[a] * gp;
-    const Eigen::VectorXd tc = ops_.to_centres[a] * lap;
-    const Eigen::VectorXd dc = ops_.to_centres[a] * material;
     for (Eigen::Index c = 0; c < C; ++c) {
       const auto i = static_cast<std::size_t>(c);
       f.u[i][a] = uc[c];
