@@ -15,6 +15,12 @@ if [ "$cmd" = stop ]; then
   exit 0
 fi
 [ "$cmd" = start ] || { echo "slurm_local.sh: unknown command '$cmd' (start or stop)" >&2; exit 2; }
+for p in "$port" $((port + 1)); do  # a listener there answers a connection
+  if (: > "/dev/tcp/127.0.0.1/$p") 2>/dev/null; then
+    echo "slurm_local: port $p is in use; start with another PORT" >&2
+    exit 1
+  fi
+done
 mkdir -p "$dir/state" "$dir/spool"
 dir=$(cd "$dir" && pwd)
 host=$(hostname -s)
@@ -60,8 +66,18 @@ fi
 export SLURM_CONF=$dir/slurm.conf
 /usr/sbin/slurmctld -f "$SLURM_CONF"
 /usr/sbin/slurmd -f "$SLURM_CONF"
-for _ in $(seq 60); do
-  sinfo -h -o %t 2>/dev/null | grep -q idle && { echo "slurm_local: up, SLURM_CONF=$SLURM_CONF"; exit 0; }
+# Up to 30 s of wall time: sinfo waits for an unreachable controller, so each try is bounded,
+# and a controller that has exited (a port taken meanwhile) ends the wait at once.
+deadline=$((SECONDS + 30))
+while [ "$SECONDS" -lt "$deadline" ]; do
+  timeout 5 sinfo -h -o %t 2>/dev/null | grep -q idle && {
+    echo "slurm_local: up, SLURM_CONF=$SLURM_CONF"
+    exit 0
+  }
+  if ! kill -0 "$(cat "$dir/slurmctld.pid" 2>/dev/null || echo 0)" 2>/dev/null; then
+    echo "slurm_local: slurmctld exited: $(grep -m1 fatal "$dir/slurmctld.log" || true)" >&2
+    exit 1
+  fi
   sleep 0.5
 done
 echo "slurm_local: the node did not come up within 30 s; see $dir/slurmctld.log and slurmd.log" >&2

@@ -68,27 +68,35 @@ void VansSolver::exchange_terms(const FluidField* ex, double dt) {
   Eigen::Map<const Eigen::VectorXd> beta(ex->beta.data(), C);
   // Faces see the cells through from_centres, the adjoint of the sampling at the centres, so the
   // liquid takes exactly what the grains get; alpha is held at its new value over the step.
-  auto faces = [&](const auto& cells) -> Eigen::VectorXd {
-    return Eigen::VectorXd::Ones(u_.size()) - ops_.from_centres * (1.0 - cells.array()).matrix();
-  };
-  const Eigen::VectorXd alpha_f0 = faces(alpha0);
-  alpha_f_ = faces(alpha);
+  // Its four products (alpha of both steps, beta, and the explicit forces of each face's own
+  // component) in one pass over its entries. Each face sums in the order of the sparse products
+  // this pass replaced (alpha from 1, subtracting term by term), so with their bits.
+  const auto N = u_.size();
+  Eigen::VectorXd alpha_f0 = Eigen::VectorXd::Ones(N);
+  alpha_f_.setOnes(N);
+  Eigen::VectorXd beta_f = Eigen::VectorXd::Zero(N), force_f = Eigen::VectorXd::Zero(N);
+  const SpMat& F = ops_.from_centres;
+  const Eigen::Index b1 = ops_.begin(1), b2 = ops_.begin(2);
+  for (Eigen::Index c = 0; c < F.outerSize(); ++c) {
+    const auto i = static_cast<std::size_t>(c);
+    const double m0 = -(1.0 - alpha0[c]), m1 = -(1.0 - alpha[c]), bc = beta[c];
+    const Vec3 v = ex->beta_up[i] + ex->explicit_force[i];
+    for (SpMat::InnerIterator it(F, c); it; ++it) {
+      const Eigen::Index f = it.row();
+      const double w = it.value();
+      alpha_f0[f] += w * m0;
+      alpha_f_[f] += w * m1;
+      beta_f[f] += w * bc;
+      force_f[f] += w * (f < b1 ? v.x : (f < b2 ? v.y : v.z));
+    }
+  }
   alpha_c_ = alpha;
   // The unknown is the momentum rho alpha u: when alpha changes between steps the velocity
   // follows it, u alpha_f0 / alpha_f (model A in conservation form).
   u_.array() *= alpha_f0.array() / alpha_f_.array();
   dalpha_dt_ = (alpha - alpha0) / dt;
-  drag_ = (ops_.from_centres * beta).cwiseQuotient(alpha_f_) / rho;
-  Eigen::VectorXd cellv(C);
-  for (int a = 0; a < 3; ++a) {
-    for (Eigen::Index c = 0; c < C; ++c) {
-      const auto i = static_cast<std::size_t>(c);
-      cellv[c] = ex->beta_up[i][a] + ex->explicit_force[i][a];
-    }
-    const auto b = ops_.begin(a), n = ops_.length(a);
-    source_.segment(b, n) +=
-        (ops_.from_centres.middleRows(b, n) * cellv).cwiseQuotient(alpha_f_.segment(b, n)) / rho;
-  }
+  drag_ = beta_f.cwiseQuotient(alpha_f_) / rho;
+  source_ += force_f.cwiseQuotient(alpha_f_) / rho;
   convection_.set_alpha(alpha_f_, alpha_c_);
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "fluid/MacOperators.hpp"
 #include "fluid/VansSolver.hpp"
 
 namespace bedshear {
@@ -101,6 +102,45 @@ TEST(FluidSolver, SameInputSameBits) {
     b.advance(n * 1e-4, 1e-4, &F.f);
   }
   EXPECT_TRUE(a.velocity() == b.velocity());
+}
+
+// The exchange terms and the views take the sums of several sparse products with one matrix in
+// one pass: the same bits as the products, here on the faces' alpha and the averaged velocities.
+TEST(FluidSolver, FusedPassesGiveThePlainProductsBits) {
+  Forced F;
+  for (std::size_t c = 0; c < F.f.beta.size(); ++c) {
+    F.f.beta[c] = 50.0 * (1 + std::sin(0.3 * static_cast<double>(c)));
+    F.f.beta_up[c] = {0.01 * std::cos(0.7 * static_cast<double>(c)), 0.02, -0.01};
+  }
+  VansSolver s = make(F.g, false);
+  const MacOperators ops(F.g);
+  const double dt = 1e-4;
+  for (int n = 0; n < 3; ++n) {
+    F.set_alpha((n + 1) * dt);
+    s.advance(n * dt, dt, &F.f);
+  }
+  const auto C = static_cast<Eigen::Index>(F.g.cells());
+  const Eigen::Map<const Eigen::VectorXd> alpha(F.f.alpha.data(), C);
+  const Eigen::VectorXd plain = Eigen::VectorXd::Ones(static_cast<Eigen::Index>(ops.lay.size)) -
+                                ops.from_centres * (1.0 - alpha.array()).matrix();
+  const VansSolver::State st = s.state();
+  ASSERT_EQ(st.alpha_faces.size(), static_cast<std::size_t>(plain.size()));
+  for (Eigen::Index f = 0; f < plain.size(); ++f)
+    ASSERT_EQ(st.alpha_faces[static_cast<std::size_t>(f)], plain[f]) << "face " << f;
+  FluidField views;
+  views.grid = F.g;
+  views.allocate();
+  s.write_views(views, {0, 0, -9.81});
+  const Eigen::Map<const Eigen::VectorXd> u(st.u.data(), plain.size()),
+      ue(st.u_exchange.data(), plain.size());
+  for (int a = 0; a < 3; ++a) {
+    const Eigen::VectorXd uc = ops.to_centres[a] * u, uec = ops.to_centres[a] * ue;
+    for (Eigen::Index c = 0; c < C; ++c) {
+      const auto i = static_cast<std::size_t>(c);
+      ASSERT_EQ(views.u[i][a], uc[c]) << "cell " << c << " component " << a;
+      ASSERT_EQ(views.u_exchange[i][a], uec[c]) << "cell " << c << " component " << a;
+    }
+  }
 }
 
 }  // namespace

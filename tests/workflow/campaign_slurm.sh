@@ -12,8 +12,10 @@ done
 [ "$(id -u)" -eq 0 ] || { echo "skipped: slurmd needs root to start jobs"; exit 77; }
 cluster=$(mktemp -d /tmp/bedshear-slurm.XXXXXX)
 trap '"$root/scripts/slurm_local.sh" stop "$cluster"' EXIT
-# Ports of this test's own: away from SLURM's 6817 and from another run of this test.
-"$root/scripts/slurm_local.sh" start "$cluster" $((20000 + $$ % 20000 * 2))
+# Ports of this test's own: away from SLURM's 6817, from another run of this test, and below the
+# kernel's ephemeral range (from 32768 here), where an outgoing connection can hold the port
+# for a moment and the controller's bind then fails.
+"$root/scripts/slurm_local.sh" start "$cluster" $((20000 + $$ % 6000 * 2))
 export SLURM_CONF=$cluster/slurm.conf
 SLURM=1 /usr/bin/python3 "$root/tests/workflow/test_campaign.py" "$root" "$bedshear" "$scratch"
 # Every run was a SLURM job whose limits are the workflow's resources of its cost estimate
