@@ -144,4 +144,16 @@ MacOperators::MacOperators(const Grid& g) : lay(g) {
       volume.cwiseInverse().asDiagonal() * SpMat(stacked.transpose()) * cell_volume.asDiagonal();
 }
 
+Eigen::VectorXd MacOperators::x_average(const Eigen::VectorXd& v) const {
+  const int nx = lay.n[0];
+  Eigen::VectorXd m(v.size());
+  for (int a = 0; a < 3; ++a) {
+    const Eigen::Index lines = length(a) / nx;
+    Eigen::Map<const Eigen::MatrixXd> c(v.data() + begin(a), nx, lines);
+    Eigen::Map<Eigen::MatrixXd>(m.data() + begin(a), nx, lines) =
+        c.colwise().mean().replicate(nx, 1);
+  }
+  return m;
+}
+
 }  // namespace bedshear

@@ -36,6 +36,9 @@ struct MacOperators {
   // Component a's block of a velocity-sized vector.
   Eigen::Index begin(int a) const { return static_cast<Eigen::Index>(lay.offset[a]); }
   Eigen::Index length(int a) const { return static_cast<Eigen::Index>(lay.block(a)); }
+  // The x-average of each line of each component block of a velocity-sized v, spread back over
+  // the line: what the periodic-x solver can take exactly.
+  Eigen::VectorXd x_average(const Eigen::VectorXd& v) const;
 };
 
 }  // namespace bedshear

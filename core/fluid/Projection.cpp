@@ -12,14 +12,7 @@ namespace bedshear {
 void Projection::set_coefficients(const Eigen::VectorXd& coef) {
   if (coef_.size() == coef.size() && coef_ == coef) return;
   coef_ = coef;
-  // x-average per line of each component block.
-  const int nx = ops_.lay.n[0];
-  Eigen::VectorXd mean(coef.size());
-  for (int a = 0; a < 3; ++a) {
-    Eigen::Map<const Eigen::MatrixXd> c(coef.data() + ops_.begin(a), nx, ops_.length(a) / nx);
-    Eigen::Map<Eigen::MatrixXd> m(mean.data() + ops_.begin(a), nx, ops_.length(a) / nx);
-    m = c.colwise().mean().replicate(nx, 1);
-  }
+  const Eigen::VectorXd mean = ops_.x_average(coef);
   uniform_ = (mean - coef).cwiseAbs().maxCoeff() <= 1e-14 * coef.cwiseAbs().maxCoeff();
   // The direct solve needs the operator of exactly these coefficients; conjugate gradients only
   // need a preconditioner near them.

@@ -6,21 +6,6 @@
 
 namespace bedshear {
 
-namespace {
-// x-average of each line of each component block, spread back over the line.
-Eigen::VectorXd x_average(const MacOperators& ops, const Eigen::VectorXd& v) {
-  const int nx = ops.lay.n[0];
-  Eigen::VectorXd m(v.size());
-  for (int a = 0; a < 3; ++a) {
-    const Eigen::Index lines = ops.length(a) / nx;
-    Eigen::Map<const Eigen::MatrixXd> c(v.data() + ops.begin(a), nx, lines);
-    Eigen::Map<Eigen::MatrixXd>(m.data() + ops.begin(a), nx, lines) =
-        c.colwise().mean().replicate(nx, 1);
-  }
-  return m;
-}
-}  // namespace
-
 VansSolver::VansSolver(const Grid& grid, const VansProperties& props, LidVelocity lid,
                        const VansSettings& settings)
     : ops_(grid),
@@ -180,7 +165,7 @@ void VansSolver::jacobian_times(const double* v, double* jv) {
 void VansSolver::setup_preconditioner(double gamma) {
   jacobi_ = gamma * nu_ * kdiag_.maxCoeff() < 1;
   if (jacobi_) return;
-  const Eigen::VectorXd dbar = x_average(ops_, drag_);
+  const Eigen::VectorXd dbar = ops_.x_average(drag_);
   if (gamma == pre_gamma_ && pre_drag_.size() == dbar.size() && pre_drag_ == dbar) return;
   pre_gamma_ = gamma;
   pre_drag_ = dbar;

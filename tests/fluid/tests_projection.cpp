@@ -18,18 +18,6 @@
 namespace bedshear {
 namespace {
 
-// The x-mean of each line of each component block, spread over the line (as Projection takes it).
-Eigen::VectorXd x_mean(const MacOperators& ops, const Eigen::VectorXd& coef) {
-  const int nx = ops.lay.n[0];
-  Eigen::VectorXd mean(coef.size());
-  for (int a = 0; a < 3; ++a) {
-    Eigen::Map<const Eigen::MatrixXd> c(coef.data() + ops.begin(a), nx, ops.length(a) / nx);
-    Eigen::Map<Eigen::MatrixXd>(mean.data() + ops.begin(a), nx, ops.length(a) / nx) =
-        c.colwise().mean().replicate(nx, 1);
-  }
-  return mean;
-}
-
 // The paper's mesh with a bed in its lower half: alpha drawn per cell in [0.3, 0.6] (cells about
 // a grain wide see whole grains or gaps), liquid above, and the face coefficient alpha_f c with
 // the drag's response c = 1 / (1 + dt K / (rho alpha)) of a Carman-Kozeny-like K.
@@ -55,7 +43,7 @@ struct Bed {
   // The x-averaged solver as Projection builds it; returns its pin.
   double factor_mean(PeriodicXSolver& M) const {
     const int nx = ops.lay.n[0];
-    const Eigen::VectorXd mean = x_mean(ops, coef);
+    const Eigen::VectorXd mean = ops.x_average(coef);
     PoissonOperator mean_op(ops, false);
     const double pin = mean_op.assemble(mean).coeff(0, 0);
     M.factor(mean_op.matrix(), nx, ops.lay.cells() / static_cast<std::size_t>(nx), pin);
@@ -106,7 +94,7 @@ TEST(SmoothedModePreconditioner, StaysPositiveDefiniteWhereThePinDominatesARow) 
   // A pin of the x-mean of the unscaled coefficients' first diagonal entry, as a large one.
   PoissonOperator mean_op(ops, false), full(ops, true);
   const int nx = ops.lay.n[0];
-  const Eigen::VectorXd mean = x_mean(ops, coef);
+  const Eigen::VectorXd mean = ops.x_average(coef);
   const double pin = 20 * mean_op.assemble(mean).coeff(0, 0);
   PeriodicXSolver M;
   M.factor(mean_op.matrix(), nx, ops.lay.cells() / static_cast<std::size_t>(nx), pin);
