@@ -54,7 +54,7 @@ System settled_tile(long long steps) {
   generate_batch(large, 0, sys.domain.lo, sys.domain.hi, periodic, "large", sys.grains);
   generate_batch(small, 1, sys.domain.lo, sys.domain.hi, periodic, "small", sys.grains);
   Simulation sim = peer_simulation(std::move(sys), PeerRun{});
-  for (long long s = 0; s < steps; ++s) sim.step();
+  for (long long s = 0; s < steps; ++s) sim.step(s + 1 == steps);
   return std::move(sim.system());
 }
 
@@ -66,7 +66,7 @@ System sheared_tile(const System& tile, long long steps, double z_c) {
   run.shear = true;
   run.z_c = z_c;
   Simulation sim = peer_simulation(std::move(sys), run);
-  for (long long s = 0; s < steps; ++s) sim.step();
+  for (long long s = 0; s < steps; ++s) sim.step(s + 1 == steps);
   return std::move(sim.system());
 }
 

@@ -24,7 +24,7 @@ void BM_DemStep(benchmark::State& state) {
   Simulation sim = bench::peer_simulation(
       bench::bed_from_dump(dump, lx ? std::atof(lx) : 0.03, ly ? std::atof(ly) : 0.015, 1e-6), run);
   sim.initialise();
-  for (auto _ : state) sim.step();
+  for (auto _ : state) sim.step(false);  // a step whose state no snapshot reads, as most of a run
   state.SetItemsProcessed(state.iterations() * static_cast<long long>(sim.system().grains.size()));
 }
 BENCHMARK(BM_DemStep)->Arg(0)->Arg(1)->ArgName("shear")->MinTime(2.0);

@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
     Simulation sim = bench::peer_simulation(bench::bed_from_dump(argv[1], Lx, Ly, 1e-6), run);
     sim.initialise();
     const auto t0 = std::chrono::steady_clock::now();
-    for (long long k = 0; k < steps; ++k) sim.step();
+    for (long long k = 0; k < steps; ++k) sim.step(k + 1 == steps);  // as run() does
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::map<std::string, double> p;
     for (const auto& e : sim.effects()) e->probe(sim.system(), p);

@@ -94,7 +94,7 @@ int main(int argc, char** argv) {
             const auto steps = static_cast<long long>(std::max(200.0, work / n));
             const auto t0 = std::chrono::steady_clock::now();
             const double c0 = cpu_seconds();
-            for (long long s = 0; s < steps; ++s) sim.step();
+            for (long long s = 0; s < steps; ++s) sim.step(s + 1 == steps);  // as run() does
             const double cpu = cpu_seconds() - c0;
             const double sec =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

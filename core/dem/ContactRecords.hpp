@@ -36,6 +36,10 @@ struct ContactSlots {
   std::vector<double> fn;  // last normal force (signed, > 0 repulsive)
   // 1: in contact at the last evaluation. Not a char type (aliasing: docs/dem.md, "Performance").
   std::vector<std::int32_t> touch;
+  // Whether the last evaluation wrote ft and fn (System::keep_contact_forces): an evaluation
+  // whose state nothing reads leaves them as the last one that kept them, 32 bytes a contact
+  // fewer to write (docs/dem.md, "Contact forces kept for the steps that are read").
+  bool forces_kept = true;
 
   void assign(std::size_t n) {
     xi.assign(n, {});
@@ -53,8 +57,16 @@ struct ContactSlots {
   void record(std::size_t k, const ContactBatch& b, int m) {
     xi[k] = b.xi(m);
     touch[k] = b.touching(m) ? 1 : 0;
+    if (!forces_kept) return;
     fn[k] = b.fn(m);
     ft[k] = b.ft(m);
+  }
+  // Before fn and ft are read: the last evaluation must have written them.
+  void require_forces(const std::string& effect) const {
+    if (!forces_kept)
+      throw Error(effect +
+                  ": the contact forces of the last step were not kept (Simulation::step(false)); "
+                  "take the step before a snapshot with keep_contact_forces = true");
   }
   std::size_t count() const {
     return static_cast<std::size_t>(std::count(touch.begin(), touch.end(), std::int32_t{1}));
@@ -68,6 +80,7 @@ inline void save_contact_history(StateWriter& w, const std::string& prefix, cons
   w.put(prefix + "ft", flatten(h.ft));
   w.put(prefix + "fn", h.fn);
   w.put(prefix + "touch", to_int64(h.touch));
+  w.put(prefix + "forces_kept", std::vector<std::int64_t>{h.forces_kept ? 1 : 0});
   w.put(prefix + "started", std::vector<std::int64_t>{started ? 1 : 0});
 }
 
@@ -78,6 +91,8 @@ inline void load_contact_history(const StateReader& r, const std::string& prefix
   h.fn = r.get_real(prefix + "fn");
   const auto t = r.get_int(prefix + "touch");
   h.touch.assign(t.begin(), t.end());
+  // Written since the forces may be left unkept; every checkpoint before kept them.
+  h.forces_kept = !r.has(prefix + "forces_kept") || r.get_int(prefix + "forces_kept").at(0) != 0;
   started = r.get_int(prefix + "started").at(0) != 0;
   if (h.xi.size() != h.size() || h.ft.size() != h.size() || h.fn.size() != h.size())
     throw InputError(prefix + "xi, ft, fn, touch", "the saved contact history differs in length",

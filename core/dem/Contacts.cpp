@@ -148,6 +148,7 @@ void Contacts::add_grain_forces(System& sys) {
   const std::size_t n = g.size();
   if (n < 2) return;  // one grain: no neighbour search is ever built
   if (material_.size() != n) setup(sys);
+  slots_.forces_kept = sys.keep_contact_forces;
   // The first evaluation is at the state's own time: v* = v, and the spring does not advance.
   const bool first = !started_;
   started_ = true;
@@ -314,6 +315,7 @@ void Contacts::probe(const System& sys, std::map<std::string, double>& out) cons
 void Contacts::publish(const System& sys, std::vector<Dataset>& out) const {
   const ContactListDatasets ds = contact_list_datasets(out);
   if (!list_) return;
+  slots_.require_forces("contacts");
   const GrainSet& g = sys.grains;
   const PeriodicImage image(sys.domain);
   const auto& rs = list_->row_start();

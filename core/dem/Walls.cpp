@@ -109,6 +109,7 @@ void Walls::add_grain_forces(System& sys) {
   const std::size_t n = g.size();
   if (n == 0 || planes_.empty()) return;
   if (material_.size() != n || slots_.size() != n * planes_.size()) setup(sys);
+  slots_.forces_kept = sys.keep_contact_forces;
   const bool first = !started_;  // as in Contacts::add_grain_forces
   started_ = true;
   ve_ = first ? g.velocity.data() : g.velocity_estimate.data();
@@ -270,6 +271,7 @@ void Walls::probe(const System&, std::map<std::string, double>& out) const {
 
 void Walls::publish(const System& sys, std::vector<Dataset>& out) const {
   const ContactListDatasets ds = contact_list_datasets(out);
+  slots_.require_forces("walls");
   const GrainSet& g = sys.grains;
   const std::size_t nw = planes_.size();
   // By grain id, then wall: the same list whatever order the grains are stored in.

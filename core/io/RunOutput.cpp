@@ -169,9 +169,10 @@ void RunOutput::observe(const System& sys, const std::vector<std::unique_ptr<Eff
 }
 
 bool RunOutput::wants_grain_forces(const System& sys) const {
-  // The next fluid step ends at or after the next snapshot (the time loop records the last
-  // step of a run itself).
-  return sys.clock.time + sys.clock.fluid_dt() + 0.5 * sys.clock.dt >= next_snapshot_;
+  // The next fluid step ends at or after the next snapshot or checkpoint, which read the
+  // records and the contacts' forces (the time loop records the last step of a run itself).
+  const double end = sys.clock.time + sys.clock.fluid_dt() + 0.5 * sys.clock.dt;
+  return end >= next_snapshot_ || end >= next_checkpoint_;
 }
 
 void RunOutput::finish(const System& sys, const std::vector<std::unique_ptr<Effect>>& effects) {

@@ -154,6 +154,7 @@ void Simulation::initialise() {
   sys_.grains.omega_estimate = sys_.grains.omega;
   if (sys_.fluid) fluid_step(false);  // the exchange and samples of the initial state
   sys_.grains.clear_forces();         // as after the first half of every step
+  sys_.keep_contact_forces = true;
   compute_grain_forces(true);
   keep_grain_order();
   initialised_ = true;
@@ -164,7 +165,7 @@ void Simulation::resume() {
   initialised_ = true;
 }
 
-void Simulation::step() {
+void Simulation::step(bool keep_contact_forces) {
   if (!initialised_) initialise();
   sync_profile();
   Clock& c = sys_.clock;
@@ -175,7 +176,9 @@ void Simulation::step() {
         verlet_first_half(sys_);
         sys_.grains.clear_forces();
       });
-      compute_grain_forces(record_next_ && s + 1 == c.coupling_interval);
+      const bool last = s + 1 == c.coupling_interval;
+      sys_.keep_contact_forces = keep_contact_forces && last;
+      compute_grain_forces(record_next_ && last);
       timed(cost_.integrator, [&] { verlet_second_half(sys_); });
       timed(cost_.reorder, [&] { keep_grain_order(); });
     }
@@ -196,7 +199,7 @@ void Simulation::run(double end_time, long long max_steps,
     // The last step is recorded too: its state is the run's final output.
     record_next_ = n + 1 == max_steps || sys_.clock.time + sys_.clock.fluid_dt() + tol >= end_time;
     for (auto* o : observers) record_next_ = record_next_ || o->wants_grain_forces(sys_);
-    step();
+    step(record_next_);
     ++n;
     check_state(sys_);  // before any observer writes it
     for (auto* o : observers) o->observe(sys_, effects_);

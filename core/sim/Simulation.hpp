@@ -21,10 +21,14 @@ class Simulation {
   // After the state was restored from a checkpoint: setup only, forces come from the checkpoint.
   void resume();
   bool initialised() const { return initialised_; }
-  // One fluid step and its DEM sub-steps.
-  void step();
+  // One fluid step and its DEM sub-steps. `keep_contact_forces`: its last DEM step keeps each
+  // contact's force for a snapshot or checkpoint (only the state after a step() can be read,
+  // so its other DEM steps never do); false leaves the forces of the last step that kept them,
+  // and publishing the contacts after it is refused.
+  void step(bool keep_contact_forces = true);
   // Steps until `end_time` (inclusive within half a DEM step) or `max_steps` fluid steps,
-  // calling observers after every fluid step.
+  // calling observers after every fluid step. Its steps keep the contact forces where they
+  // record the grain forces: before an observation that asks for them, and the last.
   void run(double end_time, long long max_steps, const std::vector<Observer*>& observers);
 
   System& system() { return sys_; }

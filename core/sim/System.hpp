@@ -39,6 +39,9 @@ struct System {
   // The contact effects' energy tally of the latest evaluation; created by the energy probe, null
   // without it (then nothing is tallied).
   std::unique_ptr<EnergyTally> energy;
+  // Whether the force evaluation under way keeps each contact's force for the snapshot that may
+  // read its state (ContactSlots::forces_kept); set by the time loop (Simulation::step).
+  bool keep_contact_forces = true;
 
   const Material& material_of(std::size_t grain) const {
     return materials[species[grains.species[grain]].material];

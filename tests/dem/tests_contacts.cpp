@@ -12,44 +12,15 @@
 #include "dem/RayleighTime.hpp"
 #include "dem/Walls.hpp"
 #include "grains/Generation.hpp"
+#include "tests/dem/FallingBed.hpp"
 #include "tests/io/MemoryState.hpp"
 
 namespace bedshear {
 namespace {
 
-Material glass(double e = 0.5) {
-  Material m;
-  m.restitution = e;
-  return m;
-}
-
-Domain open_box() {
-  Domain d;
-  d.lo = {0, 0, 0};
-  d.hi = {0.02, 0.02, 0.02};
-  d.periodic[0] = true;
-  d.periodic[1] = d.periodic[2] = false;
-  d.lid = false;
-  return d;
-}
-
-// A small bed falling and sliding: many contacts forming, sliding and breaking.
-System falling_bed(std::uint64_t seed = 3) {
-  Domain d = open_box();
-  d.hi = {0.012, 0.012, 0.02};
-  System s = single_material_system(glass(0.3), d, 2e-6);
-  GrainBatch b;
-  b.count = 120;
-  b.diameter_mean = 2e-3;
-  b.diameter_std = 1e-4;
-  b.diameter_cut = 2e-4;
-  b.region_lo = {0, 0, 0};
-  b.region_hi = {0.012, 0.012, 0.02};
-  b.seed = seed;
-  generate_batch(b, 0, s.domain.lo, s.domain.hi, s.domain.periodic, "g", s.grains);
-  for (std::size_t i = 0; i < s.grains.size(); ++i) s.grains.velocity[i] = {0.3, 0, 0};
-  return s;
-}
+using test::falling_bed;
+using test::glass;
+using test::open_box;
 
 TEST(Contacts, OneGrainBuildsNoNeighbourSearch) {
   System s = single_material_system(glass(), open_box(), 1e-6);

@@ -13,6 +13,7 @@ namespace bedshear {
 namespace {
 
 using test::MemoryState;
+using test::Without;
 
 System paper_system() {
   System sys;
@@ -87,18 +88,6 @@ TEST(FluidEffect, CheckpointContinuesBitForBit) {
 
 // A checkpoint without the coefficients the projection's solver was factored at cannot continue
 // with the same bits: refused, naming the dataset, rather than refactored silently.
-class Without final : public StateReader {
- public:
-  Without(const StateReader& r, std::string hidden) : r_(r), hidden_(std::move(hidden)) {}
-  std::vector<double> get_real(const std::string& n) const override { return r_.get_real(n); }
-  std::vector<std::int64_t> get_int(const std::string& n) const override { return r_.get_int(n); }
-  bool has(const std::string& n) const override { return n != hidden_ && r_.has(n); }
-
- private:
-  const StateReader& r_;
-  std::string hidden_;
-};
-
 TEST(FluidEffect, CheckpointWithoutTheProjectionReferenceIsRefused) {
   Params p = Params::defaults(FluidEffect::schema());
   p.set("cells", std::vector<double>{6, 8, 6});

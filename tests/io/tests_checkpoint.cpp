@@ -122,23 +122,26 @@ std::map<std::string, std::pair<std::vector<double>, std::vector<std::int64_t>>>
 }
 
 // Runs the comparison; returns the straight run (and the resumed one) for further checks.
+// `keep_all`: every step keeps the contacts' forces; else only the steps before the checkpoint
+// and the end do, as a run's do (Simulation::step).
 std::unique_ptr<Simulation> expect_restart_bit_for_bit(
-    const std::string& text, int n, std::unique_ptr<Simulation>* resumed_out = nullptr) {
+    const std::string& text, int n, std::unique_ptr<Simulation>* resumed_out = nullptr,
+    bool keep_all = true) {
   auto straight = build(text);
-  for (int i = 0; i < 2 * n; ++i) straight->step();
+  for (int i = 0; i < 2 * n; ++i) straight->step(keep_all || i + 1 == 2 * n);
 
   const auto path = (std::filesystem::temp_directory_path() /
                      ("bedshear_test_every_effect_" + std::to_string(::getpid()) + ".h5"))
                         .string();
   {
     auto first = build(text);
-    for (int i = 0; i < n; ++i) first->step();
+    for (int i = 0; i < n; ++i) first->step(keep_all || i + 1 == n);
     write_checkpoint(path, *first, record(text));
   }
   auto resumed = build(text);
   read_checkpoint(path, record(text), *resumed);
   resumed->resume();
-  for (int i = 0; i < n; ++i) resumed->step();
+  for (int i = 0; i < n; ++i) resumed->step(keep_all || i + 1 == n);
   std::filesystem::remove(path);
 
   const System& a = straight->system();
@@ -192,6 +195,16 @@ TEST(Checkpoint, RestartContinuesBitForBitWithEachEffect) {
   for (const auto& name : reg.names()) {
     SCOPED_TRACE("effect " + name);
     expect_restart_bit_for_bit(scene_with({name}, reg), 150);
+  }
+}
+
+TEST(Checkpoint, RestartContinuesBitForBitWhenOnlyTheReadStepsKeepTheContactForces) {
+  // As a run steps: the contacts' forces written only before the checkpoint and at the end.
+  expect_restart_bit_for_bit(kScene, 1000, nullptr, false);
+  const auto reg = builtin_effects();
+  for (const auto& name : reg.names()) {
+    SCOPED_TRACE("effect " + name);
+    expect_restart_bit_for_bit(scene_with({name}, reg), 150, nullptr, false);
   }
 }
 

@@ -1,11 +1,13 @@
 // Snapshots, time series and the XDMF sidecar round-trip what the run had.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "io/Snapshot.hpp"
+#include "tests/io/MemoryState.hpp"
 #include "tests/io/RunScene.hpp"
 
 using namespace bedshear;
@@ -74,5 +76,44 @@ TEST(Output, SnapshotsRoundTripTheGrains) {
   EXPECT_TRUE(fs::exists(dir / "checkpoint.h5"));
   for (const auto& e : fs::recursive_directory_iterator(dir))
     EXPECT_EQ(e.path().string().find(".partial"), std::string::npos) << e.path();
+  fs::remove_all(dir);
+}
+
+TEST(Output, SnapshotsAndCheckpointsReadStepsThatKeptTheContactForces) {
+  // Checkpoints every 0.7 ms, snapshots every 0.5 ms: the run asks the steps before each to keep
+  // the contacts' forces (a snapshot of forces not kept is refused, so the run would stop), and
+  // only those.
+  std::string text = kScene;
+  text += "checkpoint_interval = 7e-4\n";
+  std::vector<std::string> warnings;
+  const auto reg = builtin_effects();
+  Scene scene = parse_scene(text, "scene.toml", reg);
+  const fs::path dir = fs::temp_directory_path() / "bedshear_test_kept_forces";
+  fs::remove_all(dir);
+  scene.output.folder = dir.string();
+  auto sim = build_simulation(scene, reg, warnings);
+  struct Watch final : Observer {
+    std::vector<std::pair<double, bool>> kept;  // (time, the contacts' forces were kept)
+    void observe(const System& sys, const std::vector<std::unique_ptr<Effect>>& effects) override {
+      test::MemoryState m;
+      for (const auto& e : effects)
+        if (e->name() == "walls") e->save(m);
+      kept.emplace_back(sys.clock.time, m.get_int("walls/forces_kept").at(0) != 0);
+    }
+  } watch;
+  RunOutput out(scene.output, scene_record(scene), *sim);
+  sim->run(scene.run.end_time, 1000000, {&out, &watch});
+  ASSERT_EQ(watch.kept.size(), 200u);  // 2 ms of fluid steps of 10 us
+  int unkept = 0;
+  for (const auto& [t, k] : watch.kept) {
+    const double snap = t / 5e-4, check = t / 7e-4;
+    const bool read = std::abs(snap - std::round(snap)) < 1e-6 ||
+                      std::abs(check - std::round(check)) < 1e-6 || t > 2e-3 - 1e-8;
+    EXPECT_EQ(k, read) << "t = " << t;
+    unkept += k ? 0 : 1;
+  }
+  EXPECT_EQ(unkept, 200 - 4 - 2);  // snapshots at 0.5 ... 2 ms, checkpoints at 0.7 and 1.4 ms
+  const Snapshot last = read_snapshot(list_snapshots(dir.string()).back());
+  EXPECT_GE(last.contacts.i.size(), 1u);
   fs::remove_all(dir);
 }
