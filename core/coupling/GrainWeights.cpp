@@ -36,15 +36,4 @@ void GrainWeights::append(const std::vector<std::size_t>& cells, const std::vect
   start.push_back(cell.size());
 }
 
-void GrainWeights::set_inverse_volumes(const std::vector<double>& inverse_cell_volume) {
-  // Sized, then written by index: a loop of appends cannot be vectorised (and the resize does
-  // not zero-fill, see Array).
-  weight_over_volume.resize(weight.size());
-  const CellIndex* c = cell.data();
-  const double* w = weight.data();
-  const double* inv = inverse_cell_volume.data();
-  double* out = weight_over_volume.data();
-  for (std::size_t e = 0; e < weight.size(); ++e) out[e] = w[e] * inv[c[e]];
-}
-
 }  // namespace bedshear

@@ -23,14 +23,14 @@ struct GrainWeights {
   using Array = std::vector<T, DefaultInit<T>>;
   Array<CellIndex> cell;
   Array<double> weight;
-  Array<double> weight_over_volume;  // weight[e] / volume of cell[e], see set_inverse_volumes
+  std::vector<double> inverse_volume;  // per cell: 1 / its volume, see set_inverse_volumes
 
   std::size_t grains() const { return start.size() - 1; }
   void clear() {
     start.assign(1, 0);
     cell.clear();
     weight.clear();
-    weight_over_volume.clear();
+    inverse_volume.clear();
   }
   // Appends one grain's entries (cells may repeat; they are merged).
   void append(const std::vector<std::size_t>& cells, const std::vector<double>& weights);
@@ -56,27 +56,33 @@ struct GrainWeights {
     sa = a;
     sb = b;
   }
-  // Divides once per fluid step what every spread of the step would divide again, as a product
-  // with the cell's 1 / volume (within three roundings of the quotient; a division per entry was
-  // the pass's whole cost).
-  void set_inverse_volumes(const std::vector<double>& inverse_cell_volume);
+  // The cells' 1 / volume for the spreads of these weights: each spread multiplies by it, within
+  // three roundings of the quotient (a division per entry was the spreads' whole cost). The
+  // product w_ic (1 / V_c) is formed in each spread, not stored: the same bits as a stored one,
+  // without a pass over every entry each fluid step (docs/cases.md, "The contacts' forces written
+  // when read").
+  void set_inverse_volumes(const std::vector<double>& inverse_cell_volume) {
+    inverse_volume = inverse_cell_volume;
+  }
   void check_volumes() const {
-    if (weight_over_volume.size() != weight.size())
+    if (inverse_volume.empty() && !weight.empty())
       throw Error("coupling: weights spread before set_inverse_volumes");
   }
+  // w_ic / volume_c of entry e, as the spreads take it.
+  double weight_over_volume(std::size_t e) const { return weight[e] * inverse_volume[cell[e]]; }
   // Adds q * w_ic / volume_c to cell c of `f` for every entry of grain i (after
   // set_inverse_volumes with the weights as they are now).
   template <class T>
   void spread(std::size_t i, const T& q, std::vector<T>& f) const {
     check_volumes();
-    for (std::size_t e = start[i]; e < start[i + 1]; ++e) f[cell[e]] += weight_over_volume[e] * q;
+    for (std::size_t e = start[i]; e < start[i + 1]; ++e) f[cell[e]] += weight_over_volume(e) * q;
   }
   // The spread of a vector with only its component `axis` nonzero, q along it: that component
   // alone takes the additions (the others would add zeros).
   void spread_component(std::size_t i, double q, std::vector<Vec3>& f, int axis) const {
     check_volumes();
     for (std::size_t e = start[i]; e < start[i + 1]; ++e)
-      (&f[cell[e]].x)[axis] += weight_over_volume[e] * q;
+      (&f[cell[e]].x)[axis] += weight_over_volume(e) * q;
   }
   // Three spreads of grain i in one pass: each field takes the same additions in the same order.
   template <class A, class B, class C>
@@ -84,7 +90,7 @@ struct GrainWeights {
               const C& qc, std::vector<C>& fc) const {
     check_volumes();
     for (std::size_t e = start[i]; e < start[i + 1]; ++e) {
-      const double w = weight_over_volume[e];
+      const double w = weight_over_volume(e);
       fa[cell[e]] += w * qa;
       fb[cell[e]] += w * qb;
       fc[cell[e]] += w * qc;

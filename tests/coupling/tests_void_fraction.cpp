@@ -304,12 +304,11 @@ TEST(VoidFractionKernelGaussian, InPlaceTensorProductGivesTheAppendsBits) {
   std::vector<double> inverse(vol.size());
   for (std::size_t c = 0; c < vol.size(); ++c) inverse[c] = 1.0 / vol[c];
   fast.set_inverse_volumes(inverse);
-  ASSERT_EQ(fast.weight_over_volume.size(), fast.weight.size());
   for (std::size_t e = 0; e < fast.weight.size(); ++e) {
-    ASSERT_EQ(fast.weight_over_volume[e], fast.weight[e] * inverse[fast.cell[e]]);
+    ASSERT_EQ(fast.weight_over_volume(e), fast.weight[e] * inverse[fast.cell[e]]);
     // The product with 1 / V against the quotient: three roundings of at most u = 2^-53 apart.
     const double q = fast.weight[e] / vol[fast.cell[e]];
-    EXPECT_NEAR(fast.weight_over_volume[e], q, 3 * 0x1p-53 * q) << "entry " << e;
+    EXPECT_NEAR(fast.weight_over_volume(e), q, 3 * 0x1p-53 * q) << "entry " << e;
   }
 
   std::vector<double> alpha(grid.cells());
