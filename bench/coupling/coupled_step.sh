@@ -41,6 +41,8 @@ awk -v ci="$(awk -F= '/^coupling_interval/ {gsub(/ /, "", $2); print $2}' "$SCRA
     printf "DEM step, grains of the coupled run: %8.3f ms\n", 1e3 * cg / cnd
     printf "liquid and coupling per fluid step:  %8.3f ms (every %d DEM steps)\n", 1e3 * cl / cnf, ci
     printf "liquid and coupling / DEM of a fluid step (grains alone): %.2f\n", (cl / cnf) / (ci * gg / gnd)
+    # Steadier on a shared machine: both in one process, whose speed moves alike.
+    printf "liquid and coupling / DEM of a fluid step (grains of the same run): %.3f\n", (cl / cnf) / (ci * cg / cnd)
   }' "$SCRATCH/coupled.log" "$SCRATCH/grains.log"
 
 if [ -n "${FOAM_BASHRC:-}" ] && [ -n "$PEERS" ]; then
