@@ -4,7 +4,7 @@
 #include <cstdint>
 
 #include "dem/DemSimulation.hpp"
-#include "grains/Generation.hpp"
+#include "tests/dem/RandomGrains.hpp"
 
 namespace bedshear::test {
 
@@ -29,15 +29,7 @@ inline System falling_bed(std::uint64_t seed = 3) {
   Domain d = open_box();
   d.hi = {0.012, 0.012, 0.02};
   System s = single_material_system(glass(0.3), d, 2e-6);
-  GrainBatch b;
-  b.count = 120;
-  b.diameter_mean = 2e-3;
-  b.diameter_std = 1e-4;
-  b.diameter_cut = 2e-4;
-  b.region_lo = {0, 0, 0};
-  b.region_hi = {0.012, 0.012, 0.02};
-  b.seed = seed;
-  generate_batch(b, 0, s.domain.lo, s.domain.hi, s.domain.periodic, "g", s.grains);
+  s.grains = random_grains(d, 120, 2e-3, 1e-4, 2e-4, seed);
   for (std::size_t i = 0; i < s.grains.size(); ++i) s.grains.velocity[i] = {0.3, 0, 0};
   return s;
 }

@@ -8,16 +8,13 @@
 #include "dem/DemSimulation.hpp"
 #include "dem/RayleighTime.hpp"
 #include "dem/Walls.hpp"
+#include "tests/dem/FallingBed.hpp"
 
 namespace bedshear {
 namespace {
 
 Domain box(bool lid) {
-  Domain d;
-  d.lo = {0, 0, 0};
-  d.hi = {0.02, 0.02, 0.02};
-  d.periodic[0] = true;
-  d.periodic[1] = d.periodic[2] = false;
+  Domain d = test::open_box();
   d.lid = lid;
   return d;
 }
