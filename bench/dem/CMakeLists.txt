@@ -8,7 +8,8 @@ add_executable(bench_dem BedFromDump.cpp bench_dem.cpp)
 target_include_directories(bench_dem PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(bench_dem PRIVATE bedshear::dem benchmark::benchmark bedshear_warnings)
 
-# DEM cost per grain-step from 1 000 to 100 000 grains, generated and spatial order (scaling.sh).
+# DEM cost per grain-step from 1 000 to 100 000 grains: generated order, spatial order, separate
+# tiles (scaling.sh).
 add_executable(bench_dem_scaling BedFromDump.cpp TiledBed.cpp bench_dem_scaling.cpp)
 target_include_directories(bench_dem_scaling PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(bench_dem_scaling PRIVATE bedshear::dem bedshear::grains bedshear_warnings)

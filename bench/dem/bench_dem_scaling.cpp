@@ -1,13 +1,21 @@
-// DEM cost per grain-step from 1 000 to 100 000 grains, with the grains in the order they were
-// generated in (random places: neighbours anywhere in memory) and kept in spatial order
-// (dem/SpatialOrder.hpp), alternating the two at each size in one run. Beds: TiledBed.hpp.
-// Prints one line per run (bench/dem/scaling.sh makes the table). The cost is the process's CPU
-// time (on a shared machine the wall time also counts the time other processes ran), the wall
-// time is printed beside it.
+// DEM cost per grain-step from 1 000 to 100 000 grains, in three arrangements of the same grains,
+// alternating at each size in one run (beds: TiledBed.hpp):
+//   generated: one bed, grains in the order they were generated in (random places: neighbours
+//              anywhere in memory);
+//   spatial:   one bed kept in spatial order (dem/SpatialOrder.hpp), as runs are;
+//   separate:  the k x k tiles as k^2 separate simulations of 1 000 grains, stepped in turn: no
+//              pair joins two tiles and each step of a tile runs in cache, but between two steps
+//              of one tile the others' data have evicted it. What a step costs when each grain's
+//              state comes from memory once a step and nothing else is far: the floor of any
+//              order, and of a step tiled over blocks of grains.
+// Prints one line per run (bench/dem/scaling.sh makes the table), then the memory bandwidth of a
+// stream over arrays larger than any cache, measured in the same process. The cost is
+// the process's CPU time (on a shared machine the wall time also counts the time other processes
+// ran), the wall time is printed beside it.
 // usage: bench_dem_scaling [GRAIN_STEPS [ROUNDS [k ...]]]
 //   GRAIN_STEPS: work per run (default 3e7: 300 steps of 100 000 grains, 200 at least),
 //   ROUNDS (default 1), k: tiles per side (default 1 2 4 6 8 10: 1 000 to 100 000 grains)
-// env: BEDSHEAR_BENCH_ORDERS = generated | spatial: that order alone (default both)
+// env: BEDSHEAR_BENCH_ORDERS = generated | spatial | separate: that arrangement alone (default all)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -49,6 +57,37 @@ double peak_resident_bytes() {
   return 0;
 }
 
+// Memory bandwidth, GB/s: the best of a few passes of c = a + s b over three arrays of `bytes`
+// in all (each byte read or written once, counted once).
+double stream_bandwidth(double bytes) {
+  const auto n = static_cast<std::size_t>(bytes / 24);
+  std::vector<double> a(n, 1.0), b(n, 2.0), c(n, 0.0);
+  double best = 0;
+  for (int pass = 0; pass < 5; ++pass) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const double scale = 1.0 + 1e-3 * pass;
+    for (std::size_t i = 0; i < n; ++i) c[i] = a[i] + scale * b[i];
+    const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    a[pass % n] = c[(7 * pass) % n];  // each pass reads what the last one wrote
+    best = std::max(best, 24.0 * static_cast<double>(n) / sec / 1e9);
+  }
+  return best;
+}
+
+enum class Arrangement { generated, spatial, separate };
+
+const char* name(Arrangement a) {
+  switch (a) {
+    case Arrangement::generated:
+      return "generated";
+    case Arrangement::spatial:
+      return "spatial";
+    case Arrangement::separate:
+      return "separate";
+  }
+  return "";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -58,17 +97,20 @@ int main(int argc, char** argv) {
   std::vector<int> ks;
   for (int a = 3; a < argc; ++a) ks.push_back(std::atoi(argv[a]));
   if (ks.empty()) ks = {1, 2, 4, 6, 8, 10};
-  std::vector<bool> orders = {false, true};  // spatial order off, on
+  std::vector<Arrangement> arrangements = {Arrangement::generated, Arrangement::spatial,
+                                           Arrangement::separate};
   if (const char* o = std::getenv("BEDSHEAR_BENCH_ORDERS")) {
     const std::string only = o;
-    if (only != "generated" && only != "spatial") {
+    const auto it = std::find_if(arrangements.begin(), arrangements.end(),
+                                 [&](Arrangement a) { return only == name(a); });
+    if (it == arrangements.end()) {
       std::fprintf(stderr,
                    "bench_dem_scaling: BEDSHEAR_BENCH_ORDERS is '%s': set it to "
-                   "'generated' or 'spatial', or unset it for both\n",
+                   "'generated', 'spatial' or 'separate', or unset it for all three\n",
                    o);
       return 2;
     }
-    orders = {only == "spatial"};
+    arrangements = {*it};
   }
   try {
     constexpr double z_c = 0.007;  // m: the drag acts on the top layers of the 10 mm bed
@@ -82,45 +124,70 @@ int main(int argc, char** argv) {
     for (int r = 0; r < rounds; ++r)
       for (int k : ks)
         for (const auto& [state, tile] : tiles)
-          for (const bool spatial : orders) {
+          for (const Arrangement arrangement : arrangements) {
             bench::PeerRun run;
             run.shear = state == "sheared";
             run.z_c = z_c;
-            Simulation sim = bench::peer_simulation(bench::tiled_bed(tile, k, 7), run);
-            sim.set_grain_order(spatial);
-            sim.set_profiling(true);
-            sim.initialise();
-            const double n = static_cast<double>(sim.system().grains.size());
+            std::vector<Simulation> sims;
+            if (arrangement == Arrangement::separate)
+              for (int c = 0; c < k * k; ++c)
+                sims.push_back(bench::peer_simulation(bench::tiled_bed(tile, 1, 7 + c), run));
+            else
+              sims.push_back(bench::peer_simulation(bench::tiled_bed(tile, k, 7), run));
+            double n = 0;
+            for (Simulation& sim : sims) {
+              sim.set_grain_order(arrangement != Arrangement::generated);
+              sim.set_profiling(true);
+              sim.initialise();
+              n += static_cast<double>(sim.system().grains.size());
+            }
             const auto steps = static_cast<long long>(std::max(200.0, work / n));
             const auto t0 = std::chrono::steady_clock::now();
             const double c0 = cpu_seconds();
-            for (long long s = 0; s < steps; ++s) sim.step(s + 1 == steps);  // as run() does
+            for (long long s = 0; s < steps; ++s)
+              for (Simulation& sim : sims) sim.step(s + 1 == steps);  // as run() does
             const double cpu = cpu_seconds() - c0;
             const double sec =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             std::map<std::string, double> p;
-            for (const auto& e : sim.effects()) e->probe(sim.system(), p);
+            double builds = 0, contacts = 0, reorder = 0;
+            long long reorders = 0;
+            for (const Simulation& sim : sims) {
+              p.clear();
+              for (const auto& e : sim.effects()) e->probe(sim.system(), p);
+              builds = std::max(builds, p["contacts/neighbour_builds"]);
+              contacts += p["contacts/count"];
+              reorders = std::max(reorders, sim.reorders());
+              reorder += sim.cost().reorder;
+            }
             std::printf(
                 "round %d state %s order %s grains %.0f steps %lld us_per_grain_step %.5f "
                 "wall_us_per_grain_step %.5f builds %.0f reorders %lld reorder_share %.4f "
                 "contacts_per_grain %.3f peak_resident_MB %.1f\n",
-                r, state.c_str(), spatial ? "spatial" : "generated", n, steps,
+                r, state.c_str(), name(arrangement), n, steps,
                 1e6 * cpu / (n * static_cast<double>(steps)),
-                1e6 * sec / (n * static_cast<double>(steps)), p["contacts/neighbour_builds"],
-                sim.reorders(), sim.cost().reorder / sec, p["contacts/count"] / n,
-                peak_resident_bytes() / 1e6);
+                1e6 * sec / (n * static_cast<double>(steps)), builds, reorders, reorder / sec,
+                contacts / n, peak_resident_bytes() / 1e6);
             // Where the time goes, per grain-step (CostProfile, wall time): the integrator only
             // streams through the arrays, the contacts also gather the partners' data.
-            const CostProfile& c = sim.cost();
+            CostProfile c = sims.front().cost();
+            for (std::size_t q = 1; q < sims.size(); ++q) {
+              c.integrator += sims[q].cost().integrator;
+              for (std::size_t e = 0; e < c.effects.size(); ++e)
+                c.effects[e].grain_forces += sims[q].cost().effects[e].grain_forces;
+            }
             std::string split =
                 "integrator " + std::to_string(1e6 * c.integrator / work_done(n, steps));
             for (const auto& e : c.effects)
               split +=
                   " " + e.effect + " " + std::to_string(1e6 * e.grain_forces / work_done(n, steps));
             std::fprintf(stderr, "split us/grain-step (%s, %s, %.0f grains): %s\n", state.c_str(),
-                         spatial ? "spatial" : "generated", n, split.c_str());
+                         name(arrangement), n, split.c_str());
             std::fflush(stdout);
           }
+    // Last, so that the beds' peak memory above is theirs: 200 MB, twice the peak memory of the
+    // 100 000-grain bed, beyond any cache.
+    std::printf("stream_GB_per_s %.2f\n", stream_bandwidth(2e8));
   } catch (const Error& e) {
     std::fprintf(stderr, "bench_dem_scaling: %s\n", e.what());
     return 1;
