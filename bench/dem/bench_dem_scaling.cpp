@@ -16,6 +16,7 @@
 //   GRAIN_STEPS: work per run (default 3e7: 300 steps of 100 000 grains, 200 at least),
 //   ROUNDS (default 1), k: tiles per side (default 1 2 4 6 8 10: 1 000 to 100 000 grains)
 // env: BEDSHEAR_BENCH_ORDERS = generated | spatial | separate: that arrangement alone (default all)
+//      BEDSHEAR_BENCH_VISIT_STEPS = s: each separate tile takes s steps in turn (default 1)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -112,6 +113,20 @@ int main(int argc, char** argv) {
     }
     arrangements = {*it};
   }
+  // The separate tiles can also take several steps each in turn: what a step reusing its
+  // grains' state while in cache over several steps would cost (the other arrangements always
+  // take one).
+  long long visit_steps = 1;
+  if (const char* v = std::getenv("BEDSHEAR_BENCH_VISIT_STEPS")) {
+    visit_steps = std::atoll(v);
+    if (visit_steps < 1) {
+      std::fprintf(stderr,
+                   "bench_dem_scaling: BEDSHEAR_BENCH_VISIT_STEPS is '%s': set it to a whole "
+                   "number of steps, 1 or more, or unset it for 1\n",
+                   v);
+      return 2;
+    }
+  }
   try {
     constexpr double z_c = 0.007;  // m: the drag acts on the top layers of the 10 mm bed
     std::map<std::string, System> tiles;
@@ -142,10 +157,14 @@ int main(int argc, char** argv) {
               n += static_cast<double>(sim.system().grains.size());
             }
             const auto steps = static_cast<long long>(std::max(200.0, work / n));
+            const long long visit = arrangement == Arrangement::separate ? visit_steps : 1;
             const auto t0 = std::chrono::steady_clock::now();
             const double c0 = cpu_seconds();
-            for (long long s = 0; s < steps; ++s)
-              for (Simulation& sim : sims) sim.step(s + 1 == steps);  // as run() does
+            // Each simulation takes `visit` steps in turn (1 but with BEDSHEAR_BENCH_VISIT_STEPS).
+            for (long long s = 0; s < steps; s += visit)
+              for (Simulation& sim : sims)
+                for (long long v = s; v < std::min(steps, s + visit); ++v)
+                  sim.step(v + 1 == steps);  // as run() does
             const double cpu = cpu_seconds() - c0;
             const double sec =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -161,10 +180,11 @@ int main(int argc, char** argv) {
               reorder += sim.cost().reorder;
             }
             std::printf(
-                "round %d state %s order %s grains %.0f steps %lld us_per_grain_step %.5f "
+                "round %d state %s order %s grains %.0f steps %lld visit_steps %lld "
+                "us_per_grain_step %.5f "
                 "wall_us_per_grain_step %.5f builds %.0f reorders %lld reorder_share %.4f "
                 "contacts_per_grain %.3f peak_resident_MB %.1f\n",
-                r, state.c_str(), name(arrangement), n, steps,
+                r, state.c_str(), name(arrangement), n, steps, visit,
                 1e6 * cpu / (n * static_cast<double>(steps)),
                 1e6 * sec / (n * static_cast<double>(steps)), builds, reorders, reorder / sec,
                 contacts / n, peak_resident_bytes() / 1e6);

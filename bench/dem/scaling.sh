@@ -6,7 +6,9 @@
 # 1 000-grain bed of the same arrangement and state, and the memory bandwidth of the same process.
 #
 # usage: bench/dem/scaling.sh BUILD_DIR [GRAIN_STEPS [ROUNDS [k ...]]]   (k tiles per side)
-# env:   OUT (default /tmp/bedshear-dem-scaling.txt): the runs' lines, kept for the table
+# env:   OUT (default /tmp/bedshear-dem-scaling.txt): the runs' lines, kept for the table;
+#        BEDSHEAR_BENCH_ORDERS, BEDSHEAR_BENCH_VISIT_STEPS as bench_dem_scaling reads them (the
+#        separate tiles taking s steps a visit are labelled separate/s)
 set -e
 build=$(cd "${1:?usage: scaling.sh BUILD_DIR [GRAIN_STEPS [ROUNDS [k ...]]]}" && pwd); shift
 bin=$build/bench/dem/bench_dem_scaling
@@ -32,7 +34,9 @@ def med(k, field):
 print()
 head = f"{'state':8} {'grains':>7}"
 for o in orders:
-    head += f" {o + ' [us]':>15} {'x 1 000':>8}"
+    visit = next(r[0].get('visit_steps', '1') for k, r in rows.items() if k[2] == o)
+    label = o if visit == '1' else f"{o}/{visit}"
+    head += f" {label + ' [us]':>15} {'x 1 000':>8}"
 print(head + f" {'builds':>7} {'sort share':>10} {'peak MB':>8}")
 for state in ('settled', 'sheared'):
     sizes = sorted({n for (st, n, _) in rows if st == state})
