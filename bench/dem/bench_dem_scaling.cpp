@@ -185,9 +185,8 @@ int main(int argc, char** argv) {
                 "wall_us_per_grain_step %.5f builds %.0f reorders %lld reorder_share %.4f "
                 "contacts_per_grain %.3f peak_resident_MB %.1f\n",
                 r, state.c_str(), name(arrangement), n, steps, visit,
-                1e6 * cpu / (n * static_cast<double>(steps)),
-                1e6 * sec / (n * static_cast<double>(steps)), builds, reorders, reorder / sec,
-                contacts / n, peak_resident_bytes() / 1e6);
+                1e6 * cpu / work_done(n, steps), 1e6 * sec / work_done(n, steps), builds, reorders,
+                reorder / sec, contacts / n, peak_resident_bytes() / 1e6);
             // Where the time goes, per grain-step (CostProfile, wall time): the integrator only
             // streams through the arrays, the contacts also gather the partners' data.
             CostProfile c = sims.front().cost();
