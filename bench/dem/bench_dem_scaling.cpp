@@ -58,6 +58,15 @@ double peak_resident_bytes() {
   return 0;
 }
 
+// Restarts the peak above at the memory resident now (Linux 4.0 and later: "5" to clear_refs), so
+// that each run's peak is its own, not that of the largest run before it. False when refused.
+bool reset_peak_resident() {
+  std::ofstream out("/proc/self/clear_refs");
+  out << "5";
+  out.flush();
+  return static_cast<bool>(out);
+}
+
 // Memory bandwidth, GB/s: the best of a few passes of c = a + s b over three arrays of `bytes`
 // in all (each byte read or written once, counted once).
 double stream_bandwidth(double bytes) {
@@ -140,6 +149,8 @@ int main(int argc, char** argv) {
       for (int k : ks)
         for (const auto& [state, tile] : tiles)
           for (const Arrangement arrangement : arrangements) {
+            // The beds of the run before are freed: what stays resident is the allocator's.
+            const bool peak_own = reset_peak_resident();
             bench::PeerRun run;
             run.shear = state == "sheared";
             run.z_c = z_c;
@@ -183,10 +194,11 @@ int main(int argc, char** argv) {
                 "round %d state %s order %s grains %.0f steps %lld visit_steps %lld "
                 "us_per_grain_step %.5f "
                 "wall_us_per_grain_step %.5f builds %.0f reorders %lld reorder_share %.4f "
-                "contacts_per_grain %.3f peak_resident_MB %.1f\n",
+                "contacts_per_grain %.3f peak_resident_MB %.1f peak_of %s\n",
                 r, state.c_str(), name(arrangement), n, steps, visit,
                 1e6 * cpu / work_done(n, steps), 1e6 * sec / work_done(n, steps), builds, reorders,
-                reorder / sec, contacts / n, peak_resident_bytes() / 1e6);
+                reorder / sec, contacts / n, peak_resident_bytes() / 1e6,
+                peak_own ? "run" : "process");
             // Where the time goes, per grain-step (CostProfile, wall time): the integrator only
             // streams through the arrays, the contacts also gather the partners' data.
             CostProfile c = sims.front().cost();
@@ -204,8 +216,8 @@ int main(int argc, char** argv) {
                          name(arrangement), n, split.c_str());
             std::fflush(stdout);
           }
-    // Last, so that the beds' peak memory above is theirs: 200 MB, twice the peak memory of the
-    // 100 000-grain bed, beyond any cache.
+    // Last, after the beds are freed: 200 MB, twice the peak memory of the 100 000-grain bed,
+    // beyond any cache.
     std::printf("stream_GB_per_s %.2f\n", stream_bandwidth(2e8));
   } catch (const Error& e) {
     std::fprintf(stderr, "bench_dem_scaling: %s\n", e.what());
