@@ -1,5 +1,7 @@
 #include "render/DrawList.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -270,15 +272,27 @@ DrawList build_draw_list(const Snapshot& s, const RenderOptions& o,
   } else {  // Highlight
     std::unordered_set<std::int64_t> hl(o.highlight.begin(), o.highlight.end());
     std::vector<char> role(n, 0);  // 0 context, 1 partner, 2 highlighted
-    bool any = false;
+    // An id not in the snapshot is refused, not skipped: the picture would not show what was
+    // asked for.
+    std::vector<std::int64_t> missing;
     for (std::int64_t id : o.highlight)
-      if (long long k = idx.find(id); k >= 0) {
+      if (long long k = idx.find(id); k >= 0)
         role[static_cast<std::size_t>(k)] = 2;
-        any = true;
-      }
-    if (!any)
-      throw InputError("render.highlight", "none of the highlighted grain ids is in the snapshot",
-                       "pick ids from the snapshot's grains/id dataset");
+      else
+        missing.push_back(id);
+    if (!missing.empty()) {
+      std::string ids;
+      for (std::size_t k = 0; k < missing.size() && k < 5; ++k)
+        ids += (k ? ", " : "") + std::to_string(missing[k]);
+      if (missing.size() > 5) ids += fmt::format(" and {} more", missing.size() - 5);
+      throw InputError(
+          "render.highlight",
+          missing.size() == o.highlight.size()
+              ? std::string("none of the highlighted grain ids is in the snapshot")
+              : fmt::format("grain id{} {} {} not in the snapshot", missing.size() > 1 ? "s" : "",
+                            ids, missing.size() > 1 ? "are" : "is"),
+          "pick ids from the snapshot's grains/id dataset");
+    }
     DrawLayer context, partners, chosen, contacts;
     for (std::size_t c = 0; c < m; ++c) {
       if (!valid(c)) continue;

@@ -93,8 +93,9 @@ SectionSchema options_schema() {
               .def(1.0)
               .range(0.25, 4),
           real("t_begin", "s", "frames: first snapshot time rendered").def(0.0),
-          real("t_end", "s", "frames: last snapshot time rendered")
-              .def(std::numeric_limits<double>::infinity()),
+          real("t_end", "s", "frames: last snapshot time rendered (inf: up to the last)")
+              .def(std::numeric_limits<double>::infinity())
+              .or_infinity(),
           integer("fps", "frames: frames per second of the video").def(25LL).range(1, 240),
           boolean("video", "frames: encode frame_*.png to video.mp4 when ffmpeg is on PATH")
               .def(true),
@@ -112,8 +113,9 @@ RenderOptions options_from(const Params& p) {
   o.supersample = static_cast<int>(p.integer("supersample"));
   o.slab_y = p.real("slab_y");
   o.slab_thickness = p.real("slab_thickness");
+  // Ids are whole numbers held exactly by the list's doubles, below 2^53.
   for (double id : p.real_list("highlight")) {
-    if (id != std::floor(id) || id < 0)
+    if (id != std::floor(id) || id < 0 || id >= 9007199254740992.0)
       throw InputError("render.highlight", fmt::format("{} is not a grain id", id),
                        "give whole, non-negative grain ids, e.g. [12, 4031]");
     o.highlight.push_back(static_cast<std::int64_t>(id));

@@ -14,7 +14,26 @@ namespace bedshear {
 bool within_bounds(const ParamSpec& s, double x) {
   const bool low = s.min_exclusive ? !(x > s.min) : !(x >= s.min);
   const bool high = s.max_exclusive ? !(x < s.max) : !(x <= s.max);
-  return std::isfinite(x) && !low && !high;
+  const bool number = std::isfinite(x) || (s.infinity_allowed && x == HUGE_VAL);
+  return number && !low && !high;
+}
+
+BoundsRefusal bounds_refusal(const ParamSpec& s, double x) {
+  const std::string bounds = format_bounds(s);
+  const std::string unit = s.unit.empty() || s.unit == "-" ? "" : " (" + s.unit + ")";
+  // An unbounded key has no range to name: only finiteness can refuse its value.
+  if (!std::isfinite(x) && s.infinity_allowed)
+    return {fmt::format("value {:g} is neither a finite number nor inf", x),
+            (bounds.empty() ? "write a finite number" : "write a finite number " + bounds) + unit +
+                ", or inf for no limit"};
+  if (!std::isfinite(x))
+    return {fmt::format("value {:g} is not a finite number", x),
+            bounds.empty()
+                ? "write a finite number" + unit
+                : fmt::format("write a finite number {}{}{}",
+                              bounds[0] == '>' || bounds[0] == '<' ? "" : "in ", bounds, unit)};
+  return {fmt::format("value {:g} is out of bounds {}", x, bounds),
+          fmt::format("choose a value in {}{}", bounds, unit)};
 }
 
 namespace {
@@ -65,9 +84,10 @@ void check_param(const SectionSchema& schema, const std::string& key, const Valu
   if (const auto* t = std::get_if<Table>(&v))
     for (const auto& row : *t) xs.insert(xs.end(), row.begin(), row.end());
   for (double x : xs)
-    if (!within_bounds(*s, x))
-      throw InputError(where, fmt::format("value {:g} is out of bounds {}", x, format_bounds(*s)),
-                       "choose a value in " + format_bounds(*s));
+    if (!within_bounds(*s, x)) {
+      const BoundsRefusal r = bounds_refusal(*s, x);
+      throw InputError(where, r.what, r.remedy);
+    }
   if (s->kind == Kind::Choice) {
     const std::string& str = std::get<std::string>(v);
     if (std::find(s->choices.begin(), s->choices.end(), str) == s->choices.end())

@@ -26,6 +26,7 @@ struct ParamSpec {
   double max = std::numeric_limits<double>::infinity();
   bool min_exclusive = false;  // the bound itself is not allowed
   bool max_exclusive = false;
+  bool infinity_allowed = false;     // +inf means "no limit" (a time range open at its end)
   std::vector<std::string> choices;  // for Kind::Choice
   std::string doc;
 
@@ -55,6 +56,10 @@ struct ParamSpec {
   }
   ParamSpec& at_most(double hi) {
     max = hi;
+    return *this;
+  }
+  ParamSpec& or_infinity() {
+    infinity_allowed = true;
     return *this;
   }
   bool required() const { return !default_value.has_value(); }

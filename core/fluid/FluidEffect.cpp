@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/Error.hpp"
@@ -51,6 +52,32 @@ SectionSchema FluidEffect::schema() {
       {}};
 }
 
+namespace {
+// The operators couple a cell to its neighbours in proportion to face area over distance, so
+// their condition grows with the square of the cells' aspect ratio. Measured on a 4 x 4 x 6 box of
+// 3 x 3 x 3 mm cells stretched along x: 8e7 runs, 8e8 leaves the pressure projection unconverged
+// after 2000 iterations (round-off). Refused well below that; real beds are within a factor 10.
+constexpr double kMaxCellAspect = 1e6;
+
+void check_cell_shape(const Grid& g) {
+  double dz_min = g.dz(0), dz_max = g.dz(0);
+  for (int k = 1; k < g.nz; ++k) {
+    dz_min = std::min(dz_min, g.dz(k));
+    dz_max = std::max(dz_max, g.dz(k));
+  }
+  const double dx = (g.hi.x - g.lo.x) / g.nx, dy = (g.hi.y - g.lo.y) / g.ny;
+  const double aspect = std::max({dx, dy, dz_max}) / std::min({dx, dy, dz_min});
+  if (!(aspect <= kMaxCellAspect))
+    throw InputError("fluid.cells",
+                     fmt::format("cells {:.3g} x {:.3g} m across and {:.3g} to {:.3g} m high: "
+                                 "their sides differ by a factor {:.3g}, above {:g}, where the "
+                                 "liquid's operators are singular to round-off",
+                                 dx, dy, dz_min, dz_max, aspect, kMaxCellAspect),
+                     "choose cells (and [domain] size, [effects.fluid] z_stretch) so that a "
+                     "cell's sides are within a factor 1e6 of each other");
+}
+}  // namespace
+
 FluidEffect::FluidEffect(const Params& p, System& sys) {
   const auto& cells = p.real_list("cells");
   if (cells.size() != 3)
@@ -83,6 +110,7 @@ FluidEffect::FluidEffect(const Params& p, System& sys) {
 
   auto field = std::make_unique<FluidField>();
   field->grid = Grid::box(d.lo, d.hi, n[0], n[1], n[2], p.real("z_stretch"), d.periodic[1]);
+  check_cell_shape(field->grid);
   field->density = p.real("density");
   field->viscosity = p.real("viscosity");
   field->gravity = sys.gravity;

@@ -31,8 +31,14 @@ class H5StateWriter final : public StateWriter {
 class H5StateReader final : public StateReader {
  public:
   H5StateReader(const h5::File& f, std::string prefix) : f_(f), prefix_(std::move(prefix)) {}
+  // Every effect's state is finite when written (the run stops at the first non-finite grain or
+  // liquid field), so a number that is not was damaged since.
   std::vector<double> get_real(const std::string& name) const override {
-    return f_.read_real(prefix_ + name);
+    std::vector<double> v = f_.read_real(prefix_ + name);
+    for (std::size_t i = 0; i < v.size(); ++i)
+      if (!std::isfinite(v[i]))
+        throw IoError(fmt::format("dataset {}{} entry {} is not finite", prefix_, name, i));
+    return v;
   }
   std::vector<std::int64_t> get_int(const std::string& name) const override {
     return f_.read_int(prefix_ + name);
@@ -280,6 +286,7 @@ void read_checked(const std::string& path, const SceneRecord& scene, Simulation&
             throw IoError("dataset 'recorded_forces/" + name + "' has " +
                           std::to_string(force.size()) + " rows for " +
                           std::to_string(sim.system().grains.size()) + " grains");
+          expect_finite(force, "recorded_forces/" + name);
           sim.grain_forces().push_back({e->grain_force(), std::move(force)});
         }
 }

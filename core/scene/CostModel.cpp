@@ -46,6 +46,9 @@ CostEstimate estimate_cost(const RunSize& size, const CostConstants& c) {
 
 std::string format_duration(double s) {
   if (!std::isfinite(s) || s < 0) return "?";
+  // Past a thousand years in days the digits only say that the run will not end.
+  constexpr double kYear = 365.25 * 86400;
+  if (s >= 1000 * kYear) return fmt::format("{:.3g} years", s / kYear);
   if (s >= 4 * 86400.0) return fmt::format("{:.1f} days", s / 86400);
   const auto t = static_cast<long long>(s + 0.5);
   if (t >= 3600) return fmt::format("{}h{:02d}m", t / 3600, (t / 60) % 60);

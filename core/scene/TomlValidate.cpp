@@ -78,10 +78,10 @@ double number(const toml::value& v, const Ctx& c) {
 
 void check_bounds(double x, const toml::value& v, const Ctx& c) {
   const ParamSpec& s = c.spec;
-  if (!within_bounds(s, x))
-    c.fail(v, fmt::format("value {:g} is out of bounds {}", x, format_bounds(s)),
-           fmt::format("choose a value in {}{}", format_bounds(s),
-                       s.unit.empty() || s.unit == "-" ? "" : " (" + s.unit + ")"));
+  if (!within_bounds(s, x)) {
+    const BoundsRefusal r = bounds_refusal(s, x);
+    c.fail(v, r.what, r.remedy);
+  }
 }
 
 // toml11 reads a decimal integer too large for 64 bits as the largest one, silently; the

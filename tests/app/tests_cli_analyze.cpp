@@ -89,6 +89,13 @@ TEST(CliAnalyze, EmptyTimeWindowAndBadOptionsAreExitTwo) {
   r = run("analyze " + out.string() + " --bin-width 0 --no-plots");
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_TRUE(has(r.out, "--bin-width: 0 is not a finite number > 0")) << r.out;
+  // Bin counts are ints: a bin of 1e-300 d, or 2e9 angle bins, would overflow or exhaust memory.
+  r = run("analyze " + out.string() + " --bin-width 1e-300 --no-plots");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_TRUE(has(r.out, "--bin-width: 1e-300 d is outside [0.001, 1000] d")) << r.out;
+  r = run("analyze " + out.string() + " --angle-bins 2000000000 --no-plots");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_TRUE(has(r.out, "--angle-bins: 2000000000 is above 3600")) << r.out;
   r = run("analyze " + out.string() + " --large-species boulders --no-plots");
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_TRUE(has(r.out, "choose one of: s")) << r.out;

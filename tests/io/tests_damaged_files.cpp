@@ -4,6 +4,7 @@
 #include <hdf5.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -67,6 +68,20 @@ void replace_dataset(const fs::path& file, const std::string& name, std::vector<
   H5Dclose(set);
   H5Sclose(space);
   H5Fclose(f);
+}
+
+// The extents of dataset `name` in `file`.
+std::vector<hsize_t> dims_of(const fs::path& file, const std::string& name) {
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  const hid_t set = H5Dopen2(f, name.c_str(), H5P_DEFAULT);
+  const hid_t space = H5Dget_space(set);
+  std::vector<hsize_t> dims(
+      static_cast<std::size_t>(std::max(0, H5Sget_simple_extent_ndims(space))));
+  H5Sget_simple_extent_dims(space, dims.data(), nullptr);
+  H5Sclose(space);
+  H5Dclose(set);
+  H5Fclose(f);
+  return dims;
 }
 
 // The IoError's message of reading `file` as a snapshot, or "" when it reads.
@@ -180,6 +195,25 @@ TEST(DamagedFiles, CheckpointArraysAreCheckedAgainstTheIds) {
     replace_dataset(bad, c.dataset, c.dims, c.fill);
     const std::string m = restart_error(bad);
     EXPECT_TRUE(has(m, c.expected)) << m;
+    EXPECT_TRUE(has(m, bad.string())) << m;
+  }
+}
+
+TEST(DamagedFiles, NonFiniteEffectStateAndRecordedForcesAreRefused) {
+  // Of the right extent, so that only the values are wrong: a run writes finite state only.
+  const fs::path cp = good_run() / "checkpoint.h5";
+  for (const std::string& name :
+       {std::string("effects/contacts/contacts/xi"), std::string("effects/walls/walls/fn"),
+        std::string("recorded_forces/force_contact_grains")}) {
+    SCOPED_TRACE(name);
+    const fs::path bad = copy_of(cp, "checkpoint.h5");
+    const std::vector<hsize_t> dims = dims_of(bad, name);
+    ASSERT_FALSE(dims.empty());
+    replace_dataset(bad, name, dims, std::nan(""));
+    const std::string m = restart_error(bad);
+    EXPECT_TRUE(has(m, "dataset " + name + (name.starts_with("recorded") ? " row 0" : " entry 0") +
+                           " is not finite"))
+        << m;
     EXPECT_TRUE(has(m, bad.string())) << m;
   }
 }

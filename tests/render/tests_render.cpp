@@ -8,9 +8,11 @@
 #include <filesystem>
 
 #include "common/Error.hpp"
+#include "common/ParamCheck.hpp"
 #include "render/DrawList.hpp"
 #include "render/Overlay.hpp"
 #include "render/Render.hpp"
+#include "tests/Messages.hpp"
 #include "tests/render/PixelChecks.hpp"
 #include "tests/render/SyntheticBed.hpp"
 
@@ -242,6 +244,10 @@ TEST(Render, HighlightShowsChosenGrainsAndTheirPartners) {
   EXPECT_TRUE(near(pixel_at(img, cam, {0.0495, 0.02, 0.0095}), to8(o.species_colours[0])));
   o.highlight = {99};
   EXPECT_THROW(build_draw_list(s, o), InputError);
+  // One id of several missing is refused too, named: the picture would not show it.
+  o.highlight = {0, 99};
+  const std::string m = bedshear::test::message_of([&] { build_draw_list(s, o); });
+  EXPECT_TRUE(bedshear::test::has(m, "grain id 99 is not in the snapshot")) << m;
 }
 
 TEST(Render, PngRoundTripKeepsThePixels) {
@@ -306,7 +312,13 @@ TEST(RenderOptions, SchemaDefaultsMatchTheStructAndBadValuesNameTheKey) {
   EXPECT_EQ(o.camera_azimuth, d.camera_azimuth);
   EXPECT_EQ(o.camera_elevation, d.camera_elevation);
   EXPECT_EQ(o.t_end, d.t_end);
-  for (const auto& p : options_schema().params) EXPECT_FALSE(p.doc.empty()) << p.key;
+  for (const auto& p : options_schema().params) {
+    EXPECT_FALSE(p.doc.empty()) << p.key;
+    // Each default is a value the reader accepts (t_end's inf among them).
+    if (p.default_value) {
+      EXPECT_NO_THROW(check_param(options_schema(), p.key, *p.default_value)) << p.key;
+    }
+  }
 
   RenderOptions bad;
   bad.width = 5000;
@@ -322,6 +334,11 @@ TEST(RenderOptions, SchemaDefaultsMatchTheStructAndBadValuesNameTheKey) {
   Params p = Params::defaults(options_schema());
   p.set("species_colours", std::vector<double>{1, 0});
   EXPECT_THROW(options_from(p), InputError);
+  // Ids are whole numbers below 2^53: 1e300 is not one (and no integer holds it).
+  p = Params::defaults(options_schema());
+  p.set("highlight", std::vector<double>{1e300});
+  const std::string m = bedshear::test::message_of([&] { options_from(p); });
+  EXPECT_TRUE(bedshear::test::has(m, "is not a grain id")) << m;
 }
 
 TEST(RenderOptions, NiceTicksAndUnits) {

@@ -87,4 +87,5 @@ TEST(CostModel, DurationsAreReadable) {
   EXPECT_EQ(format_duration(192), "3m12s");
   EXPECT_EQ(format_duration(3 * 3600 + 720), "3h12m");
   EXPECT_EQ(format_duration(46 * 86400.0), "46.0 days");
+  EXPECT_EQ(format_duration(1e300), "3.17e+292 years");  // not 300 digits of days
 }

@@ -5,6 +5,8 @@
 
 #include <climits>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "common/Error.hpp"
 #include "common/MemoryBudget.hpp"
@@ -163,6 +165,19 @@ TEST(HostileScenes, FluidGridsOf2To32CellsAreRefusedWhateverTheMemory) {
   EXPECT_TRUE(has(m, "2^32 cells or more")) << m;
 }
 
+TEST(HostileScenes, CellsTooElongatedForThePressureSolveAreRefused) {
+  // 5 mm cells 20 km long (aspect 4e6): the liquid's operators would be singular to round-off.
+  auto fluid = [](const std::string& size) {
+    return replaced(replaced(kGenerated, "size = [0.02, 0.02, 0.02]", size), "[effects.gravity]",
+                    "[effects.gravity]\n[effects.fluid]\ncells = [1, 4, 4]");
+  };
+  const std::string m = error_of(fluid("size = [2e4, 0.02, 0.02]"));
+  EXPECT_TRUE(has(m, "fluid.cells")) << m;
+  EXPECT_TRUE(has(m, "differ by a factor 4e+06, above 1e+06")) << m;
+  EXPECT_TRUE(has(m, "remedy: choose cells")) << m;
+  EXPECT_EQ(error_of(fluid("size = [500, 0.02, 0.02]")), "");  // aspect 1e5: built
+}
+
 TEST(HostileScenes, LongDottedKeysAreRefusedBeforeParsing) {
   std::string key = "x";
   for (int i = 0; i < 300000; ++i) key += ".x";
@@ -173,4 +188,33 @@ TEST(HostileScenes, LongDottedKeysAreRefusedBeforeParsing) {
                 kGenerated, "[run]",
                 "[run] # a.b.c.d.e.f.g.h.i.j.k.l.m.n.o.p.q.r.s.t.u.v.w.x.y.z.a.b.c.d.e.f.g.h")),
             "");
+}
+
+TEST(HostileScenes, NonFiniteNumbersNameWhatToWrite) {
+  // Unbounded keys (region corners, the lid's schedule) have no range to quote: the remedy asks
+  // for a finite number in the key's unit; bounded ones add the range.
+  for (const char* v : {"nan", "inf", "-inf"}) {
+    const std::string corner =
+        error_of(replaced(kGenerated, "region_lo = [0.0,", std::string("region_lo = [") + v + ","));
+    EXPECT_TRUE(has(corner, "key 'region_lo'")) << v << ": " << corner;
+    EXPECT_TRUE(has(corner, "is not a finite number")) << v << ": " << corner;
+    EXPECT_TRUE(has(corner, "remedy: write a finite number (m)")) << v << ": " << corner;
+    const std::string dt = error_of(replaced(kGenerated, "dt = 1e-5", std::string("dt = ") + v));
+    EXPECT_TRUE(has(dt, "key 'dt'")) << v << ": " << dt;
+    EXPECT_TRUE(has(dt, "remedy: write a finite number > 0 (s)")) << v << ": " << dt;
+  }
+}
+
+TEST(HostileScenes, RunsLongerThanTheClockCountsAreRefused) {
+  // t = step x dt is exact below 2^53 steps: 1e-300 s steps or a 1e300 s run would overflow the
+  // step count, not run.
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+           {"dt = 1e-5", "dt = 1e-300"}, {"end_time = 0.01", "end_time = 1e300"}}) {
+    const std::string m = error_of(replaced(kGenerated, from, to));
+    EXPECT_TRUE(has(m, "key 'end_time'")) << to << ": " << m;
+    EXPECT_TRUE(has(m, "more than the clock counts exactly")) << to << ": " << m;
+    EXPECT_TRUE(has(m, "remedy: choose end_time <=")) << to << ": " << m;
+  }
+  // 2^53 steps of 1e-5 s is 9e10 s: a long run is not refused.
+  EXPECT_EQ(error_of(replaced(kGenerated, "end_time = 0.01", "end_time = 9e10")), "");
 }

@@ -4,13 +4,17 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include "common/Error.hpp"
+#include "common/ParamCheck.hpp"
 #include "common/Params.hpp"
 #include "dem/Contacts.hpp"
 #include "dem/DemSimulation.hpp"
 #include "dem/Walls.hpp"
+#include "effects/Registry.hpp"
 #include "fluid/FluidEffect.hpp"
+#include "scene/SceneSchema.hpp"
 #include "sim/MakeEffect.hpp"
 #include "tests/Messages.hpp"
 
@@ -79,4 +83,20 @@ TEST(MakeEffect, RefusesWhatTheSceneReaderRefuses) {
   });
   EXPECT_TRUE(has(choice, "walls.convention: 'rigd' is not a choice, did you mean 'rigid'?"))
       << choice;
+}
+
+TEST(MakeEffect, EveryDefaultPassesItsOwnSchema) {
+  // A default the reader would refuse if written out (out of bounds, not finite, not a choice)
+  // is a key a user cannot set to its own default.
+  std::vector<SectionSchema> schemas = scene_sections();
+  const EffectRegistry reg = builtin_effects();
+  for (const auto& e : reg.entries()) schemas.push_back(e.schema);
+  std::size_t checked = 0;
+  for (const SectionSchema& s : schemas)
+    for (const ParamSpec& p : s.params)
+      if (p.default_value) {
+        EXPECT_NO_THROW(check_param(s, p.key, *p.default_value)) << s.name << "." << p.key;
+        ++checked;
+      }
+  EXPECT_GT(checked, 50u);
 }
