@@ -1,13 +1,35 @@
 #include "fluid/ViscousStencil.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "common/Error.hpp"
 
 namespace bedshear {
 
+namespace {
+// How far the entries of one layer may differ: cell widths are differences of face positions,
+// each rounded to an ulp of the largest coordinate, so a width is exact to 2 eps max|x| / h
+// and a coefficient (area over distance, a few widths) to a few times that. Relative to the
+// narrowest cell: 1e-12 holds for 42 cells over a box at the origin, not for 4 000 of them
+// (eps n = 1e-12) or a box far from it.
+double layer_tolerance(const MacLayout& lay) {
+  double worst = 0;
+  for (int d = 0; d < 3; ++d) {
+    const auto& f = lay.faces[d];
+    const auto& w = lay.widths[d];
+    if (f.empty() || w.empty()) continue;
+    const double reach = std::max(std::abs(f.front()), std::abs(f.back()));
+    worst = std::max(worst, reach / *std::min_element(w.begin(), w.end()));
+  }
+  return std::max(1e-12, 16 * std::numeric_limits<double>::epsilon() * worst);
+}
+}  // namespace
+
 ViscousStencil::ViscousStencil(const MacLayout& lay, const RowMat& scaled) {
   diag_.assign(lay.size, 0.0);
+  const double tol = layer_tolerance(lay);
   for (int a = 0; a < 3; ++a) {
     Block& b = blocks_[a];
     b.offset = lay.offset[a];
@@ -52,7 +74,7 @@ ViscousStencil::ViscousStencil(const MacLayout& lay, const RowMat& scaled) {
         const std::size_t s = 4 * static_cast<std::size_t>(k) + static_cast<std::size_t>(slot);
         if (!set[s]) c[static_cast<std::size_t>(k)] = value, set[s] = true;
         // Cell widths are differences of face positions: equal to a few ulps, not bit for bit.
-        if (std::abs(c[static_cast<std::size_t>(k)] - value) > 1e-12 * std::abs(value))
+        if (std::abs(c[static_cast<std::size_t>(k)] - value) > tol * std::abs(value))
           throw Error("viscous stencil: coefficients vary within a layer");
       }
     }

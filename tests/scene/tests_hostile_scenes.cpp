@@ -178,6 +178,21 @@ TEST(HostileScenes, CellsTooElongatedForThePressureSolveAreRefused) {
   EXPECT_EQ(error_of(fluid("size = [500, 0.02, 0.02]")), "");  // aspect 1e5: built
 }
 
+TEST(HostileScenes, FineAndOffsetGridsBuildTheirStencils) {
+  // The viscous stencil checks that a layer's coefficients agree to round-off, whose size grows
+  // with the cells per side and with the box's distance from the origin: 4 000 cells of 5 um,
+  // or a box 10 km from the origin, are within the tolerance, not an internal error.
+  auto fluid = [](const std::string& cells, const std::string& origin) {
+    return replaced(replaced(kGenerated, "periodic_x = true", "periodic_x = true\n" + origin),
+                    "[effects.gravity]", "[effects.gravity]\n[effects.fluid]\ncells = " + cells);
+  };
+  EXPECT_EQ(error_of(fluid("[4, 4000, 4]", "")), "");
+  std::string far = fluid("[4, 4, 4]", "origin = [1e4, 0.0, 0.0]");
+  far = replaced(far, "region_lo = [0.0,", "region_lo = [1e4,");
+  far = replaced(far, "region_hi = [0.02,", "region_hi = [10000.02,");
+  EXPECT_EQ(error_of(far), "");
+}
+
 TEST(HostileScenes, LongDottedKeysAreRefusedBeforeParsing) {
   std::string key = "x";
   for (int i = 0; i < 300000; ++i) key += ".x";
