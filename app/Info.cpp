@@ -58,21 +58,29 @@ int info(const InfoArgs& args) {
     return s.name == "materials" || s.name == "grains" ? "[" + s.name + "]" : s.name;
   };
   if (!args.effect.empty()) {
-    if (args.effect == "render") {
+    // Also as the listing names it: [effects.drag], probes.energy, [[grains]].
+    std::string name = args.effect;
+    while (!name.empty() && name.front() == '[') name.erase(0, 1);
+    while (!name.empty() && name.back() == ']') name.pop_back();
+    const bool as_effect = name.starts_with("effects."), as_probe = name.starts_with("probes.");
+    if (as_effect || as_probe) name.erase(0, name.find('.') + 1);
+    if (name == "render" && !as_effect && !as_probe) {
       print_section(render::options_schema(), args.format, "render");
       return 0;
     }
-    for (const auto& s : sections)
-      if (s.name == args.effect) {
-        print_section(s, args.format, heading(s));
-        return 0;
-      }
-    const EffectEntry* e = reg.find(args.effect);
+    if (!as_effect && !as_probe)
+      for (const auto& s : sections)
+        if (s.name == name) {
+          print_section(s, args.format, heading(s));
+          return 0;
+        }
+    const EffectEntry* e = reg.find(name);
+    if (e && ((as_effect && e->probe) || (as_probe && !e->probe))) e = nullptr;
     if (!e) {
       std::vector<std::string> names = reg.names();
       for (const auto& s : sections) names.push_back(s.name);
       throw InputError("effect '" + args.effect + "'",
-                       "no such effect or section" + did_you_mean(args.effect, names),
+                       "no such effect or section" + did_you_mean(name, names),
                        "run 'bedshear info' for the list");
     }
     print_section(e->schema, args.format, (e->probe ? "probes." : "effects.") + e->schema.name);

@@ -93,3 +93,16 @@ TEST(Cli, InfoListsEveryEffectWithUnitsAndDefaults) {
                         "[domain]", "m/s^2", "default"})
     EXPECT_NE(r.out.find(s), std::string::npos) << s;
 }
+
+TEST(Cli, InfoTakesASectionAsTheListingNamesIt) {
+  // "[effects.drag]", "probes.flow_rate" and "[[grains]]" are how `info` heads its sections.
+  for (const char* name : {"drag", "effects.drag", "[effects.drag]", "probes.flow_rate",
+                           "flow_rate", "[[grains]]", "grains", "[run]"}) {
+    const Result r = run(std::string("info '") + name + "'");
+    EXPECT_EQ(r.status, 0) << name << ": " << r.out;
+  }
+  // A probe is not an effect, and the other way round.
+  const Result r = run("info effects.flow_rate");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("no such effect or section"), std::string::npos) << r.out;
+}
