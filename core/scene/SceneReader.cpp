@@ -178,10 +178,12 @@ GrainBatch make_batch(const Params& p, const Domain& d, const std::string& at) {
 TrajectorySettings make_trajectories(const Params& p, const std::string& at) {
   TrajectorySettings t;
   t.on = true;
+  // Ids are whole numbers the list's doubles hold exactly (below 2^53), so that the cast is
+  // defined and names the grain asked for.
   for (double id : p.real_list("ids")) {
-    if (id != std::floor(id))
+    if (id != std::floor(id) || id >= 9007199254740992.0)
       throw InputError(at + " key 'ids'", fmt::format("{:g} is not a grain id", id),
-                       "give whole numbers, the grains/id of a snapshot");
+                       "give whole numbers below 2^53, the grains/id of a snapshot");
     t.ids.push_back(static_cast<std::int64_t>(id));
   }
   t.lo = p.vector3("region_lo");

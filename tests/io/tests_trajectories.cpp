@@ -175,6 +175,8 @@ TEST(Trajectories, BadChoicesAreRefusedNamingTheKey) {
   };
   EXPECT_NE(refusal("ids = [5]").find("key 'ids'"), std::string::npos);
   EXPECT_NE(refusal("ids = [0.5]").find("key 'ids'"), std::string::npos);
+  // Beyond what an integer holds: refused, not cast (undefined behaviour).
+  EXPECT_NE(refusal("ids = [1e300]").find("1e+300 is not a grain id"), std::string::npos);
   EXPECT_NE(refusal("every = 2").find("no grains chosen"), std::string::npos);
   EXPECT_NE(refusal("region_lo = [0, 0, 0.009]\nregion_hi = [0.01, 0.01, 0.01]").find("region"),
             std::string::npos);

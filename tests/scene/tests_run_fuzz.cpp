@@ -1,8 +1,9 @@
-// Every number of a small coupled scene, and of a dry one, replaced in turn by a hostile value
+// Every number of a small coupled scene, of a dry one and of one with explicit grains and every
+// probe, replaced in turn by a hostile value
 // (NaN, infinities, zero, negatives, the ends of double and of the integer types), then read,
 // built and run for two fluid steps: each ends in a result, an InputError naming a key, or a
 // NumericalError naming what failed; never another exception, a crash or a hang. Deterministic:
-// the same sweep every time (one value at a time, then 1 200 seeded pairs), a few seconds.
+// the same sweep every time (one value at a time, then 1 800 seeded pairs), a few seconds.
 #include <gtest/gtest.h>
 
 #include <fmt/format.h>
@@ -114,6 +115,64 @@ coupling_interval = 50
 end_time = 0.0003
 )";
 
+// Explicit grains (positions, velocities, spins, some held), a second material with rolling
+// friction, walls in y, every probe, the divided kernel and the Euler liquid.
+const std::string kExplicit = R"([domain]
+size = [0.012, 0.009, 0.012]
+periodic_x = true
+lid = true
+lid_velocity = [[0.0, 0.02]]
+
+[[materials]]
+name = "glass"
+density = 2500.0
+[[materials]]
+name = "steel"
+density = 7800.0
+youngs_modulus = 2.0e11
+rolling_friction = 0.05
+
+[[grains]]
+species = "bed"
+material = "glass"
+positions = [[0.0015, 0.0015, 0.0015], [0.0045, 0.0015, 0.0015], [0.0075, 0.0045, 0.0015]]
+diameters = [3e-3]
+fixed_each = [1, 0, 1]
+[[grains]]
+species = "movers"
+material = "steel"
+positions = [[0.003, 0.0045, 0.006], [0.009, 0.006, 0.008]]
+diameters = [2e-3, 2.5e-3]
+velocities = [[0.01, 0.0, -0.02], [0.0, 0.005, 0.0]]
+omegas = [[0.0, 5.0, 0.0], [1.0, 0.0, 0.0]]
+
+[effects.gravity]
+[effects.contacts]
+[effects.walls]
+[effects.fluid]
+cells = [4, 3, 4]
+method = "euler"
+[effects.void_fraction]
+kernel = "divided"
+[effects.drag]
+law = "kochhill"
+[effects.pressure_gradient]
+[effects.viscous_force]
+[effects.virtual_mass]
+[probes.wall_force]
+[probes.flow_rate]
+x = [0.002, 0.011]
+[probes.fluid_velocity]
+points = [[0.006, 0.0045, 0.01]]
+[probes.momentum]
+[probes.energy]
+
+[run]
+dt = 1e-6
+coupling_interval = 20
+end_time = 0.0001
+)";
+
 const std::vector<std::string> kHostile = {"nan",
                                            "inf",
                                            "-inf",
@@ -158,8 +217,8 @@ TEST(RunFuzz, EveryNumberReplacedByAHostileValueEndsInAResultOrANamedError) {
   const std::regex number(R"((^|[^\w.])([-+]?[0-9]+\.?[0-9]*(e[-+]?[0-9]+)?)(?![\w.]))");
   Outcome out;
   long long mutants = 0;
-  for (const std::string* seed : {&kCoupled, &kDry}) {
-    SCOPED_TRACE(seed == &kCoupled ? "coupled" : "dry");
+  for (const std::string* seed : {&kCoupled, &kDry, &kExplicit}) {
+    SCOPED_TRACE(seed == &kCoupled ? "coupled" : seed == &kDry ? "dry" : "explicit");
     Outcome base;
     run_one(*seed, reg, base);
     ASSERT_EQ(base.ran, 1) << "the seed itself must run";
@@ -180,7 +239,7 @@ TEST(RunFuzz, EveryNumberReplacedByAHostileValueEndsInAResultOrANamedError) {
   // is built in HostileScenes.FineAndOffsetGridsBuildTheirStencils).
   std::mt19937_64 rng(20261218);
   const std::vector<double> scales = {1e-3, 100.0, -1.0};
-  for (const std::string* seed : {&kCoupled, &kDry}) {
+  for (const std::string* seed : {&kCoupled, &kDry, &kExplicit}) {
     std::vector<std::pair<std::size_t, std::size_t>> spots;
     for (auto it = std::sregex_iterator(seed->begin(), seed->end(), number);
          it != std::sregex_iterator(); ++it)
