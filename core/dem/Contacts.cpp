@@ -9,6 +9,7 @@
 #include "common/Error.hpp"
 #include "dem/ContactEnergy.hpp"
 #include "dem/ContactRecords.hpp"
+#include "dem/ImpactSpeed.hpp"
 #include "dem/RayleighTime.hpp"
 #include "dem/SpatialOrder.hpp"
 
@@ -298,6 +299,10 @@ StepLimit Contacts::step_limit(const System& sys) const {
       "{:g} m/s (max_impact_speed)",
       2e3 * g.radius[s], l.warn, l.refuse, max_impact_speed_);
   return l;
+}
+
+void Contacts::validate(const System& sys) const {
+  refuse_grains_faster_than(sys.grains, max_impact_speed_, "contacts.max_impact_speed");
 }
 
 std::size_t Contacts::contact_count() const {

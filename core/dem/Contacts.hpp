@@ -31,6 +31,7 @@ class Contacts final : public Effect {
   void setup(System& sys) override;
   void add_grain_forces(System& sys) override;
   StepLimit step_limit(const System& sys) const override;
+  void validate(const System& sys) const override;  // no grain starts above max_impact_speed
   Permutation wanted_order(const System& sys) override;
   void reorder(System& sys, const Permutation& p) override;
   void probe(const System& sys, std::map<std::string, double>& out) const override;

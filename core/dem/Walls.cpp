@@ -9,6 +9,7 @@
 #include "common/Error.hpp"
 #include "dem/ContactEnergy.hpp"
 #include "dem/ContactRecords.hpp"
+#include "dem/ImpactSpeed.hpp"
 #include "dem/RayleighTime.hpp"
 
 namespace bedshear {
@@ -241,6 +242,13 @@ void Walls::tally_energy(System& sys, double dt) const {
   for (int m = 0; m < b.size(); ++m)
     if (planes_[static_cast<std::size_t>(b.slot(m)) % nw].lid)
       sys.energy->lid_power += b.force(m).x * u_lid_;
+}
+
+void Walls::validate(const System& sys) const {
+  const Domain& d = sys.domain;
+  if (d.periodic[0] && d.periodic[1] && d.periodic[2])
+    return;  // no wall to hit (setup builds them)
+  refuse_grains_faster_than(sys.grains, max_impact_speed_, "walls.max_impact_speed");
 }
 
 StepLimit Walls::step_limit(const System& sys) const {

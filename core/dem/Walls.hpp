@@ -48,6 +48,7 @@ class Walls final : public Effect {
   void setup(System& sys) override;
   void add_grain_forces(System& sys) override;
   StepLimit step_limit(const System& sys) const override;
+  void validate(const System& sys) const override;  // no grain starts above max_impact_speed
   void reorder(System& sys, const Permutation& p) override;
   void probe(const System& sys, std::map<std::string, double>& out) const override;
   void publish(const System& sys, std::vector<Dataset>& out) const override;

@@ -83,6 +83,25 @@ TEST(Runaway, StabilityBoundThatOverflowsIsRefused) {
   EXPECT_TRUE(has(p, "out of bounds (-1, 0.5)")) << p;
 }
 
+TEST(Runaway, GrainsStartingFasterThanTheStepWasCheckedForAreRefused) {
+  // The refused step bound is a head-on impact at max_impact_speed (1 m/s by default): a grain
+  // thrown at 5 m/s may hit harder than that. Held grains do not move and are not counted.
+  const std::string fast = replaced(test::kTwoGrains, "diameters = [3e-3]",
+                                    "diameters = [3e-3]\nvelocities = [[0, 0, 0], [3.0, 0, -4.0]]");
+  const std::string m = build_error(fast);
+  EXPECT_TRUE(has(m, "contacts.max_impact_speed")) << m;
+  EXPECT_TRUE(has(m, "grain 1 starts at 5 m/s, above max_impact_speed = 1 m/s")) << m;
+  EXPECT_TRUE(has(m, "raise max_impact_speed to 5 m/s or more")) << m;
+  // Raised for the grains, the walls' own bound still refuses.
+  const std::string walls =
+      build_error(replaced(fast, "[effects.contacts]", "[effects.contacts]\nmax_impact_speed = 6"));
+  EXPECT_TRUE(has(walls, "walls.max_impact_speed")) << walls;
+  EXPECT_EQ(build_error(replaced(
+                replaced(fast, "[effects.contacts]", "[effects.contacts]\nmax_impact_speed = 6"),
+                "[effects.walls]", "[effects.walls]\nmax_impact_speed = 6")),
+            "");
+}
+
 TEST(Runaway, RunStopsBeforeWritingANonFiniteOrEscapedState) {
   struct Case {
     std::string gravity;
