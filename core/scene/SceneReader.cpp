@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -341,6 +342,10 @@ Scene parse_scene(const std::string& text, const std::string& name,
 }
 
 Scene read_scene(const std::string& path, const EffectRegistry& registry) {
+  // A folder opens as an empty stream on Linux, which would read as a scene with no keys.
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path, "is a folder, not a scene file", "give the path of a .toml scene");
   std::ifstream in(path, std::ios::binary);
   if (!in)
     throw InputError(path, "cannot open the scene file", "check the path and that it is readable");

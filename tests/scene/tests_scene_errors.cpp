@@ -1,12 +1,14 @@
 // Bad input gets one clear message naming the file, line or key, and the remedy.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 
 #include "common/Error.hpp"
 #include "effects/Registry.hpp"
 #include "scene/Build.hpp"
 #include "scene/SceneReader.hpp"
+#include "tests/Messages.hpp"
 
 using namespace bedshear;
 
@@ -119,6 +121,13 @@ TEST(SceneErrors, MissingFileIsNamed) {
     EXPECT_NE(std::string(e.what()).find("no/such/scene.toml"), std::string::npos);
     EXPECT_NE(std::string(e.what()).find("cannot open"), std::string::npos);
   }
+}
+
+TEST(SceneErrors, FolderGivenAsTheSceneIsNamed) {
+  // A folder opens as an empty stream: it must not read as a scene without keys.
+  const std::string folder = std::filesystem::temp_directory_path().string();
+  const std::string m = test::message_of([&] { read_scene(folder, builtin_effects()); });
+  EXPECT_NE(m.find("is a folder, not a scene file"), std::string::npos) << m;
 }
 
 TEST(SceneErrors, SceneWithoutEffectsIsRefused) {
