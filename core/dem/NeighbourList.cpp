@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/CellIndex.hpp"
 #include "common/Error.hpp"
 
 namespace bedshear {
@@ -28,7 +29,8 @@ void NeighbourList::build(const GrainSet& g, const Domain& d) {
                                    "xyz"[a], L[a], 2 * r_max, skin_, 2 * cut),
                        fmt::format("make size along {} at least {:g} m, or the grains smaller",
                                    "xyz"[a], 2 * cut));
-    nc[a] = std::max(1, static_cast<int>(std::floor(L[a] / cut)));
+    // At most 2^20 a side before the reduction below (which brings them to ~8 per grain).
+    nc[a] = clamped_count(std::floor(L[a] / cut), 1 << 20);
   }
   while (static_cast<double>(nc[0]) * nc[1] * nc[2] > 8.0 * static_cast<double>(n) + 1000)
     for (int a = 0; a < 3; ++a) nc[a] = std::max(1, nc[a] / 2);
@@ -36,8 +38,8 @@ void NeighbourList::build(const GrainSet& g, const Domain& d) {
   const std::size_t ncell = static_cast<std::size_t>(nc[0]) * nc[1] * nc[2];
 
   auto coord = [&](double x, int a) {
-    int c = static_cast<int>(std::floor((x - d.lo[a]) / width[a]));
-    return std::clamp(c, 0, nc[a] - 1);  // grains pushed slightly out of a wall: boundary cell
+    // Grains pushed slightly out of a wall: the boundary cell.
+    return clamped_cell((x - d.lo[a]) / width[a], nc[a]);
   };
   cell_of_.resize(n);
   cell_start_.assign(ncell + 1, 0);

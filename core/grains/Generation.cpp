@@ -14,6 +14,7 @@
 #include <numbers>
 #include <string>
 
+#include "common/CellIndex.hpp"
 #include "common/Error.hpp"
 #include "common/MemoryBudget.hpp"
 
@@ -53,24 +54,38 @@ double mean_cube(double mean, double sd, double cut) {
 
 // Cells of one maximum diameter covering the region (plus a margin), holding grain indices.
 class PlacementGrid {
+  static constexpr int kMostCells = 1 << 24;  // per side
+
  public:
-  PlacementGrid(const Vec3& lo, const Vec3& hi, double cell, const bool wrap[3], const Vec3& box)
+  // `most`: the most cells in all (a few per grain suffice).
+  PlacementGrid(const Vec3& lo, const Vec3& hi, double cell, const bool wrap[3], const Vec3& box,
+                double most)
       : lo_(lo), box_(box) {
     for (int a = 0; a < 3; ++a) {
       wrap_[a] = wrap[a];
-      n_[a] = std::max(1, static_cast<int>(std::ceil((hi[a] - lo[a]) / cell)));
+      n_[a] = clamped_count(std::ceil((hi[a] - lo[a]) / cell), kMostCells);
       if (wrap_[a]) {  // the full periodic length: cells must tile it exactly
-        n_[a] = std::max(1, static_cast<int>(std::floor((hi[a] - lo[a]) / cell)));
+        n_[a] = clamped_count(std::floor((hi[a] - lo[a]) / cell), kMostCells);
         cell_a_[a] = (hi[a] - lo[a]) / n_[a];
       } else {
         cell_a_[a] = cell;
       }
     }
+    // A region far larger than its grains (kilometres long) would need more cells than memory:
+    // coarser cells (never narrower than `cell`) find the same overlaps.
+    while (static_cast<double>(n_[0]) * n_[1] * n_[2] > most) {
+      const int a = static_cast<int>(std::max_element(n_, n_ + 3) - n_);
+      n_[a] = std::max(1, n_[a] / 2);
+      cell_a_[a] = std::max(cell, (hi[a] - lo[a]) / n_[a]);
+    }
     start_.assign(static_cast<std::size_t>(n_[0]) * n_[1] * n_[2], -1);
   }
   int coord(double x, int a) const {
-    const int c = static_cast<int>(std::floor((x - lo_[a]) / cell_a_[a]));
-    return wrap_[a] ? ((c % n_[a]) + n_[a]) % n_[a] : std::clamp(c, 0, n_[a] - 1);
+    if (!wrap_[a]) return clamped_cell((x - lo_[a]) / cell_a_[a], n_[a]);
+    // Wrapped: a coordinate a period outside lands in the cell it is an image of.
+    const double f = std::floor((x - lo_[a]) / cell_a_[a]);
+    const double w = f - n_[a] * std::floor(f / n_[a]);
+    return w >= 0 && w < n_[a] ? static_cast<int>(w) : 0;  // NaN or inf: any cell
   }
   void insert(std::size_t i, const Vec3& x) {
     const std::size_t c = index(coord(x.x, 0), coord(x.y, 1), coord(x.z, 2));
@@ -219,7 +234,10 @@ void generate_batch(const GrainBatch& b, int species_index, const Vec3& box_lo, 
       glo[a] -= dmax;
       ghi[a] += dmax;
     }
-  PlacementGrid grid(glo, ghi, dmax, wrap, box);
+  // As the neighbour list: about 8 cells a grain, never fewer than 2^16 (small regions keep their
+  // cells of one diameter).
+  const double grains_placed = static_cast<double>(grains.size() + diam.size());
+  PlacementGrid grid(glo, ghi, dmax, wrap, box, std::max(65536.0, 8 * grains_placed));
   for (std::size_t i = 0; i < grains.size(); ++i) {
     const Vec3& x = grains.position[i];
     bool near = true;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/CellIndex.hpp"
+
 namespace bedshear {
 
 Grid Grid::box(const Vec3& lo, const Vec3& hi, int nx, int ny, int nz, double stretch,
@@ -31,8 +33,8 @@ Grid Grid::box(const Vec3& lo, const Vec3& hi, int nx, int ny, int nz, double st
 
 std::array<int, 3> Grid::locate(const Vec3& x) const {
   auto clampi = [](int v, int n) { return std::clamp(v, 0, n - 1); };
-  const int i = clampi(static_cast<int>(std::floor((x.x - lo.x) / dx())), nx);
-  const int j = clampi(static_cast<int>(std::floor((x.y - lo.y) / dy())), ny);
+  const int i = clamped_cell((x.x - lo.x) / dx(), nx);
+  const int j = clamped_cell((x.y - lo.y) / dy(), ny);
   const auto it = std::upper_bound(zf.begin(), zf.end(), x.z);
   const int k = clampi(static_cast<int>(it - zf.begin()) - 1, nz);
   return {i, j, k};

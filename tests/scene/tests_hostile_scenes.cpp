@@ -193,6 +193,18 @@ TEST(HostileScenes, FineAndOffsetGridsBuildTheirStencils) {
   EXPECT_EQ(error_of(far), "");
 }
 
+TEST(HostileScenes, BoxesAndRegionsFarLargerThanTheirGrainsBuild) {
+  // 10 grains of 2 mm in a region 1 km square, in a box 1e300 m long: the placement grid and
+  // the neighbour list count their cells in doubles and cap them (a few per grain), instead of
+  // converting 1e11 or 1e300 cells to an int.
+  std::string wide = replaced(kGenerated, "size = [0.02, 0.02, 0.02]", "size = [1e3, 1e3, 0.02]");
+  wide = replaced(wide, "region_hi = [0.02, 0.018, 0.018]", "region_hi = [1e3, 1e3, 0.018]");
+  EXPECT_EQ(error_of(wide), "");
+  EXPECT_EQ(
+      error_of(replaced(kGenerated, "size = [0.02, 0.02, 0.02]", "size = [1e300, 0.02, 0.02]")),
+      "");
+}
+
 TEST(HostileScenes, LongDottedKeysAreRefusedBeforeParsing) {
   std::string key = "x";
   for (int i = 0; i < 300000; ++i) key += ".x";
