@@ -25,8 +25,9 @@ SectionSchema FluidEffect::schema() {
       {
           real("density", "kg/m^3", "liquid density").def(931.0).above(0),
           real("viscosity", "Pa s", "dynamic viscosity").def(0.651).above(0),
-          real_list("cells", "", "cells [nx, ny, nz] along x, y, z")
-              .def(std::vector<double>{42, 16, 15}),
+          real_list("cells", "", "cells [nx, ny, nz] along x, y, z (whole numbers)")
+              .def(std::vector<double>{42, 16, 15})
+              .range(1, 4096),
           real("z_stretch", "", "height of the top cell over the bottom one (1: uniform)")
               .def(1.0)
               .above(0),
