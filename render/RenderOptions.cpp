@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "common/Error.hpp"
+#include "common/ExactInteger.hpp"
 #include "render/ColourMap.hpp"
 
 namespace bedshear::render {
@@ -113,9 +114,8 @@ RenderOptions options_from(const Params& p) {
   o.supersample = static_cast<int>(p.integer("supersample"));
   o.slab_y = p.real("slab_y");
   o.slab_thickness = p.real("slab_thickness");
-  // Ids are whole numbers held exactly by the list's doubles, below 2^53.
   for (double id : p.real_list("highlight")) {
-    if (id != std::floor(id) || id < 0 || id >= 9007199254740992.0)
+    if (!is_grain_id(id))
       throw InputError("render.highlight", fmt::format("{} is not a grain id", id),
                        "give whole, non-negative grain ids, e.g. [12, 4031]");
     o.highlight.push_back(static_cast<std::int64_t>(id));

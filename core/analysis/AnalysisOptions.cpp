@@ -46,7 +46,7 @@ void validate(const AnalysisOptions& o) {
     if (std::isnan(t))
       throw InputError(fmt::format("--{}", key), "nan is not a time",
                        fmt::format("give --{} in s, e.g. --{} 0.5", key, key));
-  if (std::isnan(o.from) || std::isnan(o.to) || !(o.from <= o.to))
+  if (!(o.from <= o.to))
     throw InputError("--from/--to", fmt::format("the window [{:g}, {:g}] s is empty", o.from, o.to),
                      "give --from below --to (times in s)");
   in_d(o.bin_width, 1e-3, 1e3, "bin-width", "0.25 (in mean diameters d)");

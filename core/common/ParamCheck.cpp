@@ -21,17 +21,17 @@ bool within_bounds(const ParamSpec& s, double x) {
 BoundsRefusal bounds_refusal(const ParamSpec& s, double x) {
   const std::string bounds = format_bounds(s);
   const std::string unit = s.unit.empty() || s.unit == "-" ? "" : " (" + s.unit + ")";
-  // An unbounded key has no range to name: only finiteness can refuse its value.
-  if (!std::isfinite(x) && s.infinity_allowed)
-    return {fmt::format("value {:g} is neither a finite number nor inf", x),
-            (bounds.empty() ? "write a finite number" : "write a finite number " + bounds) + unit +
-                ", or inf for no limit"};
-  if (!std::isfinite(x))
-    return {fmt::format("value {:g} is not a finite number", x),
-            bounds.empty()
-                ? "write a finite number" + unit
-                : fmt::format("write a finite number {}{}{}",
-                              bounds[0] == '>' || bounds[0] == '<' ? "" : "in ", bounds, unit)};
+  if (!std::isfinite(x)) {
+    // An unbounded key has no range to name: only finiteness refuses its value.
+    const std::string finite =
+        "write a finite number" +
+        (bounds.empty() ? "" : (bounds[0] == '>' || bounds[0] == '<' ? " " : " in ") + bounds) +
+        unit;
+    if (s.infinity_allowed)
+      return {fmt::format("value {:g} is neither a finite number nor inf", x),
+              finite + ", or inf for no limit"};
+    return {fmt::format("value {:g} is not a finite number", x), finite};
+  }
   return {fmt::format("value {:g} is out of bounds {}", x, bounds),
           fmt::format("choose a value in {}{}", bounds, unit)};
 }

@@ -28,16 +28,20 @@ class H5StateWriter final : public StateWriter {
   std::string prefix_;
 };
 
+// A run writes finite numbers only (it stops at the first non-finite grain or liquid field), so
+// one that is not was damaged since.
+void expect_finite_entries(const std::vector<double>& v, const std::string& name) {
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v[i]))
+      throw IoError(fmt::format("dataset {} entry {} is not finite", name, i));
+}
+
 class H5StateReader final : public StateReader {
  public:
   H5StateReader(const h5::File& f, std::string prefix) : f_(f), prefix_(std::move(prefix)) {}
-  // Every effect's state is finite when written (the run stops at the first non-finite grain or
-  // liquid field), so a number that is not was damaged since.
   std::vector<double> get_real(const std::string& name) const override {
     std::vector<double> v = f_.read_real(prefix_ + name);
-    for (std::size_t i = 0; i < v.size(); ++i)
-      if (!std::isfinite(v[i]))
-        throw IoError(fmt::format("dataset {}{} entry {} is not finite", prefix_, name, i));
+    expect_finite_entries(v, prefix_ + name);
     return v;
   }
   std::vector<std::int64_t> get_int(const std::string& name) const override {
@@ -256,9 +260,7 @@ void read_checked(const std::string& path, const SceneRecord& scene, Simulation&
       if (v.size() != per_cell * cells)
         damaged(fmt::format("dataset {} holds {} numbers, the scene's grid {} x {} cells", name,
                             v.size(), cells, per_cell));
-      for (std::size_t i = 0; i < v.size(); ++i)
-        if (!std::isfinite(v[i]))
-          damaged(fmt::format("dataset {} entry {} is not finite", name, i));
+      expect_finite_entries(v, name);
     };
     fluid_arrays(
         *s.fluid,

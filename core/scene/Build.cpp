@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "common/Error.hpp"
+#include "common/ExactInteger.hpp"
 #include "io/Snapshot.hpp"
 #include "scene/InitialOverlaps.hpp"
 
@@ -152,15 +153,14 @@ std::unique_ptr<Simulation> build_simulation(const Scene& scene, const EffectReg
                                  std::max(1.0, std::floor(scene.run.end_time / scene.run.dt))));
   // The clock counts DEM steps and takes t = step x dt, exact while the count stays below 2^53
   // (the integers a double holds); a run of more steps would not end on any machine either.
-  constexpr double kMaxDemSteps = 9007199254740992.0;  // 2^53
   const double steps = scene.run.end_time / dt;
-  if (!(steps <= kMaxDemSteps))
+  if (!(steps <= kExactIntegers))
     throw InputError(scene.file + ": [run] key 'end_time'",
                      fmt::format("the run is end_time / dt = {:g} s / {:g} s = {:.3g} DEM steps, "
                                  "more than the clock counts exactly (2^53 = {:.3g})",
-                                 scene.run.end_time, dt, steps, kMaxDemSteps),
+                                 scene.run.end_time, dt, steps, kExactIntegers),
                      fmt::format("choose end_time <= {:.3g} s (or --end-time), or a larger dt",
-                                 kMaxDemSteps * dt));
+                                 kExactIntegers * dt));
   if (dt > lim.warn)
     warnings.push_back(
         fmt::format("[run] dt = {:g} s is above the recommended {:g} s ({}): "

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "common/Error.hpp"
+#include "common/ExactInteger.hpp"
 #include "common/Suggest.hpp"
 #include "scene/SceneSchema.hpp"
 #include "scene/TomlValidate.hpp"
@@ -179,10 +180,8 @@ GrainBatch make_batch(const Params& p, const Domain& d, const std::string& at) {
 TrajectorySettings make_trajectories(const Params& p, const std::string& at) {
   TrajectorySettings t;
   t.on = true;
-  // Ids are whole numbers the list's doubles hold exactly (below 2^53), so that the cast is
-  // defined and names the grain asked for.
   for (double id : p.real_list("ids")) {
-    if (id != std::floor(id) || id >= 9007199254740992.0)
+    if (!is_grain_id(id))
       throw InputError(at + " key 'ids'", fmt::format("{:g} is not a grain id", id),
                        "give whole numbers below 2^53, the grains/id of a snapshot");
     t.ids.push_back(static_cast<std::int64_t>(id));

@@ -210,11 +210,21 @@ void run_one(const std::string& text, const EffectRegistry& reg, Outcome& out) {
   }
 }
 
+// Where the numbers of `text` are, as (offset, length).
+std::vector<std::pair<std::size_t, std::size_t>> number_spots(const std::string& text) {
+  static const std::regex number(R"((^|[^\w.])([-+]?[0-9]+\.?[0-9]*(e[-+]?[0-9]+)?)(?![\w.]))");
+  std::vector<std::pair<std::size_t, std::size_t>> spots;
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), number);
+       it != std::sregex_iterator(); ++it)
+    spots.emplace_back(static_cast<std::size_t>(it->position(2)),
+                       static_cast<std::size_t>(it->length(2)));
+  return spots;
+}
+
 }  // namespace
 
 TEST(RunFuzz, EveryNumberReplacedByAHostileValueEndsInAResultOrANamedError) {
   const EffectRegistry reg = builtin_effects();
-  const std::regex number(R"((^|[^\w.])([-+]?[0-9]+\.?[0-9]*(e[-+]?[0-9]+)?)(?![\w.]))");
   Outcome out;
   long long mutants = 0;
   for (const std::string* seed : {&kCoupled, &kDry, &kExplicit}) {
@@ -222,10 +232,7 @@ TEST(RunFuzz, EveryNumberReplacedByAHostileValueEndsInAResultOrANamedError) {
     Outcome base;
     run_one(*seed, reg, base);
     ASSERT_EQ(base.ran, 1) << "the seed itself must run";
-    for (auto it = std::sregex_iterator(seed->begin(), seed->end(), number);
-         it != std::sregex_iterator(); ++it) {
-      const auto at = static_cast<std::size_t>(it->position(2));
-      const auto len = static_cast<std::size_t>(it->length(2));
+    for (const auto& [at, len] : number_spots(*seed)) {
       for (const std::string& v : kHostile) {
         std::string text = *seed;
         text.replace(at, len, v);
@@ -240,11 +247,7 @@ TEST(RunFuzz, EveryNumberReplacedByAHostileValueEndsInAResultOrANamedError) {
   std::mt19937_64 rng(20261218);
   const std::vector<double> scales = {1e-3, 100.0, -1.0};
   for (const std::string* seed : {&kCoupled, &kDry, &kExplicit}) {
-    std::vector<std::pair<std::size_t, std::size_t>> spots;
-    for (auto it = std::sregex_iterator(seed->begin(), seed->end(), number);
-         it != std::sregex_iterator(); ++it)
-      spots.emplace_back(static_cast<std::size_t>(it->position(2)),
-                         static_cast<std::size_t>(it->length(2)));
+    const auto spots = number_spots(*seed);
     for (int k = 0; k < 600; ++k) {
       std::size_t a = rng() % spots.size(), b = rng() % spots.size();
       if (a < b) std::swap(a, b);  // the later spot first, so that the earlier one's place holds
