@@ -22,8 +22,12 @@ if(BEDSHEAR_WERROR)
   target_compile_options(bedshear_warnings INTERFACE -Werror)
 endif()
 if(BEDSHEAR_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  # float-cast-overflow is not part of GCC's "undefined": a huge double converted to an int is
+  # how hostile numbers in a scene would reach an index.
+  add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined,float-cast-overflow)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
+  add_compile_definitions(BEDSHEAR_SANITIZED)  # for the tests that time the optimised build
 endif()
 
 include(cmake/Dependencies.cmake)

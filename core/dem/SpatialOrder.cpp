@@ -1,12 +1,15 @@
 #include "dem/SpatialOrder.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <numeric>
+
+#include "common/CellIndex.hpp"
 
 namespace bedshear {
 
 namespace {
+
+constexpr int kMortonCells = (1 << 21) - 1;  // cells a side that 21 bits of a key hold
 
 // The 21 low bits of v spread to every third bit.
 std::uint64_t spread3(std::uint32_t v) {
@@ -31,14 +34,15 @@ Permutation spatial_order(const GrainSet& g, const Domain& d, double cell) {
   const Vec3 L = d.size();
   std::uint32_t nc[3];
   for (int a = 0; a < 3; ++a)
-    nc[a] = static_cast<std::uint32_t>(std::clamp(std::floor(L[a] / cell), 1.0, 2097151.0));
+    nc[a] = static_cast<std::uint32_t>(clamped_count(L[a] / cell, kMortonCells));
   std::vector<std::uint64_t> key(n);
   for (std::size_t i = 0; i < n; ++i) {
     std::uint32_t c[3];
     for (int a = 0; a < 3; ++a) {
       // Grains pushed slightly out of a wall go to the boundary cell, as in the neighbour list.
-      const double s = std::floor((g.position[i][a] - d.lo[a]) / L[a] * nc[a]);
-      c[a] = static_cast<std::uint32_t>(std::clamp(s, 0.0, static_cast<double>(nc[a] - 1)));
+      // A grain gone non-finite (the run stops on it after this step) goes to cell 0.
+      c[a] = static_cast<std::uint32_t>(
+          clamped_cell((g.position[i][a] - d.lo[a]) / L[a] * nc[a], static_cast<int>(nc[a])));
     }
     key[i] = morton_index(c[0], c[1], c[2]);
   }

@@ -4,10 +4,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "common/Error.hpp"
 
 namespace bedshear {
+
+namespace {
+// Water and glass differ by 2.5, air and glass by 2 000, mercury and plastic by 15.
+constexpr double kDensityRatioLimit = 1e6;
+}  // namespace
 
 void report_solver_failure(const System& sys, double fluid_dt, const FluidSettingsNames& settings,
                            const std::string& solver_message) {
@@ -34,6 +40,19 @@ void report_solver_failure(const System& sys, double fluid_dt, const FluidSettin
         fmt::format("lower the lid velocity, or the fluid step (coupling_interval x dt) below "
                     "{:.3g} s",
                     h / lid));
+  // A liquid far denser or lighter than any grain: no step size helps, the inputs are the cause.
+  double solid_lo = std::numeric_limits<double>::infinity(), solid_hi = 0;
+  for (const Material& m : sys.materials) {
+    solid_lo = std::min(solid_lo, m.density);
+    solid_hi = std::max(solid_hi, m.density);
+  }
+  const double rho = sys.fluid->density;
+  if (solid_hi > 0 && (rho > kDensityRatioLimit * solid_hi || rho * kDensityRatioLimit < solid_lo))
+    throw NumericalError(fmt::format(
+        "{}\n  likely cause: the liquid's density, {:g} kg/m^3, against the grains' {:g} to {:g} "
+        "kg/m^3: a ratio beyond {:g} either way puts forces or velocities out of reach of the "
+        "solver\n  try: [effects.fluid] density within a factor {:g} of the grains'{}",
+        what, rho, solid_lo, solid_hi, kDensityRatioLimit, kDensityRatioLimit, tail));
   // An adaptive integrator that failed has already tried smaller steps: suggesting them again
   // would not help; its tolerances, or the fixed step, are what is left to change.
   const std::string integrator =

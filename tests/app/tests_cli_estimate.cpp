@@ -112,6 +112,10 @@ TEST(CliEstimate, RunPrintsTheModelBeforeItsFirstStep) {
 // time lies within 3x of the model's estimate either way. CPU time, not wall time: the
 // constants are for a core of its own, and the tests share the machine.
 TEST(CliEstimate, ShortRunTakesWhatTheModelSaysWithinAFactorOfThree) {
+#ifdef BEDSHEAR_SANITIZED
+  GTEST_SKIP() << "the model's constants are for the optimised build, not a sanitized one "
+                  "(3 to 5 times slower)";
+#endif
   const fs::path out = scratch("bedshear_estimate_timed");
   fs::remove_all(out);
   const fs::path p = write_scene("estimate_timed.toml", bed(out.string(), 0.03));

@@ -6,12 +6,12 @@
 #include <sys/wait.h>
 
 #include <chrono>
-#include <cstring>
 #include <thread>
 
 #include "io/Hdf5.hpp"
 #include "io/Snapshot.hpp"
 #include "tests/Messages.hpp"
+#include "tests/SameBits.hpp"
 #include "tests/app/Cli.hpp"
 
 using namespace bedshear::test;
@@ -54,19 +54,15 @@ TEST(CliRuns, RestartedRunWritesWhatTheStraightRunWrites) {
     const auto sa = bedshear::read_snapshot(fa[k]), sb2 = bedshear::read_snapshot(fb[k]);
     EXPECT_EQ(sa.time, sb2.time) << k;
     ASSERT_EQ(sa.grains.position.size(), sb2.grains.position.size());
-    EXPECT_EQ(0, std::memcmp(sa.grains.position.data(), sb2.grains.position.data(),
-                             sa.grains.position.size() * sizeof(bedshear::Vec3)))
-        << "snapshot " << k;
-    EXPECT_EQ(0, std::memcmp(sa.grains.velocity.data(), sb2.grains.velocity.data(),
-                             sa.grains.velocity.size() * sizeof(bedshear::Vec3)))
-        << "snapshot " << k;
+    EXPECT_TRUE(same_bits(sa.grains.position, sb2.grains.position)) << "snapshot " << k;
+    EXPECT_TRUE(same_bits(sa.grains.velocity, sb2.grains.velocity)) << "snapshot " << k;
   }
   // The same index (the paths are relative) and the same time series, row for row.
   EXPECT_EQ(text_of(a / "run.xmf"), text_of(b / "run.xmf"));
   for (const char* col : {"time", "step", "grains/kinetic_energy", "drag/force_z"}) {
     const auto x = series(a, col), y = series(b, col);
     ASSERT_EQ(x.size(), y.size()) << col;
-    EXPECT_EQ(0, std::memcmp(x.data(), y.data(), x.size() * sizeof(double))) << col;
+    EXPECT_TRUE(same_bits(x, y)) << col;
   }
   fs::remove_all(a);
   fs::remove_all(b);
@@ -97,12 +93,11 @@ TEST(CliRuns, KilledAndRestartedRunWritesWhatTheStraightRunWrites) {
   ASSERT_EQ(fa.size(), fb.size());
   const auto sa = bedshear::read_snapshot(fa.back()), sb2 = bedshear::read_snapshot(fb.back());
   ASSERT_EQ(sa.grains.position.size(), sb2.grains.position.size());
-  EXPECT_EQ(0, std::memcmp(sa.grains.position.data(), sb2.grains.position.data(),
-                           sa.grains.position.size() * sizeof(bedshear::Vec3)));
+  EXPECT_TRUE(same_bits(sa.grains.position, sb2.grains.position));
   EXPECT_EQ(text_of(a / "run.xmf"), text_of(b / "run.xmf"));
   const auto x = series(a, "grains/kinetic_energy"), y = series(b, "grains/kinetic_energy");
   ASSERT_EQ(x.size(), y.size());
-  EXPECT_EQ(0, std::memcmp(x.data(), y.data(), x.size() * sizeof(double)));
+  EXPECT_TRUE(same_bits(x, y));
   fs::remove_all(a);
   fs::remove_all(b);
 }

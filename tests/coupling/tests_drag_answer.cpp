@@ -1,10 +1,10 @@
 // The drag's DEM-step kernel against its plain form: the same bits on every grain.
-#include <cstring>
 #include <random>
 
 #include <gtest/gtest.h>
 
 #include "coupling/DragAnswer.hpp"
+#include "tests/SameBits.hpp"
 #include "tests/coupling/TestGrains.hpp"
 
 namespace bedshear {
@@ -28,9 +28,7 @@ void plain_answer(GrainSet& g, ReturnFlow& rf, const std::vector<double>& k,
   }
 }
 
-bool same_bits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
-}
+using test::same_bits;
 
 TEST(DragAnswer, HasThePlainBits) {
   const Grid grid = Grid::box({0, 0, 0}, {0.02, 0.01, 0.02}, 4, 2, 4);

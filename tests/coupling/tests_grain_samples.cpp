@@ -3,11 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstring>
 #include <random>
 
 #include "coupling/GrainSamples.hpp"
 #include "coupling/VoidFractionKernelGaussian.hpp"
+#include "tests/SameBits.hpp"
 #include "tests/coupling/TestGrains.hpp"
 
 namespace bedshear {
@@ -21,9 +21,7 @@ std::vector<Vec3> random_field(std::size_t n, unsigned seed) {
   return f;
 }
 
-bool same_bits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
-}
+using test::same_bits;
 
 struct WeightedGrains {
   Grid grid = Grid::box({0, 0, 0}, {0.012, 0.009, 0.015}, 8, 6, 10, 2.0);

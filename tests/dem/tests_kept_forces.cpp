@@ -4,13 +4,13 @@
 // says which it was.
 #include <gtest/gtest.h>
 
-#include <cstring>
 #include <map>
 #include <string>
 
 #include "common/Error.hpp"
 #include "dem/Contacts.hpp"
 #include "dem/Walls.hpp"
+#include "tests/SameBits.hpp"
 #include "tests/dem/FallingBed.hpp"
 #include "tests/io/MemoryState.hpp"
 
@@ -35,10 +35,7 @@ std::map<std::string, std::vector<double>> published(const Simulation& sim) {
   return by;
 }
 
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
-}
+using test::same_bits;
 
 TEST(KeptContactForces, StepsThatKeepNoForceChangeNoBitOfTheStateOrOfTheList) {
   // 30 000 steps of 2 us: the grains land, pile up and slide, contacts form and break.

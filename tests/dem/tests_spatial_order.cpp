@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 #include "dem/NeighbourList.hpp"
@@ -49,6 +50,23 @@ TEST(SpatialOrder, IsAFunctionOfPositionsAndIdsAlone) {
   EXPECT_EQ(a.position, b.position);
   // Sorted already: nothing to do.
   EXPECT_TRUE(spatial_order(a, d, 4.2e-3).empty());
+}
+
+TEST(SpatialOrder, NonFiniteAndFarOutPositionsGoToTheEdgeCells) {
+  // A grain gone NaN (the run stops on it after the step) or flung far outside the box: its cell
+  // is clamped before the conversion to an integer, which has no defined value otherwise (the
+  // sanitized build checks float-cast-overflow). NaN takes the first cell along each axis, far
+  // out the edge cell on its side: the order is the one of grains placed in those cells.
+  const Domain d = box();
+  GrainSet wild = random_grains(d, 50);
+  wild.position[10] = {std::nan(""), std::nan(""), std::nan("")};
+  wild.position[20] = {1e300, -1e300, 1e300};
+  GrainSet tame = wild;
+  tame.position[10] = d.lo;
+  tame.position[20] = {d.hi.x - 1e-9, d.lo.y, d.hi.z - 1e-9};
+  const Permutation p = spatial_order(wild, d, 4.2e-3);
+  ASSERT_EQ(p.size(), wild.size());
+  EXPECT_EQ(p.from, spatial_order(tame, d, 4.2e-3).from);
 }
 
 // Median distance in storage between the two grains of a neighbour pair.

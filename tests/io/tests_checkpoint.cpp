@@ -9,7 +9,6 @@
 #include <algorithm>
 
 #include <unistd.h>
-#include <cstring>
 #include <filesystem>
 
 #include <map>
@@ -22,6 +21,7 @@
 #include "scene/Build.hpp"
 #include "scene/Fingerprint.hpp"
 #include "scene/SceneReader.hpp"
+#include "tests/SameBits.hpp"
 
 using namespace bedshear;
 
@@ -71,10 +71,7 @@ SceneRecord record(const std::string& text) {
   return scene_record(parse_scene(text, "scene.toml", builtin_effects()));
 }
 
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
-}
+using test::same_bits;
 
 // kScene with `wanted` and, transitively, the effects they need, on a coarse grid.
 std::string scene_with(const std::set<std::string>& wanted, const EffectRegistry& reg) {

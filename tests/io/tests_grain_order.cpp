@@ -7,7 +7,6 @@
 #include <unistd.h>
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
 #include <map>
 
@@ -19,6 +18,7 @@
 #include "scene/Build.hpp"
 #include "scene/Fingerprint.hpp"
 #include "scene/SceneReader.hpp"
+#include "tests/SameBits.hpp"
 #include "tests/Shuffled.hpp"
 
 using namespace bedshear;
@@ -123,9 +123,7 @@ std::map<std::string, std::vector<double>> datasets(const std::string& path) {
   return out;
 }
 
-bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
-}
+using test::same_bits;
 
 // Writes the first snapshot and time-series row of `sim`'s current state into `dir`.
 void write_now(const Simulation& sim, const std::filesystem::path& dir) {

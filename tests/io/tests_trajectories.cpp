@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstring>
 #include <filesystem>
 #include <numbers>
 
@@ -17,6 +16,7 @@
 #include "scene/Build.hpp"
 #include "scene/Fingerprint.hpp"
 #include "scene/SceneReader.hpp"
+#include "tests/SameBits.hpp"
 
 using namespace bedshear;
 namespace fs = std::filesystem;
@@ -153,7 +153,7 @@ TEST(Trajectories, RestartContinuesTheFileBitForBit) {
     const auto x = a.read_real(std::string("trajectories/") + set);
     const auto y = b.read_real(std::string("trajectories/") + set);
     ASSERT_EQ(x.size(), y.size()) << set;
-    EXPECT_EQ(std::memcmp(x.data(), y.data(), x.size() * sizeof(double)), 0) << set;
+    EXPECT_TRUE(test::same_bits(x, y)) << set;
   }
   fs::remove_all(one);
   fs::remove_all(two);

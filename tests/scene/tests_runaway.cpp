@@ -166,6 +166,17 @@ TEST(Runaway, SolverFailureNamesTheStepAndWhatToTry) {
   EXPECT_FALSE(has(a, "integrator = \"adaptive\"")) << a;
   EXPECT_FALSE(has(a, "method = \"ark324\" (now")) << a;
   EXPECT_TRUE(has(a, "the snapshots and the checkpoint written before it stay")) << a;
+  // A liquid 1e7 times denser than glass: the densities are named, not the step.
+  sys.fluid->density = 2.5e10;
+  const std::string d = test::message_of<NumericalError>([&] {
+    report_solver_failure(sys, 1e-4, {"ark324", "fixed"}, "not finite");
+  });
+  EXPECT_TRUE(has(d,
+                  "likely cause: the liquid's density, 2.5e+10 kg/m^3, against the grains' "
+                  "2500 to 2500 kg/m^3"))
+      << d;
+  EXPECT_TRUE(has(d, "try: [effects.fluid] density within a factor 1e+06")) << d;
+  EXPECT_FALSE(has(d, "coupling_interval")) << d;
 }
 
 TEST(Runaway, DragTooStiffForTheStepIsRefused) {
