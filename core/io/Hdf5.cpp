@@ -303,6 +303,39 @@ std::vector<std::string> File::children(const std::string& group) const {
   return names;
 }
 
+std::vector<std::pair<std::string, std::size_t>> File::datasets(const std::string& group) const {
+  // Walked with a list, not recursion, and to a bounded depth: a crafted file may nest groups
+  // without end.
+  constexpr int kMaxDepth = 32;
+  constexpr std::size_t kMaxObjects = std::size_t{1} << 20;
+  std::vector<std::pair<std::string, std::size_t>> out;
+  std::vector<std::pair<std::string, int>> open{{group, 0}};
+  while (!open.empty()) {
+    const auto [at, depth] = open.back();
+    open.pop_back();
+    if (depth > kMaxDepth)
+      fail(path_, fmt::format("groups below {} nest deeper than {}", group, kMaxDepth));
+    if (out.size() + open.size() > kMaxObjects)
+      fail(path_, fmt::format("more than {} objects below {}", kMaxObjects, group));
+    const std::string prefix = at == "/" ? "" : at + "/";
+    for (const std::string& child : children(at)) {
+      const std::string name = prefix + child;
+      if (is_group(name)) {
+        open.emplace_back(name, depth + 1);
+        continue;
+      }
+      Handle set{H5Dopen2(id_, name.c_str(), H5P_DEFAULT), H5Dclose};
+      if (set.id < 0) fail(path_, "cannot open dataset " + name);
+      Handle space{H5Dget_space(set.id), H5Sclose};
+      const hssize_t n = H5Sget_simple_extent_npoints(space.id);
+      if (n < 0) fail(path_, "cannot read the shape of dataset " + name);
+      out.emplace_back(name, static_cast<std::size_t>(n));
+    }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 AtomicFile::AtomicFile(const std::string& path)
     : path_(path), file_(std::make_unique<File>(File::create_in_memory(path))) {}
 

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/Vec3.hpp"
@@ -45,6 +46,9 @@ class File {
   long long attribute_int(const std::string& object, const std::string& key) const;
   std::string attribute_text(const std::string& object, const std::string& key) const;
   std::vector<std::string> children(const std::string& group) const;
+  // Every dataset below `group` ("/": the whole file) as its full name and element count, in
+  // name order.
+  std::vector<std::pair<std::string, std::size_t>> datasets(const std::string& group = "/") const;
   bool is_group(const std::string& name) const;
 
   const std::string& path() const { return path_; }

@@ -5,6 +5,7 @@
 // together: an effect added to the registry is tested without a line more, and one that forgets
 // part of its state in save() fails.
 #include <gtest/gtest.h>
+#include <hdf5.h>
 
 #include <algorithm>
 
@@ -18,6 +19,7 @@
 #include "common/Error.hpp"
 #include "effects/Registry.hpp"
 #include "io/Checkpoint.hpp"
+#include "io/Hdf5.hpp"
 #include "scene/Build.hpp"
 #include "scene/Fingerprint.hpp"
 #include "scene/SceneReader.hpp"
@@ -169,6 +171,15 @@ std::unique_ptr<Simulation> expect_restart_bit_for_bit(
   return straight;
 }
 
+// Opens `file` for writing, applies `edit` to it, closes it.
+template <class Edit>
+void edit_file(const std::string& file, Edit edit) {
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(f, 0) << file;
+  edit(f);
+  H5Fclose(f);
+}
+
 }  // namespace
 
 TEST(Checkpoint, RestartContinuesBitForBit) {
@@ -290,4 +301,62 @@ TEST(Checkpoint, MismatchedSceneIsRefused) {
   auto b = build_simulation(parse_scene(other, "other.toml", reg), reg, warnings);
   EXPECT_THROW(read_checkpoint(path, record(other), *b), InputError);
   std::filesystem::remove(path);
+}
+
+TEST(Checkpoint, LosingOrShorteningAnyDatasetIsRefused) {
+  // Every effect's state, the grains, the liquid and the lists: each effect reads some of its
+  // datasets only when present (checkpoints of older versions), so without the manifest a lost
+  // one would restart silently, and not bit-for-bit.
+  const auto reg = builtin_effects();
+  const auto names = reg.names();
+  const std::string text = scene_with({names.begin(), names.end()}, reg);
+  const auto good = (std::filesystem::temp_directory_path() /
+                     ("bedshear_test_manifest_" + std::to_string(::getpid()) + ".h5"))
+                        .string();
+  const std::string bad = good + ".bad";
+  {
+    auto sim = build(text);
+    for (int i = 0; i < 30; ++i) sim->step(true);
+    write_checkpoint(good, *sim, record(text));
+  }
+  const auto datasets = h5::File::open(good).datasets();
+  ASSERT_GT(datasets.size(), 60u);
+  auto refusal = [&](const std::string& file) {
+    auto sim = build(text);
+    try {
+      read_checkpoint(file, record(text), *sim);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  ASSERT_EQ(refusal(good), "");
+  for (const auto& [name, n] : datasets) {
+    if (name == "manifest") continue;  // without one, the file is read as an older version's
+    SCOPED_TRACE(name);
+    std::filesystem::copy_file(good, bad, std::filesystem::copy_options::overwrite_existing);
+    edit_file(bad, [&](hid_t f) { H5Ldelete(f, name.c_str(), H5P_DEFAULT); });
+    // Named in full, or as the effect names its own state (effects/drag/ + drag/k).
+    const std::string dropped = refusal(bad);
+    const std::size_t own = name.starts_with("effects/") ? name.find('/', 8) + 1 : 0;
+    EXPECT_TRUE(dropped.find(name.substr(own)) != std::string::npos) << dropped;
+    if (n == 0) continue;
+    // One value fewer, as doubles in one dimension: refused by the reader, the effect's own check
+    // or the manifest, whichever sees it first.
+    std::filesystem::copy_file(good, bad, std::filesystem::copy_options::overwrite_existing);
+    edit_file(bad, [&](hid_t f) {
+      H5Ldelete(f, name.c_str(), H5P_DEFAULT);
+      const hsize_t len = n - 1;
+      const hid_t space = H5Screate_simple(1, &len, nullptr);
+      const hid_t set = H5Dcreate2(f, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT,
+                                   H5P_DEFAULT, H5P_DEFAULT);
+      const std::vector<double> zeros(len, 0.0);
+      if (len > 0) H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, zeros.data());
+      H5Dclose(set);
+      H5Sclose(space);
+    });
+    EXPECT_NE(refusal(bad), "");
+  }
+  std::filesystem::remove(good);
+  std::filesystem::remove(bad);
 }

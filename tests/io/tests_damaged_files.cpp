@@ -218,6 +218,23 @@ TEST(DamagedFiles, NonFiniteEffectStateAndRecordedForcesAreRefused) {
   }
 }
 
+TEST(DamagedFiles, CheckpointWithGroupsNestedWithoutEndIsRefused) {
+  // The manifest check lists every dataset: to a bounded depth, not by recursion.
+  const fs::path bad = copy_of(good_run() / "checkpoint.h5", "checkpoint.h5");
+  std::string deep = "extra";
+  for (int i = 0; i < 40; ++i) deep += "/g";
+  const hid_t f = H5Fopen(bad.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  const hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
+  H5Pset_create_intermediate_group(lcpl, 1);
+  H5Gclose(H5Gcreate2(f, deep.c_str(), lcpl, H5P_DEFAULT, H5P_DEFAULT));
+  H5Pclose(lcpl);
+  H5Fclose(f);
+  const std::string m = restart_error(bad);
+  EXPECT_TRUE(has(m, "groups below / nest deeper than 32")) << m;
+  EXPECT_TRUE(has(m, bad.string())) << m;
+}
+
 TEST(DamagedFiles, CheckpointOfAnotherSceneNamesTheDifference) {
   const fs::path cp = good_run() / "checkpoint.h5";
   std::string other = test::kTwoGrains;
