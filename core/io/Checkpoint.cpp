@@ -3,19 +3,16 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
-#include <map>
 #include <tuple>
 
 #include "common/Error.hpp"
+#include "io/CheckpointManifest.hpp"
 #include "io/Hdf5.hpp"
 
 namespace bedshear {
 
 namespace {
-
-constexpr const char* kManifest = "manifest";
 
 class H5StateWriter final : public StateWriter {
  public:
@@ -127,11 +124,7 @@ void write_checkpoint(const std::string& path, const Simulation& sim, const Scen
   f.write_strings("recorded_forces_list", recorded);
   f.write_strings("scene", {scene.text});
   f.write_strings("scene_fingerprint", scene.fingerprint);
-  // Last: every dataset above with its length, so that a restart refuses a file that lost one
-  // (each effect reads some of its state only when present, for checkpoints of older versions).
-  std::vector<std::string> manifest;
-  for (const auto& [name, n] : f.datasets()) manifest.push_back(fmt::format("{} {}", name, n));
-  f.write_strings(kManifest, manifest);
+  write_manifest(f);  // last: it lists every dataset above
   af.commit();
 }
 
@@ -245,32 +238,6 @@ void read_clock(const h5::File& f, Clock& c) {
                         time[0], step[0], c.dt));
   c.step = step[0];
   c.time = time[0];
-}
-
-// The datasets of the file against its manifest (a checkpoint of an older version has none).
-void check_manifest(const h5::File& f) {
-  if (!f.exists(kManifest)) return;
-  std::map<std::string, std::size_t> listed;
-  for (const std::string& entry : f.read_strings(kManifest)) {
-    const std::size_t space = entry.rfind(' ');
-    std::size_t n = 0;
-    const char* end = entry.data() + entry.size();
-    if (space == std::string::npos || std::from_chars(entry.data() + space + 1, end, n).ptr != end)
-      damaged(fmt::format("its manifest entry '{}' is not a dataset name and a length", entry));
-    listed[entry.substr(0, space)] = n;
-  }
-  std::map<std::string, std::size_t> held;
-  for (const auto& [name, n] : f.datasets())
-    if (name != kManifest) held[name] = n;
-  for (const auto& [name, n] : listed) {
-    const auto it = held.find(name);
-    if (it == held.end())
-      damaged(fmt::format("dataset {} is missing (its manifest lists it)", name));
-    if (it->second != n)
-      damaged(fmt::format("dataset {} holds {} values, its manifest {}", name, it->second, n));
-  }
-  for (const auto& [name, n] : held)
-    if (!listed.contains(name)) damaged(fmt::format("dataset {} is not in its manifest", name));
 }
 
 void read_checked(const std::string& path, const SceneRecord& scene, Simulation& sim) {
