@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -110,7 +111,10 @@ void read_box(DumpFrame& f, const std::string& header, Lines& lines) {
 }
 
 void read_rows(DumpFrame& f, long long n, Lines& lines) {
-  f.values.reserve(static_cast<std::size_t>(n) * f.columns.size());
+  // Reserved for a frame of up to 2^20 rows, grown beyond: the count is the file's word, and a
+  // file that claims more rows than it holds ends in "truncated" below, not in an allocation.
+  constexpr long long kReservedRows = 1LL << 20;
+  f.values.reserve(static_cast<std::size_t>(std::min(n, kReservedRows)) * f.columns.size());
   for (long long r = 0; r < n; ++r) {
     const std::string line =
         lines.expect(fmt::format("row {} of {} of the frame of timestep {}", r + 1, n, f.step));

@@ -9,6 +9,7 @@
 #include <numeric>
 
 #include "common/Error.hpp"
+#include "common/ExactInteger.hpp"
 
 namespace bedshear {
 
@@ -24,6 +25,11 @@ const std::vector<LocalKeyword>& pair_gran_local_keywords() {
 }
 
 namespace {
+
+// LIGGGHTS counts atoms from 1; bedshear's ids, from 0, must be exact in a double.
+bool is_atom_id(double id) {
+  return id >= 1 && is_grain_id(id - 1);
+}
 
 std::string at_row(const DumpFrame& f, std::size_t row) {
   return fmt::format("{}:{}", f.file, f.first_row_line + static_cast<int>(row));
@@ -115,9 +121,11 @@ void read_atoms(const DumpFrame& f, const ImportSettings& s, ImportedFrame& out)
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t r = order[k];
     const double id = f.at(r, c_id), type = f.at(r, c_type);
-    if (id < 1 || id != std::floor(id))
-      throw InputError(at_row(f, r), fmt::format("column 'id' holds {:g}, not an atom id >= 1", id),
-                       "give the dump LIGGGHTS wrote");
+    if (!is_atom_id(id))
+      throw InputError(
+          at_row(f, r),
+          fmt::format("column 'id' holds {:g}, not an atom id (whole, from 1 to 2^53)", id),
+          "give the dump LIGGGHTS wrote");
     if (k > 0 && id == f.at(order[k - 1], c_id))
       throw InputError(at_row(f, r), fmt::format("atom id {:g} appears twice in the frame", id),
                        "give the dump LIGGGHTS wrote");
@@ -190,8 +198,10 @@ void read_contacts(const DumpFrame& f, const ImportSettings& s, ImportedFrame& o
   const ContactColumns c = contact_columns(f, s.contact_keywords);
   const GrainsSnapshot& g = out.snapshot.grains;
   auto row_of = [&](double id, std::size_t r) {
-    const auto it = std::lower_bound(g.id.begin(), g.id.end(), static_cast<std::int64_t>(id) - 1);
-    if (id != std::floor(id) || it == g.id.end() || *it != static_cast<std::int64_t>(id) - 1)
+    // Converted only once known to be an atom id: a double beyond int64 has no conversion.
+    const std::int64_t want = is_atom_id(id) ? static_cast<std::int64_t>(id) - 1 : -1;
+    const auto it = std::lower_bound(g.id.begin(), g.id.end(), want);
+    if (want < 0 || it == g.id.end() || *it != want)
       throw InputError(at_row(f, r),
                        fmt::format("the contact names atom {:g}, which the atoms frame of "
                                    "timestep {} does not hold",

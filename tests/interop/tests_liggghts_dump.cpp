@@ -25,6 +25,12 @@ std::string two_atoms(const std::string& columns = "id type x y z vx vy vz radiu
          "1 2 0.002 0.003 0.004 0.1 0 0 0.0015\n";
 }
 
+std::string local(const std::string& rows, long long n, long long step = 100) {
+  return "ITEM: TIMESTEP\n" + std::to_string(step) + "\nITEM: NUMBER OF ENTRIES\n" +
+         std::to_string(n) + "\nITEM: BOX BOUNDS pp pp ff\n0 0.01\n0 0.01\n0 0.02\n" +
+         "ITEM: ENTRIES c_p[1] c_p[2] c_p[3] c_p[4] c_p[5] c_p[6]\n" + rows;
+}
+
 ImportSettings settings() {
   ImportSettings s;
   s.dt = 1e-6;
@@ -77,6 +83,32 @@ TEST(LiggghtsDump, RowOfTheWrongLengthAndForeignHeadersAreRefused) {
   EXPECT_TRUE(has(message_of([&] { parse_dump("", "e.dump"); }), "no frame"));
 }
 
+TEST(LiggghtsDump, CountBeyondTheRowsTheFileHoldsIsTruncationNotAllocation) {
+  // The count is the file's word: 2^63 - 1 rows are not reserved, the frame ends truncated.
+  std::string text = two_atoms();
+  text.replace(text.find("ATOMS\n2\n"), 8, "ATOMS\n9223372036854775807\n");
+  const std::string m = message_of([&] { parse_dump(text, "big.dump"); });
+  EXPECT_TRUE(has(m, "big.dump") && has(m, "truncated")) << m;
+}
+
+TEST(LiggghtsFrame, AtomIdsBeyondExactIntegersAreRefused) {
+  // An id is converted to bedshear's integer id only when a double holds it exactly.
+  for (const std::string id : {"1e300", "9007199254740994", "0.5"}) {
+    std::string text = two_atoms();
+    text.replace(text.find("\n2 1 0.005"), 2, "\n" + id);
+    const auto f = parse_dump(text, "id.dump");
+    const std::string m = message_of([&] { import_frame(f[0], nullptr, settings()); });
+    EXPECT_TRUE(has(m, "id.dump:10") && has(m, "not an atom id (whole, from 1 to 2^53)")) << m;
+  }
+  // A contact naming such an atom is one the atoms frame does not hold.
+  ImportSettings s = settings();
+  s.contact_keywords = {"id", "force"};
+  const auto a = parse_dump(two_atoms(), "a.dump");
+  const auto c = parse_dump(local("1e20 1 0 0 0 -0.5\n", 1), "c.dump");
+  const std::string m = message_of([&] { import_frame(a[0], &c[0], s); });
+  EXPECT_TRUE(has(m, "c.dump:10") && has(m, "names atom 1e+20")) << m;
+}
+
 TEST(LiggghtsFrame, AtomsByIdWithSpeciesOfTheirType) {
   const auto f = parse_dump(two_atoms(), "a.dump");
   const ImportedFrame fr = import_frame(f[0], nullptr, settings());
@@ -113,12 +145,6 @@ TEST(LiggghtsFrame, TypeWithoutSpeciesAndTwiceTheSameIdAreRefused) {
   twice.replace(twice.find("\n1 2 "), 4, "\n2 2");
   EXPECT_TRUE(has(message_of([&] { import_frame(parse_dump(twice, "d")[0], nullptr, settings()); }),
                   "appears twice"));
-}
-
-std::string local(const std::string& rows, long long n, long long step = 100) {
-  return "ITEM: TIMESTEP\n" + std::to_string(step) + "\nITEM: NUMBER OF ENTRIES\n" +
-         std::to_string(n) + "\nITEM: BOX BOUNDS pp pp ff\n0 0.01\n0 0.01\n0 0.02\n" +
-         "ITEM: ENTRIES c_p[1] c_p[2] c_p[3] c_p[4] c_p[5] c_p[6]\n" + rows;
 }
 
 TEST(LiggghtsFrame, ContactsOnTheLargerIdAtTheMiddleOfTheOverlap) {
