@@ -5,7 +5,6 @@
 // together: an effect added to the registry is tested without a line more, and one that forgets
 // part of its state in save() fails.
 #include <gtest/gtest.h>
-#include <hdf5.h>
 
 #include <algorithm>
 
@@ -23,7 +22,9 @@
 #include "scene/Build.hpp"
 #include "scene/Fingerprint.hpp"
 #include "scene/SceneReader.hpp"
+#include "tests/Messages.hpp"
 #include "tests/SameBits.hpp"
+#include "tests/io/H5Edit.hpp"
 
 using namespace bedshear;
 
@@ -171,15 +172,6 @@ std::unique_ptr<Simulation> expect_restart_bit_for_bit(
   return straight;
 }
 
-// Opens `file` for writing, applies `edit` to it, closes it.
-template <class Edit>
-void edit_file(const std::string& file, Edit edit) {
-  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-  ASSERT_GE(f, 0) << file;
-  edit(f);
-  H5Fclose(f);
-}
-
 }  // namespace
 
 TEST(Checkpoint, RestartContinuesBitForBit) {
@@ -323,19 +315,14 @@ TEST(Checkpoint, LosingOrShorteningAnyDatasetIsRefused) {
   ASSERT_GT(datasets.size(), 60u);
   auto refusal = [&](const std::string& file) {
     auto sim = build(text);
-    try {
-      read_checkpoint(file, record(text), *sim);
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
+    return test::message_of([&] { read_checkpoint(file, record(text), *sim); });
   };
   ASSERT_EQ(refusal(good), "");
   for (const auto& [name, n] : datasets) {
     if (name == "manifest") continue;  // without one, the file is read as an older version's
     SCOPED_TRACE(name);
     std::filesystem::copy_file(good, bad, std::filesystem::copy_options::overwrite_existing);
-    edit_file(bad, [&](hid_t f) { H5Ldelete(f, name.c_str(), H5P_DEFAULT); });
+    test::drop_dataset(bad, name);
     // Named in full, or as the effect names its own state (effects/drag/ + drag/k).
     const std::string dropped = refusal(bad);
     const std::size_t own = name.starts_with("effects/") ? name.find('/', 8) + 1 : 0;
@@ -344,17 +331,7 @@ TEST(Checkpoint, LosingOrShorteningAnyDatasetIsRefused) {
     // One value fewer, as doubles in one dimension: refused by the reader, the effect's own check
     // or the manifest, whichever sees it first.
     std::filesystem::copy_file(good, bad, std::filesystem::copy_options::overwrite_existing);
-    edit_file(bad, [&](hid_t f) {
-      H5Ldelete(f, name.c_str(), H5P_DEFAULT);
-      const hsize_t len = n - 1;
-      const hid_t space = H5Screate_simple(1, &len, nullptr);
-      const hid_t set = H5Dcreate2(f, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT,
-                                   H5P_DEFAULT, H5P_DEFAULT);
-      const std::vector<double> zeros(len, 0.0);
-      if (len > 0) H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, zeros.data());
-      H5Dclose(set);
-      H5Sclose(space);
-    });
+    test::replace_dataset(bad, name, {n - 1}, 0.0);
     EXPECT_NE(refusal(bad), "");
   }
   std::filesystem::remove(good);

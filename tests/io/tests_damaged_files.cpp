@@ -20,9 +20,11 @@
 #include "tests/Messages.hpp"
 #include "tests/Scratch.hpp"
 #include "tests/TwoGrains.hpp"
+#include "tests/io/H5Edit.hpp"
 
 using namespace bedshear;
 using test::has;
+using test::replace_dataset;
 namespace fs = std::filesystem;
 
 namespace {
@@ -50,24 +52,6 @@ fs::path copy_of(const fs::path& from, const std::string& name) {
   const fs::path to = scratch(name);
   fs::copy_file(from, to, fs::copy_options::overwrite_existing);
   return to;
-}
-
-// Replaces dataset `name` by one of the given extents, every value `fill`.
-void replace_dataset(const fs::path& file, const std::string& name, std::vector<hsize_t> dims,
-                     double fill) {
-  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-  ASSERT_GE(f, 0);
-  H5Ldelete(f, name.c_str(), H5P_DEFAULT);
-  const hid_t space = H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr);
-  const hid_t set =
-      H5Dcreate2(f, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  std::size_t n = 1;
-  for (hsize_t d : dims) n *= d;
-  const std::vector<double> data(n, fill);
-  H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data());
-  H5Dclose(set);
-  H5Sclose(space);
-  H5Fclose(f);
 }
 
 // The extents of dataset `name` in `file`.
