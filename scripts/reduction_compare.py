@@ -87,6 +87,17 @@ def run_cost(folder, stage, out):
     return measured, est
 
 
+def liquid_share(out, stage):
+    """The run's liquid and coupling over its grains' time (its cost line), NaN without one."""
+    log = f"{out}/logs/run_{stage}.log"
+    if os.path.isfile(log):
+        for line in open(log):
+            hit = re.search(r"cost: grains ([\d.e+]+) s .*liquid and coupling ([\d.e+]+) s", line)
+            if hit:
+                return float(hit.group(2)) / float(hit.group(1))
+    return math.nan
+
+
 def campaign(out, study):
     """The study's one run: (analysis file, measured s, estimated s), None when not run."""
     man = f"{out}/{study}/manifest.json"
@@ -97,7 +108,8 @@ def campaign(out, study):
     h5 = f"{r['folder']}/analysis/analysis.h5"
     if not os.path.isfile(h5):
         return None
-    return (h5, *run_cost(r["folder"], r["id"], f"{out}/{study}"))
+    return (h5, *run_cost(r["folder"], r["id"], f"{out}/{study}"),
+            liquid_share(f"{out}/{study}", r["id"]))
 
 
 def holds(a, b):
@@ -183,6 +195,10 @@ def cost_text(c):
     return ", ".join(parts) or "–"
 
 
+def ratio(x):
+    return f"{x:.2f}" if math.isfinite(x) else "– (no cost line)"
+
+
 def saving(c_ref, c_red):
     (m_ref, e_ref), (m_red, e_red) = c_ref, c_red
     est = 1 - e_red / e_ref if math.isfinite(e_ref) and math.isfinite(e_red) else math.nan
@@ -192,25 +208,43 @@ def saving(c_ref, c_red):
 
 def main(out, reduced_run, page):
     studies = {s: campaign(out, s) for s in ("baseline", "footprint", "depth", "stiffness",
-                                             "dem_step")}
+                                             "dem_step", "liquid_euler", "kernel_width",
+                                             "euler_width", "perturbed")}
     if studies["baseline"] is None:
         print("reduction_compare: error: no analysed baseline in " + out +
               "; remedy: run scripts/reduction_study.sh", file=sys.stderr)
         return 2
     base = measure(studies["baseline"][0])
-    base_cost = studies["baseline"][1:]
+    base_cost, base_share = studies["baseline"][1:3], studies["baseline"][3]
     body, table = [], []
     spec = (("Footprint: 30 × 15 mm against 60 × 15 mm", "footprint", True, ()),
             ("Bed depth: 7 d against 10 d", "depth", False, ("z_s_over_d", "z_c_over_d")),
             ("Grain stiffness: E = 46 MPa with dt = 2.5e-6 s against 460 MPa with 1e-6 s",
              "stiffness", False, ()),
             ("DEM step: 2e-6 s against 1e-6 s", "dem_step", False, ()))
+    # Model choices the cost model does not price (it counts grains, cells and steps): their
+    # saving is the measured CPU time, and the liquid's share is each run's cost line.
+    choices = (("Liquid integrator: backward Euler against ark324", "liquid_euler"),
+                ("Kernel width: σ = 0.3 d against 0.5 d", "kernel_width"),
+                ("Euler and σ = 0.3 d: both against ark324 and σ = 0.5 d", "euler_width"))
+    # The null variant first: the yardstick of what two runs of one bed differ by anyway.
+    if studies["perturbed"] is not None:
+        lines, v = compare(
+            "Null variant: the lid 1e-6 faster",
+            "Saves nothing and changes nothing the study can resolve: the two runs part at "
+            "round-off and grow apart as two runs of one granular bed do. Where it \"changes\", "
+            "the error bars over time within a run understate the spread between runs, and a "
+            "row sharing the baseline's bed (the DEM step, the model choices) changes there "
+            "only if it differs by more than this.", base, measure(studies["perturbed"][0]),
+            None, None)
+        body += lines
+        table.append(("Null (lid 1e-6 faster)", v, 0.0))
     for title, study, reduced_is_base, designed in spec:
         s = studies[study]
         if s is None:
             body += [f"### {title}", "", "Not run yet (scripts/reduction_study.sh runs it).", ""]
             continue
-        other, other_cost = measure(s[0]), s[1:]
+        other, other_cost = measure(s[0]), s[1:3]
         ref, red = (other, base) if reduced_is_base else (base, other)
         c_ref, c_red = (other_cost, base_cost) if reduced_is_base else (base_cost, other_cost)
         est, mea = saving(c_ref, c_red)
@@ -219,6 +253,20 @@ def main(out, reduced_run, page):
         lines, v = compare(title, what, ref, red, cost_text(c_ref), cost_text(c_red), designed)
         body += lines
         table.append((title.split(":")[0], v, est))
+    for title, study in choices:
+        s = studies[study]
+        if s is None:
+            body += [f"### {title}", "", "Not run yet (scripts/reduction_study.sh runs it).", ""]
+            continue
+        other, other_cost, share = measure(s[0]), s[1:3], s[3]
+        _, mea = saving(base_cost, other_cost)
+        what = (f"A model choice, not a reduction: the cost model prices both runs alike; "
+                f"saves {100 * mea:.0f} % of CPU time measured here. Liquid and coupling over "
+                f"the grains' time (the runs' cost lines): {ratio(base_share)} with the "
+                f"defaults, {ratio(share)} with the choice.")
+        lines, v = compare(title, what, base, other, cost_text(base_cost), cost_text(other_cost))
+        body += lines
+        table.append((title.split(":")[0] + " (measured)", v, mea))
     # Shear time: windows of one 3 s run.
     windows = sorted(glob.glob(f"{out}/shear_time/to*/analysis.h5"),
                      key=lambda p: float(re.search(r"to([\d.]+)", p).group(1)))
@@ -280,12 +328,17 @@ def header(base, reduced_run, out):
             "(θ/θ_c = 3.2), all runs 0.2 s at rest and 1 s of shear, analysed over the shear",
             "(`bedshear analyze --from 0.2`), and says what each changes in φ(z), V_x(z), z_s, z_c,",
             "⟨Z⟩ and α(t), with the analyses' error bars (blocking standard errors), and what it",
-            "saves in time.", "",
+            "saves in time. Two model choices that the cost model does not price (the liquid's",
+            "integrator, the void-fraction kernel's width) are measured the same way, and a null",
+            "variant (the lid 1e-6 faster) gives the spread between two runs of one bed that the",
+            "error bars over time within a run do not hold.", "",
             (f"Regenerate (one run at a time; {cost} settlings, measured while other work shared "
              "the 2 cores):" if cost else "Regenerate (one run at a time):"), "",
             "```sh", "scripts/reduction_study.sh", "```", "",
             "It runs the campaigns `workflow/campaigns/reduction/*.yaml` (baseline, footprint,",
-            "depth, stiffness, dem_step) with the campaign workflow ([campaigns.md](campaigns.md)),",
+            "depth, stiffness, dem_step, and the model choices liquid_euler, kernel_width and",
+            "euler_width, and the null variant perturbed) with the campaign workflow",
+            "([campaigns.md](campaigns.md)),",
             f"analyses the reduced campaign's 3 s run at 106 mm/s (`{reduced_run}`) over shorter",
             "windows for the shear time, and writes this page (`scripts/reduction_compare.py`).", "",
             "**How to read it.** \"fuller\" is the run without the reduction, \"reduced\" the run",
@@ -309,9 +362,13 @@ def footer():
             "  settled bed. Both keep the fluid step at 1e-4 s (40 and 50 DEM steps per fluid step).",
             "* The footprint, depth and stiffness variants settle a bed of their own (other grains",
             "  placed at random), so their differences include the spread between two beds, which",
-            "  the error bars (over time within one run) do not hold; the DEM-step variant and the",
-            "  shear-time windows share one bed. A second seed of the baseline (`seeds: [1, 2]` in",
-            "  `baseline.yaml`) would measure that spread.",
+            "  the error bars (over time within one run) do not hold; the DEM-step variant, the",
+            "  model choices and the shear-time windows share one bed. A second seed of the",
+            "  baseline (`seeds: [1, 2]` in `baseline.yaml`) would measure that spread.",
+            "* The model choices (liquid integrator, kernel width) are read as the reductions:",
+            "  \"fuller\" is the run with the defaults (ark324, σ = 0.5 d), \"reduced\" the run",
+            "  with the choice. The cells are the paper's size (0.8 of a large grain, 1.3 of a",
+            "  small one), so what the kernel's width changes here it changes on the paper's bed.",
             "* |α| stays below 4e-4 in every run: nothing segregates within 1 s of shear (the",
             "  paper's α grows over minutes), so α cannot judge a reduction here.",
             "* The cost model ([campaigns.md](campaigns.md), \"The cost model\") prices each run",

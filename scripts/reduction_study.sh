@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# The reduction study (docs/reduction.md): the reduced bed at 106 mm/s, its baseline and one
-# campaign per reduction (workflow/campaigns/reduction/), run one after the other, the shear-time
-# windows of the reduced campaign's 106 mm/s run (3 s of shear), then the page.
-#   scripts/reduction_study.sh            (from anywhere; about 50 min on one core here)
+# The reduction study (docs/reduction.md): the reduced bed at 106 mm/s, its baseline, its null
+# variant and one campaign per reduction or model choice (workflow/campaigns/reduction/), run one
+# after the other, the shear-time windows of the reduced campaign's 106 mm/s run (3 s of shear),
+# then the page.
+#   scripts/reduction_study.sh            (from anywhere; about 25 min on one core here)
 # BEDSHEAR: the executable (default build/app/bedshear). REDUCED_RUN: the 3 s run whose analysis
 # windows give the shear-time row (default out/campaigns/reduced/u106, made by the reduced
 # campaign if missing). CORES: snakemake's --cores (default 1).
@@ -11,7 +12,8 @@ cd "$(dirname "$0")/.."
 bedshear=${BEDSHEAR:-build/app/bedshear}
 reduced=${REDUCED_RUN:-out/campaigns/reduced/u106}
 cores=${CORES:-1}
-for study in baseline stiffness dem_step depth footprint; do
+for study in baseline perturbed stiffness dem_step depth footprint liquid_euler kernel_width \
+  euler_width; do
   snakemake -s workflow/Snakefile --cores "$cores" \
     --configfile "workflow/campaigns/reduction/$study.yaml" --config bedshear="$bedshear"
 done

@@ -3,7 +3,9 @@
   * scripts/reduction_compare.py: a variant equal to the baseline holds everywhere; one whose
     z_s lies 10 error bars away and whose phi(z) is 0.05 higher changes in exactly those (and
     the film), each by that difference; the
-    saving is 1 - (the variant's estimated wall time) / (the baseline's); no baseline: exit 2;
+    saving is 1 - (the variant's estimated wall time) / (the baseline's); a model choice's
+    saving is from the runs' CPU times and its text gives both runs' liquid-over-grains shares
+    from their cost lines; no baseline: exit 2;
   * scripts/campaign_figures.py: a 1200 x 1000 picture becomes at most 640 wide with its aspect
     kept, under 200 kB, the same bytes twice; a missing image: exit 2 naming it.
 
@@ -56,7 +58,8 @@ def analysis(path, z_s=0.024, phi_shift=0.0):
         f["segregation/alpha"] = np.linspace(0, 1e-4, 5)
 
 
-def study(out, name, est, **kw):
+def study(out, name, est, cpu=None, cost=None, **kw):
+    """cpu: the run's CPU seconds (run_status.json); cost: its cost line's (grains, liquid) s."""
     folder = f"{out}/{name}/run"
     analysis(f"{folder}/analysis/analysis.h5", **kw)
     os.makedirs(f"{out}/{name}/estimates")
@@ -64,6 +67,14 @@ def study(out, name, est, **kw):
         json.dump({"runs": [{"id": "run", "folder": folder}]}, f)
     with open(f"{out}/{name}/estimates/run.json", "w") as f:
         json.dump({"wall_seconds": est}, f)
+    if cpu is not None:
+        with open(f"{folder}/run_status.json", "w") as f:
+            json.dump({"cpu_seconds": cpu}, f)
+    if cost is not None:
+        os.makedirs(f"{out}/{name}/logs")
+        with open(f"{out}/{name}/logs/run_run.log", "w") as f:
+            f.write(f"bedshear: cost: grains {cost[0]} s (67 %), liquid and coupling {cost[1]} s "
+                    "(33 %, 50 % of the grains' time); 1 fluid steps\n")
 
 
 shutil.rmtree(SCRATCH, ignore_errors=True)
@@ -73,15 +84,27 @@ page = f"{SCRATCH}/reduction.md"
 cmd = ["/usr/bin/python3", f"{ROOT}/scripts/reduction_compare.py", out, "RUN", page]
 r = subprocess.run(cmd, capture_output=True, text=True)
 check(r.returncode == 2 and "baseline" in r.stderr, f"no baseline: exit 2 ({r.stderr.strip()})")
-study(out, "baseline", 400.0)
+study(out, "baseline", 400.0, cpu=400.0, cost=(300.0, 150.0))
 study(out, "dem_step", 300.0)                                   # the same bed, cheaper
+# A model choice: the same estimate (the cost model does not price it), 20 % less CPU.
+study(out, "liquid_euler", 400.0, cpu=320.0, cost=(300.0, 90.0))
+study(out, "perturbed", 400.0)                                  # the null variant
 study(out, "stiffness", 100.0, z_s=0.024 + 10 * 1e-3 * D, phi_shift=0.05)
 subprocess.run(cmd, check=True, capture_output=True)
 text = open(page).read()
 rows = {line.split("|")[1].strip(): [c.strip() for c in line.split("|")[2:-1]]
         for line in text.splitlines() if line.startswith("| DEM step |") or
-        line.startswith("| Grain stiffness |")}
+        line.startswith("| Grain stiffness |") or line.startswith("| Liquid integrator")}
 dem, stiff = rows.get("DEM step"), rows.get("Grain stiffness")
+null = [c.strip() for line in text.splitlines() if line.startswith("| Null (")
+        for c in line.split("|")[2:-1]]
+check(null[:1] == ["0 %"] and all(c == "safe" for c in null[1:]) and len(null) == 13,
+      f"null variant equal to the baseline: saves 0 %, safe everywhere ({null})")
+euler = rows.get("Liquid integrator (measured)")
+check(euler is not None and euler[0] == "20 %" and all(c == "safe" for c in euler[1:]),
+      f"model choice: 20 % of CPU saved, safe everywhere ({euler})")
+check("saves 20 % of CPU time" in text and "0.50 with the defaults, 0.30 with the choice" in text,
+      "model choice: the measured saving and both runs' liquid shares in its text")
 check(dem is not None and dem[0] == "25 %" and all(c == "safe" for c in dem[1:]),
       f"equal variant: 25 % saved, safe everywhere ({dem})")
 # Columns: saves, z_s, z_c, z_s - z_c, theta, film, surface V_x, phi bulk, Z creep, Z surface,
