@@ -209,7 +209,7 @@ def saving(c_ref, c_red):
 def main(out, reduced_run, page):
     studies = {s: campaign(out, s) for s in ("baseline", "footprint", "depth", "stiffness",
                                              "dem_step", "liquid_euler", "kernel_width",
-                                             "euler_width", "perturbed")}
+                                             "euler_width", "perturbed", "perturbed_slower")}
     if studies["baseline"] is None:
         print("reduction_compare: error: no analysed baseline in " + out +
               "; remedy: run scripts/reduction_study.sh", file=sys.stderr)
@@ -227,18 +227,20 @@ def main(out, reduced_run, page):
     choices = (("Liquid integrator: backward Euler against ark324", "liquid_euler"),
                 ("Kernel width: σ = 0.3 d against 0.5 d", "kernel_width"),
                 ("Euler and σ = 0.3 d: both against ark324 and σ = 0.5 d", "euler_width"))
-    # The null variant first: the yardstick of what two runs of one bed differ by anyway.
-    if studies["perturbed"] is not None:
+    # The null variants first: the yardstick of what two runs of one bed differ by anyway.
+    for study, how in (("perturbed", "faster"), ("perturbed_slower", "slower")):
+        if studies[study] is None:
+            continue
         lines, v = compare(
-            "Null variant: the lid 1e-6 faster",
+            f"Null variant: the lid 1e-6 {how}",
             "Saves nothing and changes nothing the study can resolve: the two runs part at "
             "round-off and grow apart as two runs of one granular bed do. Where it \"changes\", "
             "the error bars over time within a run understate the spread between runs, and a "
             "row sharing the baseline's bed (the DEM step, the model choices) changes there "
-            "only if it differs by more than this.", base, measure(studies["perturbed"][0]),
-            None, None)
+            "only if it differs by more than the null variants do.", base,
+            measure(studies[study][0]), None, None)
         body += lines
-        table.append(("Null (lid 1e-6 faster)", v, 0.0))
+        table.append((f"Null (lid 1e-6 {how})", v, 0.0))
     for title, study, reduced_is_base, designed in spec:
         s = studies[study]
         if s is None:
@@ -329,16 +331,16 @@ def header(base, reduced_run, out):
             "(`bedshear analyze --from 0.2`), and says what each changes in φ(z), V_x(z), z_s, z_c,",
             "⟨Z⟩ and α(t), with the analyses' error bars (blocking standard errors), and what it",
             "saves in time. Two model choices that the cost model does not price (the liquid's",
-            "integrator, the void-fraction kernel's width) are measured the same way, and a null",
-            "variant (the lid 1e-6 faster) gives the spread between two runs of one bed that the",
-            "error bars over time within a run do not hold.", "",
+            "integrator, the void-fraction kernel's width) are measured the same way, and two null",
+            "variants (the lid 1e-6 faster, 1e-6 slower) give the spread between two runs of one",
+            "bed that the error bars over time within a run do not hold.", "",
             (f"Regenerate (one run at a time; {cost} settlings, measured while other work shared "
              "the 2 cores):" if cost else "Regenerate (one run at a time):"), "",
             "```sh", "scripts/reduction_study.sh", "```", "",
             "It runs the campaigns `workflow/campaigns/reduction/*.yaml` (baseline, footprint,",
             "depth, stiffness, dem_step, and the model choices liquid_euler, kernel_width and",
-            "euler_width, and the null variant perturbed) with the campaign workflow",
-            "([campaigns.md](campaigns.md)),",
+            "euler_width, the null variants perturbed and perturbed_slower) with the campaign",
+            "workflow ([campaigns.md](campaigns.md)),",
             f"analyses the reduced campaign's 3 s run at 106 mm/s (`{reduced_run}`) over shorter",
             "windows for the shear time, and writes this page (`scripts/reduction_compare.py`).", "",
             "**How to read it.** \"fuller\" is the run without the reduction, \"reduced\" the run",

@@ -12,7 +12,7 @@ cd "$(dirname "$0")/.."
 bedshear=${BEDSHEAR:-build/app/bedshear}
 reduced=${REDUCED_RUN:-out/campaigns/reduced/u106}
 cores=${CORES:-1}
-for study in baseline perturbed stiffness dem_step depth footprint liquid_euler kernel_width \
+for study in baseline perturbed perturbed_slower stiffness dem_step depth footprint liquid_euler kernel_width \
   euler_width; do
   snakemake -s workflow/Snakefile --cores "$cores" \
     --configfile "workflow/campaigns/reduction/$study.yaml" --config bedshear="$bedshear"
