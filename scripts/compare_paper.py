@@ -77,6 +77,8 @@ def measure(path):
             m["alpha_end"] = float(alpha[-1])
             m["alpha_tau"] = float(np.ravel(seg["fit_time_constant"][()])[0])
             m["alpha_amp"] = float(np.ravel(seg["fit_amplitude"][()])[0])
+            if "initial_slope" in seg:
+                m["alpha_slope"] = float(np.ravel(seg["initial_slope"][()])[0])
         ca = f.get("contact_angles")
         if ca is not None and "angle" in ca:
             ang = ca["angle"][()]
@@ -190,7 +192,8 @@ def main(manifest_path, page, checks_path):
     line("⟨Z⟩ creep layer", "z_creep")
     line("⟨Z⟩ near the surface", "z_surface")
     line("α at the end of the run", "alpha_end")
-    line("α fit: time constant τ [s]", "alpha_tau")
+    line("α initial slope [1/s]", "alpha_slope", 2)
+    line("α fit: time constant τ [s] (– : α has not begun to saturate)", "alpha_tau")
     line("α fit: amplitude A", "alpha_amp")
     cells = []
     for k in keys:

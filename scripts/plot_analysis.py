@@ -125,6 +125,10 @@ def main(folder):
             tt = np.linspace(ta[0], ta[-1], 200)
             ax.plot(tt, amp * (1 - np.exp(-(tt - ta[0]) / tau)), "-",
                     label=f"A = {amp:.3g}, tau = {tau:.3g} s")
+        elif "segregation/initial_slope" in f and len(ta) > 1:
+            # Not saturating within the window: its initial slope is what the data measure.
+            s = f["segregation/initial_slope"][0]
+            ax.plot(ta, s * (ta - ta[0]), "-", label=f"initial slope {s:.3g} 1/s (no saturation)")
         ax.set_xlabel("t [s]")
         ax.set_ylabel("alpha")
         ax.legend(fontsize=7)

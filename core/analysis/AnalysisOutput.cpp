@@ -134,6 +134,8 @@ std::vector<std::string> write_analysis(const BedAnalysis& a, const AnalysisOpti
       put(f, "segregation/fit_time_constant", {x.ok ? x.time_constant : std::nan("")}, 1, "s",
           "tau");
       put(f, "segregation/fit_time_constant_error", {x.time_constant_error}, 1, "s", "");
+      put(f, "segregation/initial_slope", {x.initial_slope}, 1, "1/s",
+          "s of alpha = s (t - t0), least squares: what a window short against tau measures");
       f.write("tracked/all_ids", a.track_ids);
       put(f, "tracked/time", a.times, 1, "s", "");
       const std::size_t n = a.track_ids.size();

@@ -51,6 +51,9 @@ std::string summary_markdown(const BedAnalysis& a, const AnalysisOptions& o,
                          ? "; tau is not constrained by these data (its error exceeds it)"
                          : "")
                : "No exponential fit: " + f.message + ".\n";
+    if (f.ok)
+      md += fmt::format("Initial slope of alpha(t), least squares through alpha(t0) = 0: {} 1/s.\n",
+                        number(f.initial_slope));
     md += fmt::format("Final <C_l>(z) over t >= {} s.\n", number(a.tail_from));
     if (!a.layers.empty()) {
       md +=

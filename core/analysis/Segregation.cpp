@@ -1,5 +1,7 @@
 #include "analysis/Segregation.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -60,6 +62,16 @@ ExponentialFit fit_saturating_exponential(const std::vector<double>& t,
     fit.message = "the samples do not span a time";
     return fit;
   }
+  double st = 0, ss = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    st += (t[i] - t[0]) * a[i];
+    ss += (t[i] - t[0]) * (t[i] - t[0]);
+  }
+  fit.initial_slope = st / ss;
+  if (std::all_of(a.begin(), a.end(), [](double x) { return x == 0; })) {
+    fit.message = "no rise to fit";
+    return fit;
+  }
   // Scan log tau from a tenth of the shortest interval to a hundred times the span.
   const double lo = std::log(0.1 * dt), hi = std::log(100 * span);
   const int scan = 400;
@@ -81,6 +93,19 @@ ExponentialFit fit_saturating_exponential(const std::vector<double>& t,
       x1 = q;
     else
       x0 = p;
+  }
+  // Within one scan interval of either end: the residual still falls towards the bound.
+  const double step = (hi - lo) / scan;
+  if (x1 > hi - step) {
+    fit.message = fmt::format(
+        "alpha(t) has not begun to saturate: the best tau is the fit's bound, 100 times the "
+        "window, so A and tau are not measured apart, only the initial slope ({:.4g} 1/s)",
+        fit.initial_slope);
+    return fit;
+  }
+  if (x0 < lo + step) {
+    fit.message = "alpha(t) jumps within the first interval: tau is below the sampling";
+    return fit;
   }
   const double tau = std::exp(0.5 * (x0 + x1));
   const Trial r = amplitude_for(t, a, tau);

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "analysis/Segregation.hpp"
 #include "tests/analysis/Lattice.hpp"
@@ -57,4 +59,35 @@ TEST(Segregation, FitErrorsCoverTheScatterOfNoisyData) {
   EXPECT_LT(std::abs(f.time_constant - 2.0), 3 * f.time_constant_error + 1e-12);
   EXPECT_GT(f.time_constant_error, 0);
   EXPECT_FALSE(fit_saturating_exponential({0, 1}, {0, 0.1}).ok);
+}
+
+TEST(Segregation, ALinearRiseIsRefusedAsAFitAndGivesItsSlope) {
+  // alpha still rising linearly over the window (tau >> window): the least-squares optimum is
+  // the scan's bound, not a time constant; the initial slope is what the data measure.
+  std::vector<double> t, a;
+  for (int k = 0; k <= 60; ++k) {
+    t.push_back(0.2 + 0.05 * k);
+    a.push_back(8.5e-5 * (t.back() - 0.2));
+  }
+  const ExponentialFit f = fit_saturating_exponential(t, a);
+  EXPECT_FALSE(f.ok);
+  EXPECT_NE(f.message.find("has not begun to saturate"), std::string::npos) << f.message;
+  EXPECT_NEAR(f.initial_slope, 8.5e-5, 1e-18);
+  // A saturating rise keeps its fit and gives its initial slope too (the chord's, for a
+  // curve: below A / tau).
+  std::vector<double> b;
+  for (double x : t) b.push_back(0.35 * -std::expm1(-(x - 0.2) / 0.5));
+  const ExponentialFit g = fit_saturating_exponential(t, b);
+  ASSERT_TRUE(g.ok) << g.message;
+  EXPECT_GT(g.initial_slope, 0);
+  EXPECT_LT(g.initial_slope, 0.35 / 0.5);
+  // A jump within the first interval is not a time constant either.
+  std::vector<double> c(t.size(), 0.2);
+  c[0] = 0;
+  EXPECT_FALSE(fit_saturating_exponential(t, c).ok);
+  // Nothing rising: no fit, and a slope of zero.
+  const ExponentialFit z = fit_saturating_exponential(t, std::vector<double>(t.size(), 0.0));
+  EXPECT_FALSE(z.ok);
+  EXPECT_EQ(z.message, "no rise to fit");
+  EXPECT_EQ(z.initial_slope, 0.0);
 }
