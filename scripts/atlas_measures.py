@@ -112,7 +112,10 @@ def differences(run, ref):
     return out
 
 
-def within(diff, fraction):
-    """Every change at most fraction (alpha: fraction in its own units) or within its error bar
-    (not told apart from the runs' noise); NaN is not within."""
-    return all(diff[q][0] <= max(fraction, diff[q][1]) for q in QUANTITIES)
+def within(diff, fraction, noise=None):
+    """Every change at most fraction (alpha: fraction in its own units), within its error bar or
+    at most the null variant's change of the same quantity (`noise`, its differences: not told
+    apart from the runs' noise); NaN is not within."""
+    def floor(q):
+        return noise[q][0] if noise and math.isfinite(noise[q][0]) else 0.0
+    return all(diff[q][0] <= max(fraction, diff[q][1], floor(q)) for q in QUANTITIES)

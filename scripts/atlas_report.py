@@ -14,7 +14,6 @@ import math
 import os
 import sys
 
-import h5py
 import numpy as np
 import toml
 
@@ -87,8 +86,9 @@ def outcome(r):
     return "ok"
 
 
-def fmt(d, key):
-    """'value ± error' of a difference, bold when it exceeds its error bar."""
+def fmt(d, key, noise=None):
+    """'value ± error' of a difference, bold when it exceeds its error bar and the null
+    variant's change of the same quantity (`noise`: its differences; None: no null variant)."""
     if d is None:
         return "–"
     v, e = d[key]
@@ -96,7 +96,26 @@ def fmt(d, key):
         return "n/a"
     scale = 1 if key == "alpha" else 100
     text = f"{scale * v:.3g} ± {scale * e:.2g}"
-    return f"**{text}**" if v > e else text
+    floor = noise[key][0] if noise and math.isfinite(noise[key][0]) else 0.0
+    return f"**{text}**" if v > e and v > floor else text
+
+
+def null_variant(runs):
+    """The run marked `noise: true` (a change no quantity resolves, e.g. the lid 1e-6 faster)
+    and its differences against its table's reference, the spread between two runs from the
+    same start; (None, None) without one."""
+    marked = [r for r in runs if r["variant"] and r["variant"].get("noise")]
+    if len(marked) > 1:
+        fail(f"{len(marked)} variants are marked noise: true; remedy: mark one null variant")
+    if not marked:
+        return None, None
+    axis = next(iter(marked[0]["variant"].get("axes", {})), None)
+    if axis is None:
+        fail(f"the null variant `{marked[0]['id']}` is in no table; remedy: give it an axis")
+    _, ref, _ = axis_rows(runs, axis)
+    if marked[0]["data"] is None or ref["data"] is None:
+        return marked[0], None
+    return marked[0], am.differences(marked[0]["data"], ref["data"])
 
 
 def axis_rows(runs, axis):
@@ -182,7 +201,10 @@ def main():
              f"(`bedshear analyze {' '.join(m.get('analyze', []))}`). Each row changes one "
              "setting of the paper's; every change is against the table's reference, the finest "
              "setting (for the ablation: the paper's settings), with its error bar from the two "
-             "runs' block averages; **bold**: the change exceeds its error bar.", "",
+             "runs' block averages; **bold**: the change exceeds its error bar and, when the "
+             "campaign has a null variant (`noise: true`, a change no quantity resolves), that "
+             "variant's change of the same quantity: the spread between two runs from the same "
+             "start, which the error bars over time within a run do not hold.", "",
              am.METHOD, ""]
     total_wall = sum(r["status"].get("wall_seconds", 0) for r in runs)
     total_cpu = sum(r["status"].get("cpu_seconds", 0) for r in runs)
@@ -193,6 +215,11 @@ def main():
                                     f"{v.get('cpu_seconds', 0) / 60:.1f} min of CPU"
                                     for k, v in stages.items())
               + ") before them. The analyses add a few seconds per run.", ""]
+    null_run, noise = null_variant(runs)
+    if null_run is not None:
+        lines += [f"Null variant: `{null_run['id']}` ("
+                  + ("its differences are the noise floor of every table)." if noise else
+                     "not analysed: no noise floor, the error bars alone decide)."), ""]
     entries = []
     for axis in axes:
         rows, ref, finest = axis_rows(runs, axis)
@@ -214,7 +241,8 @@ def main():
             res = outcome(r) + "".join(f"; {w}" for w in s.get("warnings", []))
             lines.append(
                 f"| {r['variant']['axes'][axis]} | `{r['id']}` | {wall:.0f} | {cpu:.0f} | "
-                + " | ".join(fmt(diff, q) for q in am.QUANTITIES)
+                + " | ".join(fmt(diff, q, None if r is null_run else noise)
+                             for q in am.QUANTITIES)
                 + f" | {1e3 * d['u_bed_max']:.1f} | {d['fc_over_weight']:.3f} | {res} |"
                 if d else
                 f"| {r['variant']['axes'][axis]} | `{r['id']}` | {wall:.0f} | {cpu:.0f} | "
@@ -229,7 +257,7 @@ def main():
               "also measures the other work (both are in the tables).", ""]
     for q in am.QUANTITIES:
         lines.append(f"![{q}](atlas_figures/{figure_cost(entries, q, figures)})")
-    lines += ["", cheapest_table(entries), ""]
+    lines += ["", cheapest_table(entries, noise), ""]
     with open(page, "w") as f:
         f.write("\n".join(lines))
     # The same rows for programs (tests/workflow/test_atlas.py): per axis and run, its outcome,
@@ -240,7 +268,8 @@ def main():
              "cpu_seconds": e["row"]["status"].get("cpu_seconds", 0),
              "changes": e["diff"]} for e in entries]
     with open(os.path.splitext(page)[0] + ".json", "w") as f:
-        json.dump({"rows": rows, "stages": stages}, f, indent=1, allow_nan=True)
+        json.dump({"rows": rows, "stages": stages, "null": null_run["id"] if null_run else None,
+                   "noise": noise}, f, indent=1, allow_nan=True)
 
 
 def mesh_gci(rows):
@@ -264,11 +293,12 @@ def mesh_gci(rows):
     return out + [""]
 
 
-def cheapest_table(entries):
+def cheapest_table(entries, noise=None):
     lines = ["## Cheapest settings within X %", "",
              "Per numerical axis, the run of least CPU time whose every change (φ, V_x, z_s, z_c, "
-             "⟨Z⟩; α in its own units, X/100) is within X % of the axis's reference or within "
-             "its error bar (not told apart from the runs' noise); ✗: no analysed run.", "",
+             "⟨Z⟩; α in its own units, X/100) is within X % of the axis's reference, within "
+             "its error bar or at most the null variant's change (not told apart from the runs' "
+             "noise); ✗: no analysed run.", "",
              "| axis | " +
              " | ".join(f"within {100 * x:g} %" for x in THRESHOLDS) + " |",
              "|---|" + "---|" * len(THRESHOLDS)]
@@ -278,7 +308,7 @@ def cheapest_table(entries):
             continue
         cells = []
         for x in THRESHOLDS:
-            fits = [e for e in rows if am.within(e["diff"], x)]
+            fits = [e for e in rows if am.within(e["diff"], x, noise)]
             best = min(fits, key=lambda e: e["cpu"]) if fits else None
             cells.append("✗" if best is None else
                          f"{best['row']['variant']['axes'][axis]} ({best['cpu']:.0f} s CPU)")

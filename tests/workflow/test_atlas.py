@@ -8,6 +8,10 @@ through scripts/atlas.sh. Checks, against the runs' own files read here:
   * the reference row's own change is exactly 0, and so is that of the same scene run again
     ("paper-copy"), whose last snapshot is bit for bit the reference's (determinism);
   * the z_s change of "novm" is |z_s - z_s,ref| / z_s,ref of the two runs' scalars.csv;
+  * the null variant ("null-lid", noise: true) is named on the page and in atlas.json with its
+    changes; no change of another row is bold unless it exceeds both its error bar and the
+    null's change of that quantity, and the null's own bold cells are exactly those beyond their
+    error bars; two variants marked noise: true are refused (exit 2 naming the remedy);
   * the DEM step above the stability bound is a row whose result is bedshear's refusal (exit 2),
     the one above the recommended step records bedshear's warning;
   * a campaign with a key bedshear does not know, or a table the base scene lacks, exits 2
@@ -111,6 +115,38 @@ check(refused["exit_status"] == 2 and "stability bound" in refused["outcome"],
 check(any("dt = 5e-06 s is above the recommended" in w for w in rows[("dem_step", "dt5")]
           ["warnings"]), "dt 5e-6 s: the row records the warning")
 
+# The null variant: the noise floor of every table's bold cells.
+check(data.get("null") == "null-lid" and data.get("noise") is not None
+      and "Null variant: `null-lid`" in page, "the null variant is named, with its changes")
+noise = data.get("noise") or {}
+for line in page.splitlines():
+    cells = [c.strip() for c in line.split("|")[1:-1]]
+    if len(cells) != 13 or not cells[1].startswith("`"):
+        continue
+    run = cells[1].strip("`")
+    for q, cell in zip(QUANTITIES, cells[4:10]):
+        if cell in ("–", "n/a"):
+            continue
+        v, e = (float(x) for x in cell.strip("*").split(" ± "))
+        scale = 1 if q == "alpha" else 100
+        floor = 0 if run == "null-lid" or not np.isfinite(noise[q][0]) else scale * noise[q][0]
+        # The page rounds to 3 and 2 digits: judge only where the rounding cannot decide.
+        if abs(v - e) <= 0.02 * max(abs(v), abs(e)) or abs(v - floor) <= 0.02 * max(v, floor):
+            continue
+        bold = cell.startswith("**")
+        check(bold == (v > e and v > floor),
+              f"{run} {q}: bold only beyond its error bar and the null's change ({cell})")
+man = json.load(open(f"{out}/manifest.json"))
+for run in man["runs"]:
+    if run.get("variant") and run["variant"].get("name") == "novm":
+        run["variant"]["noise"] = True
+json.dump(man, open(f"{SCRATCH}/two_manifest.json", "w"))
+r = subprocess.run(["/usr/bin/python3", f"{ROOT}/scripts/atlas_report.py",
+                    f"{SCRATCH}/two_manifest.json", f"{SCRATCH}/two.md"],
+                   capture_output=True, text=True, cwd=SCRATCH)
+check(r.returncode == 2 and "noise: true" in r.stderr and "remedy" in r.stderr,
+      f"two null variants refused, naming the remedy ({r.stderr.strip()[:120]})")
+
 # Bad input: stops before anything runs, exit 2, naming the key.
 for key, value in (("effects.drag.lawz", "difelice"), ("effects.dragg.law", "difelice")):
     bad = dict(c["variants"][0], name="bad", set={key: value})
@@ -145,6 +181,20 @@ change, bar = am.differences(run, ref)["coordination"]
 check(np.isfinite(change) and np.isfinite(bar) and
       abs(change - np.sqrt(0.01 / 3) / 4.6) < 1e-12,
       f"a bin without an error bar is left out of <Z>'s change ({change:.4g} +- {bar:.4g})")
+
+# The null variant's floor, on numbers given here: a change beyond its error bar but within the
+# null's change is neither bold nor a setting that changes the bed.
+import atlas_report as ar  # noqa: E402
+
+one = {"z_c": (0.30, 0.20)}
+check(ar.fmt(one, "z_c") == "**30 ± 20**", f"no null: bold beyond the error bar ({ar.fmt(one, 'z_c')})")
+check(ar.fmt(one, "z_c", {"z_c": (0.35, 0.1)}) == "30 ± 20",
+      "within the null's change: not bold")
+check(ar.fmt(one, "z_c", {"z_c": (0.25, 0.1)}) == "**30 ± 20**", "beyond the null's change: bold")
+every = {q: (0.2, 0.1) for q in QUANTITIES}
+check(not am.within(every, 0.05) and am.within(every, 0.05, {q: (0.2, 0.0) for q in QUANTITIES})
+      and not am.within(every, 0.05, {q: (0.19, 0.0) for q in QUANTITIES}),
+      "within X %: at most X, the error bar or the null's change")
 
 print(f"{len(failures)} failure(s)")
 sys.exit(1 if failures else 0)

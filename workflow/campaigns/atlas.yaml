@@ -74,3 +74,7 @@ variants:
      axes: {ablation: "self-induced correction (Balachandar 2019)"}}
   - {name: lagged, set: {effects.drag.return_flow: "lagged"},
      axes: {ablation: "return flow lagged"}}
+  # the null variant: a change no quantity resolves, whose row is the spread between two runs
+  # from the same start (the trajectories part at round-off and grow apart)
+  - {name: null-lid, noise: true, set: {domain.lid_velocity: [[0.0, 0.1060001]]},
+     axes: {ablation: "null: the lid 1e-6 faster"}}

@@ -2,9 +2,9 @@
 # grains), settled, pre-sheared 0.02 s at 0.1 m/s, then a few variants sheared 0.02 s and
 # analysed over 0.005-0.02 s. It proves the machinery, not the bed: a reference row, a variant
 # run twice ("paper" and "paper-copy": same scene, so every change must be exactly 0), a DEM step
-# with the warning it draws, a DEM step bedshear refuses (the refusal is the row's result) and an
-# effect switched off.  scripts/atlas.sh --quick   (tests/workflow/test_atlas.py, ctest
-# workflow.atlas_quick)
+# with the warning it draws, a DEM step bedshear refuses (the refusal is the row's result), an
+# effect switched off and a null variant (the lid 1e-6 faster: the noise floor of the tables).
+#   scripts/atlas.sh --quick   (tests/workflow/test_atlas.py, ctest workflow.atlas_quick)
 bedshear: build/app/bedshear
 out: out/campaigns/atlas_quick
 settle:
@@ -32,3 +32,5 @@ variants:
   - {name: dt5, set: {run.dt: 5.0e-6, run.coupling_interval: 10}, axes: {dem_step: "5e-6 s"}}
   - {name: dt20, set: {run.dt: 2.0e-5, run.coupling_interval: 3}, axes: {dem_step: "2e-5 s"}}
   - {name: novm, set: {effects.virtual_mass: null}, axes: {ablation: "virtual mass off"}}
+  - {name: null-lid, noise: true, set: {domain.lid_velocity: [[0.0, 0.1000001]]},
+     axes: {ablation: "null: the lid 1e-6 faster"}}
