@@ -159,27 +159,43 @@ ROWS = (("z_s/d", "z_s_over_d"), ("z_c/d", "z_c_over_d"), ("(z_s − z_c)/d", "b
 SCALE = {"film": 1e3, "surface_velocity": 1e3}
 
 
-def compare(name, what, ref, red, cost_ref, cost_red, designed=()):
-    """The table of one reduction; `designed`: quantities the reduction sets (not judged)."""
+def answer(h, by_noise):
+    return "yes (within the null runs' spread)" if by_noise else ("yes" if h else "no")
+
+
+def compare(name, what, ref, red, cost_ref, cost_red, designed=(), noise=None):
+    """The table of one reduction; `designed`: quantities the reduction sets (not judged);
+    `noise`: per quantity the largest difference of the null runs (what two runs of one bed
+    differ by): a difference within it holds too."""
     lines = [f"### {name}", "", what, "",
              "| quantity | fuller | reduced | holds (2σ) |", "|---|---:|---:|---|"]
     verdict = {}  # quantity: (holds or None, |difference|)
+
+    def within_noise(key, diff):
+        return bool(noise) and math.isfinite(diff) and diff <= noise.get(key, -1.0)
+
     for label, key in ROWS:
         s = SCALE.get(key, 1)
         a = (ref[key][0] * s, ref[key][1] * s)
         b = (red[key][0] * s, red[key][1] * s)
         h = holds(a, b) if key != "alpha_end" and key not in designed else None
-        verdict[key] = ("set" if key in designed else h, abs(a[0] - b[0]))
+        diff = abs(a[0] - b[0])
+        by_noise = h is False and within_noise(key, diff)
+        h = True if by_noise else h
+        verdict[key] = ("set" if key in designed else h, diff)
         judged = "set by the reduction" if key in designed else "–"
         lines.append(f"| {label} | {fmt(a)} | {fmt(b)} | "
-                     f"{judged if h is None else ('yes' if h else 'no')} |")
+                     f"{judged if h is None else answer(h, by_noise)} |")
     for label, key, log in (("φ(z)", "phi", False), ("V_x(z), log10", "vx", True),
                             ("Z(z)", "coordination", False)):
         off, n, worst = profile_diff(ref, red, key, log)
         h = n > 0 and off <= max(1, n // 10)
+        by_noise = not h and n > 0 and within_noise(key, worst)
+        h = h or by_noise
         verdict[key] = (h, worst)
         lines.append(f"| {label}: bins off by > 2σ | {n} compared | {off} (largest "
-                     f"\\|Δ\\| {worst:.2g}) | {'yes' if h else 'no'} |")
+                     f"\\|Δ\\| {worst:.2g}) | "
+                     f"{answer(h, by_noise)} |")
     if cost_ref and cost_red:
         lines += ["", f"Cost: fuller {cost_ref}, reduced {cost_red}."]
     return lines + [""], verdict
@@ -227,7 +243,9 @@ def main(out, reduced_run, page):
     choices = (("Liquid integrator: backward Euler against ark324", "liquid_euler"),
                 ("Kernel width: σ = 0.3 d against 0.5 d", "kernel_width"),
                 ("Euler and σ = 0.3 d: both against ark324 and σ = 0.5 d", "euler_width"))
-    # The null variants first: the yardstick of what two runs of one bed differ by anyway.
+    # The null variants first: the yardstick of what two runs of one bed differ by anyway. Each
+    # quantity's largest difference over them is the noise every other row is judged against.
+    noise = {}
     for study, how in (("perturbed", "faster"), ("perturbed_slower", "slower")):
         if studies[study] is None:
             continue
@@ -241,6 +259,9 @@ def main(out, reduced_run, page):
             measure(studies[study][0]), None, None)
         body += lines
         table.append((f"Null (lid 1e-6 {how})", v, 0.0))
+        for key, (_, diff) in v.items():
+            if math.isfinite(diff):
+                noise[key] = max(noise.get(key, 0.0), diff)
     for title, study, reduced_is_base, designed in spec:
         s = studies[study]
         if s is None:
@@ -252,7 +273,8 @@ def main(out, reduced_run, page):
         est, mea = saving(c_ref, c_red)
         what = (f"Saves {100 * est:.0f} % of the run's time by the cost model"
                 + (f" ({100 * mea:.0f} % of CPU time measured here)" if math.isfinite(mea) else "") + ".")
-        lines, v = compare(title, what, ref, red, cost_text(c_ref), cost_text(c_red), designed)
+        lines, v = compare(title, what, ref, red, cost_text(c_ref), cost_text(c_red), designed,
+                           noise)
         body += lines
         table.append((title.split(":")[0], v, est))
     for title, study in choices:
@@ -266,7 +288,8 @@ def main(out, reduced_run, page):
                 f"saves {100 * mea:.0f} % of CPU time measured here. Liquid and coupling over "
                 f"the grains' time (the runs' cost lines): {ratio(base_share)} with the "
                 f"defaults, {ratio(share)} with the choice.")
-        lines, v = compare(title, what, base, other, cost_text(base_cost), cost_text(other_cost))
+        lines, v = compare(title, what, base, other, cost_text(base_cost), cost_text(other_cost),
+                           noise=noise)
         body += lines
         table.append((title.split(":")[0] + " (measured)", v, mea))
     # Shear time: windows of one 3 s run.
@@ -350,7 +373,11 @@ def header(base, reduced_run, out):
             "bar; a profile when at most a tenth of the z bins compared (on the depth below z_s,",
             "from d/4 below it to 1 d above the floor of the shallower bed) differ by more. One",
             "second of shear gives 20 snapshots per window: the error bars are short-run ones, and",
-            "α (not given an error bar by `analyze`) is listed, not judged.", "",
+            "α (not given an error bar by `analyze`) is listed, not judged. A quantity also holds",
+            "when its difference is at most the larger of the two null runs' differences (\"within",
+            "the null runs' spread\"): two runs of one bed differ by that much anyway. The null runs",
+            "themselves, and the shear-time windows (one run's own evolution), are judged on the",
+            "error bars alone.", "",
             "## Conclusion", ""]
 
 

@@ -5,7 +5,8 @@
     the film), each by that difference; the
     saving is 1 - (the variant's estimated wall time) / (the baseline's); a model choice's
     saving is from the runs' CPU times and its text gives both runs' liquid-over-grains shares
-    from their cost lines; no baseline: exit 2;
+    from their cost lines; a difference within a null run's holds, the null run itself is judged
+    on its error bars; no baseline: exit 2;
   * scripts/campaign_figures.py: a 1200 x 1000 picture becomes at most 640 wide with its aspect
     kept, under 200 kB, the same bytes twice; a missing image: exit 2 naming it.
 
@@ -116,6 +117,25 @@ want = ["75 %", "**changes** (0.01)", "safe", "safe", "safe", "**changes** (0.02
 check(stiff == want,
       f"shifted variant changes in z_s, film and phi only, by as much ({stiff})")
 check("Not run yet" in text, "a study not run is said so")
+
+# A null run as far off as the shifted variant in z_s: that difference is then the spread of two
+# runs of one bed, and holds ("within the null runs' spread"); phi(z), beyond it, still changes.
+out2 = f"{SCRATCH}/reduction_noise"
+study(out2, "baseline", 400.0)
+study(out2, "perturbed_slower", 400.0, z_s=0.024 + 10 * 1e-3 * D)
+study(out2, "stiffness", 100.0, z_s=0.024 + 10 * 1e-3 * D, phi_shift=0.05)
+page2 = f"{SCRATCH}/reduction_noise.md"
+subprocess.run(cmd[:2] + [out2, "RUN", page2], check=True, capture_output=True)
+text2 = open(page2).read()
+row = next(([c.strip() for c in line.split("|")[2:-1]] for line in text2.splitlines()
+            if line.startswith("| Grain stiffness |")), None)
+check(row is not None and row[1] == "safe" and row[5] == "safe" and row[10].startswith("**changes"),
+      f"within the null runs' spread: z_s and the film hold, phi(z) still changes ({row})")
+check("yes (within the null runs' spread)" in text2, "the table says why it holds")
+null_row = next(([c.strip() for c in line.split("|")[2:-1]] for line in text2.splitlines()
+                 if line.startswith("| Null (lid 1e-6 slower)")), None)
+check(null_row is not None and null_row[1].startswith("**changes"),
+      f"the null run itself is judged on its error bars alone ({null_row})")
 
 # The figure shrinker.
 src, dst = f"{SCRATCH}/big.png", f"{SCRATCH}/small.png"
