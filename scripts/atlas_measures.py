@@ -112,10 +112,13 @@ def differences(run, ref):
     return out
 
 
+def noise_floor(noise, q):
+    """The null variant's change of quantity q (`noise`: its differences), 0 without one."""
+    return noise[q][0] if noise and math.isfinite(noise[q][0]) else 0.0
+
+
 def within(diff, fraction, noise=None):
     """Every change at most fraction (alpha: fraction in its own units), within its error bar or
-    at most the null variant's change of the same quantity (`noise`, its differences: not told
-    apart from the runs' noise); NaN is not within."""
-    def floor(q):
-        return noise[q][0] if noise and math.isfinite(noise[q][0]) else 0.0
-    return all(diff[q][0] <= max(fraction, diff[q][1], floor(q)) for q in QUANTITIES)
+    at most the null variant's change of the same quantity (not told apart from the runs'
+    noise); NaN is not within."""
+    return all(diff[q][0] <= max(fraction, diff[q][1], noise_floor(noise, q)) for q in QUANTITIES)

@@ -96,8 +96,7 @@ def fmt(d, key, noise=None):
         return "n/a"
     scale = 1 if key == "alpha" else 100
     text = f"{scale * v:.3g} ± {scale * e:.2g}"
-    floor = noise[key][0] if noise and math.isfinite(noise[key][0]) else 0.0
-    return f"**{text}**" if v > e and v > floor else text
+    return f"**{text}**" if v > e and v > am.noise_floor(noise, key) else text
 
 
 def null_variant(runs):

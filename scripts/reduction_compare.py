@@ -68,17 +68,24 @@ def run_cpu(folder):
         return float(json.load(fh).get("cpu_seconds", math.nan))
 
 
-def run_cost(folder, stage, out):
-    """(measured s: the run's CPU time, else its cost line's time; the cost model's estimate s).
-    CPU time, since the study's runs share the machine with other work whose turns the wall
-    time (and the cost line, which is wall time by phase) would count."""
-    measured = run_cpu(folder)
+def cost_lines(out, stage):
+    """The (grains s, liquid and coupling s) of every cost line in the run's log, in order."""
     log = f"{out}/logs/run_{stage}.log"
-    if not math.isfinite(measured) and os.path.isfile(log):
-        for line in open(log):
-            hit = re.search(r"cost: grains ([\d.e+]+) s .*liquid and coupling ([\d.e+]+) s", line)
-            if hit:
-                measured = float(hit.group(1)) + float(hit.group(2))
+    if not os.path.isfile(log):
+        return []
+    hits = (re.search(r"cost: grains ([\d.e+]+) s .*liquid and coupling ([\d.e+]+) s", line)
+            for line in open(log))
+    return [(float(h.group(1)), float(h.group(2))) for h in hits if h]
+
+
+def run_cost(folder, stage, out):
+    """(measured s: the run's CPU time, else its last cost line's time; the cost model's
+    estimate s). CPU time, since the study's runs share the machine with other work whose turns
+    the wall time (and the cost line, which is wall time by phase) would count."""
+    measured = run_cpu(folder)
+    lines = cost_lines(out, stage)
+    if not math.isfinite(measured) and lines:
+        measured = sum(lines[-1])
     est = math.nan
     est_path = f"{out}/estimates/{stage}.json"
     if os.path.isfile(est_path):
@@ -88,18 +95,15 @@ def run_cost(folder, stage, out):
 
 
 def liquid_share(out, stage):
-    """The run's liquid and coupling over its grains' time (its cost line), NaN without one."""
-    log = f"{out}/logs/run_{stage}.log"
-    if os.path.isfile(log):
-        for line in open(log):
-            hit = re.search(r"cost: grains ([\d.e+]+) s .*liquid and coupling ([\d.e+]+) s", line)
-            if hit:
-                return float(hit.group(2)) / float(hit.group(1))
-    return math.nan
+    """The run's liquid and coupling over its grains' time (its first cost line), NaN without
+    one."""
+    lines = cost_lines(out, stage)
+    return lines[0][1] / lines[0][0] if lines else math.nan
 
 
 def campaign(out, study):
-    """The study's one run: (analysis file, measured s, estimated s), None when not run."""
+    """The study's one run: (analysis file, measured s, estimated s, liquid over grains), None
+    when not run."""
     man = f"{out}/{study}/manifest.json"
     if not os.path.isfile(man):
         return None

@@ -68,10 +68,6 @@ ExponentialFit fit_saturating_exponential(const std::vector<double>& t,
     ss += (t[i] - t[0]) * (t[i] - t[0]);
   }
   fit.initial_slope = st / ss;
-  if (std::all_of(a.begin(), a.end(), [](double x) { return x == 0; })) {
-    fit.message = "no rise to fit";
-    return fit;
-  }
   // Scan log tau from a tenth of the shortest interval to a hundred times the span.
   const double lo = std::log(0.1 * dt), hi = std::log(100 * span);
   const int scan = 400;
@@ -94,6 +90,12 @@ ExponentialFit fit_saturating_exponential(const std::vector<double>& t,
     else
       x0 = p;
   }
+  const double tau = std::exp(0.5 * (x0 + x1));
+  const Trial r = amplitude_for(t, a, tau);
+  if (!(r.amplitude != 0)) {
+    fit.message = "no rise to fit";
+    return fit;
+  }
   // Within one scan interval of either end: the residual still falls towards the bound.
   const double step = (hi - lo) / scan;
   if (x1 > hi - step) {
@@ -105,12 +107,6 @@ ExponentialFit fit_saturating_exponential(const std::vector<double>& t,
   }
   if (x0 < lo + step) {
     fit.message = "alpha(t) jumps within the first interval: tau is below the sampling";
-    return fit;
-  }
-  const double tau = std::exp(0.5 * (x0 + x1));
-  const Trial r = amplitude_for(t, a, tau);
-  if (!(r.amplitude != 0)) {
-    fit.message = "no rise to fit";
     return fit;
   }
   // Jacobian columns d/dA and d/dtau of A (1 - exp(-s/tau)).
